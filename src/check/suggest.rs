@@ -1,0 +1,55 @@
+//! "Did you mean": the closest known name to a misspelt one.
+
+/// Names longer than this get no suggestion: comparing them would cost more than it helps.
+const MAX_LEN: usize = 64;
+
+/// The candidate closest to `word`, if one is close enough to be a likely typo.
+pub fn closest<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
+    if word.len() > MAX_LEN {
+        return None;
+    }
+    let lower = word.to_lowercase();
+    let mut best: Option<(f64, &str)> = None;
+    for c in candidates {
+        if c.len() > MAX_LEN || c == word {
+            continue;
+        }
+        // A difference of case only is the likeliest typo of all.
+        let score = if c.to_lowercase() == lower {
+            2.0
+        } else {
+            strsim::jaro_winkler(&lower, &c.to_lowercase())
+        };
+        if score >= 0.8 && best.is_none_or(|(s, _)| score > s) {
+            best = Some((score, c));
+        }
+    }
+    best.map(|(_, c)| c)
+}
+
+/// `Some("did you mean `x`?")` when a close name exists.
+pub fn did_you_mean<'a>(
+    word: &str,
+    candidates: impl IntoIterator<Item = &'a str>,
+) -> Option<String> {
+    closest(word, candidates).map(|c| format!("did you mean `{c}`?"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn finds_typos_and_case_slips() {
+        let names = [
+            "isGrounded",
+            "isType",
+            "hasProperty",
+            "property",
+            "relation",
+        ];
+        assert_eq!(closest("isGrouded", names), Some("isGrounded"));
+        assert_eq!(closest("Relation", names), Some("relation"));
+        assert_eq!(closest("frobnicate", names), None);
+    }
+}

@@ -1,0 +1,390 @@
+//! Diagnostics: source files, spans, and the errors and warnings that point into them.
+//!
+//! The library only builds [`Diagnostic`]s; the CLI renders them, through miette
+//! for people ([`render_human`]) or as one JSON document for tools ([`to_json`]).
+
+use std::fmt;
+use std::sync::Arc;
+
+/// Which loaded file a span points into.
+#[derive(Clone, Copy, Debug, Eq, Hash, PartialOrd, Ord)]
+pub struct FileId(pub u32);
+
+/// All file ids compare equal, like spans, so that ASTs compare by structure.
+impl PartialEq for FileId {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
+/// A byte range in one loaded file.
+///
+/// Spans compare equal whatever their position, so that AST equality in tests
+/// is about structure only (the kdl-rs habit).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Span {
+    pub file: u32,
+    pub start: u32,
+    pub end: u32,
+}
+
+impl PartialEq for Span {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+impl Eq for Span {}
+
+impl Span {
+    pub fn new(file: FileId, start: usize, end: usize) -> Span {
+        Span {
+            file: file.0,
+            start: start as u32,
+            end: end as u32,
+        }
+    }
+    pub fn file(&self) -> FileId {
+        FileId(self.file)
+    }
+    pub fn range(&self) -> std::ops::Range<usize> {
+        self.start as usize..self.end as usize
+    }
+    pub fn len(&self) -> usize {
+        (self.end - self.start) as usize
+    }
+    pub fn is_empty(&self) -> bool {
+        self.end == self.start
+    }
+}
+
+/// One loaded file: its name as the user gave it, its text and where its lines start.
+#[derive(Debug)]
+pub struct SourceFile {
+    pub name: String,
+    pub text: Arc<str>,
+    line_starts: Vec<u32>,
+}
+
+impl SourceFile {
+    pub fn new(name: String, text: Arc<str>) -> SourceFile {
+        let mut line_starts = vec![0];
+        line_starts.extend(memchr_newlines(&text));
+        SourceFile {
+            name,
+            text,
+            line_starts,
+        }
+    }
+
+    /// 1-based line and column (in characters) of a byte offset.
+    pub fn line_col(&self, offset: usize) -> (usize, usize) {
+        let offset = offset.min(self.text.len());
+        let line = self.line_starts.partition_point(|&s| s as usize <= offset) - 1;
+        let start = self.line_starts[line] as usize;
+        let mut end = offset;
+        while !self.text.is_char_boundary(end) {
+            end -= 1;
+        }
+        (line + 1, self.text[start..end].chars().count() + 1)
+    }
+
+    pub fn slice(&self, span: Span) -> &str {
+        let r = span.range();
+        self.text.get(r).unwrap_or("")
+    }
+}
+
+fn memchr_newlines(text: &str) -> impl Iterator<Item = u32> + '_ {
+    text.bytes()
+        .enumerate()
+        .filter(|&(_, b)| b == b'\n')
+        .map(|(i, _)| i as u32 + 1)
+}
+
+/// Every file loaded for one command, indexed by [`FileId`].
+#[derive(Debug, Default)]
+pub struct SourceMap {
+    files: Vec<SourceFile>,
+}
+
+impl SourceMap {
+    pub fn add(&mut self, name: String, text: Arc<str>) -> FileId {
+        self.files.push(SourceFile::new(name, text));
+        FileId(self.files.len() as u32 - 1)
+    }
+    pub fn get(&self, id: FileId) -> &SourceFile {
+        &self.files[id.0 as usize]
+    }
+    pub fn slice(&self, span: Span) -> &str {
+        self.get(span.file()).slice(span)
+    }
+    pub fn len(&self) -> usize {
+        self.files.len()
+    }
+    pub fn is_empty(&self) -> bool {
+        self.files.is_empty()
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Severity {
+    Error,
+    Warning,
+}
+
+impl fmt::Display for Severity {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Severity::Error => "error",
+            Severity::Warning => "warning",
+        })
+    }
+}
+
+/// A text pointed at by a diagnostic.
+#[derive(Clone, Debug)]
+pub struct Label {
+    pub span: Span,
+    pub message: String,
+}
+
+/// An error or warning about the user's input.
+#[derive(Clone, Debug)]
+pub struct Diagnostic {
+    pub severity: Severity,
+    /// A stable, kebab-case name of the problem (`unknown-child`), shown as `ebt::unknown-child`.
+    pub code: &'static str,
+    pub message: String,
+    /// The first label is the primary one; it decides the reported line and column.
+    pub labels: Vec<Label>,
+    pub help: Option<String>,
+}
+
+impl Diagnostic {
+    pub fn error(code: &'static str, message: impl Into<String>) -> Diagnostic {
+        Diagnostic {
+            severity: Severity::Error,
+            code,
+            message: message.into(),
+            labels: Vec::new(),
+            help: None,
+        }
+    }
+    pub fn warning(code: &'static str, message: impl Into<String>) -> Diagnostic {
+        Diagnostic {
+            severity: Severity::Warning,
+            ..Diagnostic::error(code, message)
+        }
+    }
+    pub fn label(mut self, span: Span, message: impl Into<String>) -> Diagnostic {
+        self.labels.push(Label {
+            span,
+            message: message.into(),
+        });
+        self
+    }
+    pub fn help(mut self, help: impl Into<String>) -> Diagnostic {
+        self.help = Some(help.into());
+        self
+    }
+    pub fn help_opt(mut self, help: Option<String>) -> Diagnostic {
+        self.help = help;
+        self
+    }
+    pub fn is_error(&self) -> bool {
+        self.severity == Severity::Error
+    }
+    pub fn primary(&self) -> Option<&Label> {
+        self.labels.first()
+    }
+}
+
+/// Sorts diagnostics by file and position, errors before warnings at one place.
+pub fn sort(diags: &mut [Diagnostic]) {
+    diags.sort_by_key(|d| {
+        let at = d.primary().map(|l| (l.span.file, l.span.start));
+        (at, d.severity)
+    });
+}
+
+/// How to draw diagnostics for people.
+#[derive(Clone, Copy, Debug)]
+pub struct Style {
+    pub color: bool,
+    /// Wrap width of the text; the default is wide enough that snapshots stay stable.
+    pub width: usize,
+}
+
+impl Default for Style {
+    fn default() -> Style {
+        Style {
+            color: false,
+            width: 100,
+        }
+    }
+}
+
+/// Renders one diagnostic in the manner of rustc, through miette's graphical handler.
+pub fn render_human(sources: &SourceMap, diag: &Diagnostic, style: Style) -> String {
+    use miette::{GraphicalReportHandler, GraphicalTheme};
+    let theme = if style.color {
+        GraphicalTheme::unicode()
+    } else {
+        GraphicalTheme::unicode_nocolor()
+    };
+    let handler = GraphicalReportHandler::new_themed(theme)
+        .with_width(style.width)
+        .with_links(false);
+    let report = MietteDiag::new(sources, diag);
+    let mut out = String::new();
+    if handler.render_report(&mut out, &report).is_err() {
+        out = format!("{}: {}\n", diag.severity, diag.message);
+    }
+    out
+}
+
+/// The adapter from our diagnostic to miette's: labels in the primary file are drawn
+/// in place, labels in other files become related diagnostics with their own source.
+struct MietteDiag {
+    severity: Severity,
+    code: &'static str,
+    message: String,
+    help: Option<String>,
+    source: Option<miette::NamedSource<Arc<str>>>,
+    labels: Vec<miette::LabeledSpan>,
+    related: Vec<MietteDiag>,
+}
+
+impl MietteDiag {
+    fn new(sources: &SourceMap, diag: &Diagnostic) -> MietteDiag {
+        let mut here = MietteDiag {
+            severity: diag.severity,
+            code: diag.code,
+            message: diag.message.clone(),
+            help: diag.help.clone(),
+            source: None,
+            labels: Vec::new(),
+            related: Vec::new(),
+        };
+        let Some(primary) = diag.primary() else {
+            return here;
+        };
+        let file = sources.get(primary.span.file());
+        here.source = Some(miette::NamedSource::new(&file.name, file.text.clone()));
+        for (i, label) in diag.labels.iter().enumerate() {
+            let span = miette::SourceSpan::from(label.span.range());
+            let text = (!label.message.is_empty()).then(|| label.message.clone());
+            if label.span.file == primary.span.file {
+                here.labels.push(if i == 0 {
+                    miette::LabeledSpan::new_primary_with_span(text, span)
+                } else {
+                    miette::LabeledSpan::new_with_span(text, span)
+                });
+            } else {
+                let other = sources.get(label.span.file());
+                here.related.push(MietteDiag {
+                    severity: Severity::Warning,
+                    code: "",
+                    message: label.message.clone(),
+                    help: None,
+                    source: Some(miette::NamedSource::new(&other.name, other.text.clone())),
+                    labels: vec![miette::LabeledSpan::new_primary_with_span(None, span)],
+                    related: Vec::new(),
+                });
+            }
+        }
+        here
+    }
+}
+
+impl fmt::Debug for MietteDiag {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+impl fmt::Display for MietteDiag {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+impl std::error::Error for MietteDiag {}
+
+impl miette::Diagnostic for MietteDiag {
+    fn code<'a>(&'a self) -> Option<Box<dyn fmt::Display + 'a>> {
+        (!self.code.is_empty())
+            .then(|| Box::new(format!("ebt::{}", self.code)) as Box<dyn fmt::Display>)
+    }
+    fn severity(&self) -> Option<miette::Severity> {
+        Some(match self.severity {
+            Severity::Error => miette::Severity::Error,
+            Severity::Warning if self.code.is_empty() => miette::Severity::Advice,
+            Severity::Warning => miette::Severity::Warning,
+        })
+    }
+    fn help<'a>(&'a self) -> Option<Box<dyn fmt::Display + 'a>> {
+        self.help
+            .as_ref()
+            .map(|h| Box::new(h) as Box<dyn fmt::Display>)
+    }
+    fn source_code(&self) -> Option<&dyn miette::SourceCode> {
+        self.source.as_ref().map(|s| s as &dyn miette::SourceCode)
+    }
+    fn labels(&self) -> Option<Box<dyn Iterator<Item = miette::LabeledSpan> + '_>> {
+        (!self.labels.is_empty()).then(|| Box::new(self.labels.iter().cloned()) as Box<_>)
+    }
+    fn related<'a>(&'a self) -> Option<Box<dyn Iterator<Item = &'a dyn miette::Diagnostic> + 'a>> {
+        (!self.related.is_empty())
+            .then(|| Box::new(self.related.iter().map(|r| r as &dyn miette::Diagnostic)) as Box<_>)
+    }
+}
+
+/// One diagnostic as a JSON object: severity, code, message, file, line, column,
+/// end position, every label with its own position, and the help line.
+pub fn to_json(sources: &SourceMap, diag: &Diagnostic) -> serde_json::Value {
+    let place = |span: Span| {
+        let file = sources.get(span.file());
+        let (line, column) = file.line_col(span.start as usize);
+        let (end_line, end_column) = file.line_col(span.end as usize);
+        serde_json::json!({
+            "file": file.name,
+            "line": line,
+            "column": column,
+            "end_line": end_line,
+            "end_column": end_column,
+            "offset": span.start,
+            "length": span.len(),
+        })
+    };
+    let mut obj = serde_json::json!({
+        "severity": diag.severity.to_string(),
+        "code": format!("ebt::{}", diag.code),
+        "message": diag.message,
+        "help": diag.help,
+        "labels": diag.labels.iter().map(|l| {
+            let mut p = place(l.span);
+            p["message"] = l.message.clone().into();
+            p
+        }).collect::<Vec<_>>(),
+    });
+    if let Some(primary) = diag.primary() {
+        for (k, v) in place(primary.span).as_object().into_iter().flatten() {
+            obj[k] = v.clone();
+        }
+    }
+    obj
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn line_col_counts_characters_from_one() {
+        let f = SourceFile::new("f".into(), "ab\nµc\n".into());
+        assert_eq!(f.line_col(0), (1, 1));
+        assert_eq!(f.line_col(3), (2, 1));
+        // `c` follows the two-byte `µ`: byte 5, column 2.
+        assert_eq!(f.line_col(5), (2, 2));
+        assert_eq!(f.line_col(100), (3, 1));
+    }
+}

@@ -1,0 +1,3 @@
+//! The impedance motion generator of the paper's Sec. II and its parameters (Table I).
+
+pub mod params;

@@ -1,0 +1,3 @@
+//! What the tool shows of a program: tree drawings.
+
+pub mod tree;

@@ -1,0 +1,117 @@
+//! The skill language as text: loading files (and the files they `use`), parsing, the AST.
+//!
+//! This layer knows nothing of execution; it turns bytes into [`ast::File`]s
+//! and syntax diagnostics.
+
+pub mod ast;
+mod parser;
+
+pub use parser::{MAX_NESTING, parse};
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use crate::diag::{Diagnostic, FileId, SourceMap, Span};
+
+/// Files larger than this are refused unread: skill files are text written by people.
+pub const MAX_FILE_BYTES: u64 = 256 * 1024 * 1024;
+
+/// A skill file and every file it uses, parsed.
+#[derive(Debug, Default)]
+pub struct Loaded {
+    pub sources: SourceMap,
+    /// In load order; the first is the entry file.
+    pub files: Vec<(FileId, ast::File)>,
+    pub diags: Vec<Diagnostic>,
+}
+
+/// Loads `path` and, transitively, every file named by a `use`; each file once.
+pub fn load(path: &Path) -> Loaded {
+    let mut loaded = Loaded::default();
+    let mut seen: Vec<PathBuf> = Vec::new();
+    let mut queue: Vec<(PathBuf, String, Option<Span>)> =
+        vec![(path.to_path_buf(), path.display().to_string(), None)];
+    while let Some((path, name, used_at)) = queue.pop() {
+        let key = std::fs::canonicalize(&path).unwrap_or_else(|_| path.clone());
+        if seen.contains(&key) {
+            continue;
+        }
+        seen.push(key);
+        let text = match read(&path) {
+            Ok(bytes) => bytes,
+            Err(why) => {
+                let mut d = Diagnostic::error("unreadable", format!("cannot read `{name}`: {why}"));
+                if let Some(at) = used_at {
+                    d = d
+                        .label(at, "used here")
+                        .help("the path is relative to the file that uses it");
+                }
+                loaded.diags.push(d);
+                continue;
+            }
+        };
+        let (id, text) = add_source(&mut loaded, name, text);
+        let Some(text) = text else { continue };
+        let (file, diags) = parse(id, &text);
+        loaded.diags.extend(diags);
+        let dir = path.parent().unwrap_or(Path::new(""));
+        // Pushed in reverse so that uses load in the order they are written.
+        for u in file.uses.iter().rev() {
+            let target = dir.join(&u.path);
+            queue.push((target.clone(), target.display().to_string(), Some(u.span)));
+        }
+        loaded.files.push((id, file));
+    }
+    loaded
+}
+
+/// Parses text that did not come from a file (tests, fuzzing, stdin); `use` is not followed.
+pub fn load_str(name: &str, bytes: &[u8]) -> Loaded {
+    let mut loaded = Loaded::default();
+    let (id, text) = add_source(&mut loaded, name.to_string(), bytes.to_vec());
+    if let Some(text) = text {
+        let (file, diags) = parse(id, &text);
+        loaded.diags.extend(diags);
+        loaded.files.push((id, file));
+    }
+    loaded
+}
+
+fn read(path: &Path) -> Result<Vec<u8>, String> {
+    let meta = std::fs::metadata(path).map_err(|e| e.to_string())?;
+    if meta.is_dir() {
+        return Err("it is a directory".into());
+    }
+    if meta.len() > MAX_FILE_BYTES {
+        return Err(format!(
+            "it has {} bytes, more than the {} MiB a skill file may have",
+            meta.len(),
+            MAX_FILE_BYTES >> 20
+        ));
+    }
+    std::fs::read(path).map_err(|e| e.to_string())
+}
+
+/// Registers a file's text; text that is not UTF-8 is registered lossily and reported.
+fn add_source(loaded: &mut Loaded, name: String, bytes: Vec<u8>) -> (FileId, Option<Arc<str>>) {
+    match String::from_utf8(bytes) {
+        Ok(text) => {
+            let text: Arc<str> = text.into();
+            (loaded.sources.add(name, text.clone()), Some(text))
+        }
+        Err(e) => {
+            let at = e.utf8_error().valid_up_to();
+            let lossy: Arc<str> = String::from_utf8_lossy(e.as_bytes()).into();
+            let id = loaded.sources.add(name, lossy);
+            loaded.diags.push(
+                Diagnostic::error("not-utf8", "the file is not UTF-8 text")
+                    .label(
+                        Span::new(id, at, at + '\u{FFFD}'.len_utf8()),
+                        "this byte is not valid UTF-8",
+                    )
+                    .help("skill files are UTF-8 text; is this the right file?"),
+            );
+            (id, None)
+        }
+    }
+}
