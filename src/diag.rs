@@ -92,6 +92,16 @@ impl SourceFile {
         let r = span.range();
         self.text.get(r).unwrap_or("")
     }
+
+    /// The text of 1-based line `n`, without its newline.
+    pub fn line(&self, n: usize) -> Option<&str> {
+        let start = *self.line_starts.get(n.checked_sub(1)?)? as usize;
+        let end = self
+            .line_starts
+            .get(n)
+            .map_or(self.text.len(), |&e| e as usize - 1);
+        self.text.get(start..end)
+    }
 }
 
 fn memchr_newlines(text: &str) -> impl Iterator<Item = u32> + '_ {
@@ -224,8 +234,69 @@ impl Default for Style {
     }
 }
 
+/// Lines longer than this, or holding control characters, are shown as an excerpt
+/// around the label instead of whole (miette draws whole lines, and fails on huge ones).
+const MAX_DRAWN_LINE: usize = 240;
+
 /// Renders one diagnostic in the manner of rustc, through miette's graphical handler.
 pub fn render_human(sources: &SourceMap, diag: &Diagnostic, style: Style) -> String {
+    if !drawable(sources, diag) {
+        return render_excerpt(sources, diag);
+    }
+    render_miette(sources, diag, style)
+}
+
+/// Whether every line miette would draw (the labelled lines and one either side) is short, plain text.
+fn drawable(sources: &SourceMap, diag: &Diagnostic) -> bool {
+    diag.labels.iter().all(|l| {
+        let file = sources.get(l.span.file());
+        let (first, _) = file.line_col(l.span.start as usize);
+        let (last, _) = file.line_col(l.span.end as usize);
+        (first.saturating_sub(1).max(1)..=last + 1).all(|n| {
+            file.line(n).is_none_or(|t| {
+                t.len() <= MAX_DRAWN_LINE && !t.chars().any(|c| c.is_control() && c != '\t')
+            })
+        })
+    })
+}
+
+/// A compact rendering for sources miette should not draw: position, and a short
+/// escaped excerpt of the labelled text.
+fn render_excerpt(sources: &SourceMap, diag: &Diagnostic) -> String {
+    let mut out = format!("{}[ebt::{}]: {}\n", diag.severity, diag.code, diag.message);
+    for label in &diag.labels {
+        let file = sources.get(label.span.file());
+        let (line, col) = file.line_col(label.span.start as usize);
+        let start = label.span.start as usize;
+        let mut from = start.saturating_sub(30);
+        while !file.text.is_char_boundary(from) {
+            from -= 1;
+        }
+        let end_want = (start + label.span.len().clamp(1, 40)).min(file.text.len());
+        let mut to = end_want;
+        while !file.text.is_char_boundary(to) {
+            to += 1;
+        }
+        let before: String = file.text[from..start].escape_debug().collect();
+        let marked: String = file.text[start..to].escape_debug().collect();
+        let _ = std::fmt::Write::write_fmt(
+            &mut out,
+            format_args!(
+                "  --> {}:{line}:{col}\n   | …{before}{marked}…\n   |  {}{} {}\n",
+                file.name,
+                " ".repeat(before.chars().count()),
+                "^".repeat(marked.chars().count().max(1)),
+                label.message
+            ),
+        );
+    }
+    if let Some(help) = &diag.help {
+        out.push_str(&format!("  help: {help}\n"));
+    }
+    out
+}
+
+fn render_miette(sources: &SourceMap, diag: &Diagnostic, style: Style) -> String {
     use miette::{GraphicalReportHandler, GraphicalTheme};
     let theme = if style.color {
         GraphicalTheme::unicode()

@@ -38,8 +38,36 @@ const PROCESSORS: [&str; 11] = [
 
 /// What resolving a declaration needs to know about the others.
 pub struct Scope<'a> {
-    pub ids: &'a HashMap<&'a str, SkillId>,
-    pub decls: &'a [&'a ast::Decl],
+    pub ids: &'a HashMap<String, SkillId>,
+    pub sigs: &'a [Signature],
+}
+
+/// What the uses of a skill need to know of it, so that its AST can be dropped once resolved.
+pub struct Signature {
+    pub name_span: Span,
+    pub params: Vec<SigParam>,
+}
+
+pub struct SigParam {
+    pub name: compact_str::CompactString,
+    /// As [`type_of`] describes it.
+    pub ty: String,
+    pub span: Span,
+}
+
+pub fn signature(d: &ast::Decl) -> Signature {
+    Signature {
+        name_span: d.name.span,
+        params: d
+            .params
+            .iter()
+            .map(|p| SigParam {
+                name: p.name.text.clone(),
+                ty: type_of_ast(&p.kind),
+                span: p.name.span,
+            })
+            .collect(),
+    }
 }
 
 pub fn resolve(decl: &ast::Decl, scope: &Scope, diags: &mut Vec<Diagnostic>) -> Skill {
@@ -57,8 +85,8 @@ pub fn resolve(decl: &ast::Decl, scope: &Scope, diags: &mut Vec<Diagnostic>) -> 
         .collect();
     let body = r.body(&params);
     Skill {
-        name: decl.name.text.clone(),
-        ty: decl.ty.as_ref().map(|t| t.text.clone()),
+        name: decl.name.text.to_string(),
+        ty: decl.ty.as_ref().map(|t| t.text.to_string()),
         span: decl.name.span,
         params,
         pre,
@@ -164,7 +192,7 @@ impl Resolver<'_, '_> {
             }
             let kind = match &p.kind {
                 ast::ParamKind::Object { ty, label } => ParamType::Object {
-                    ty: ty.text.clone(),
+                    ty: ty.text.to_string(),
                     label: label.as_ref().map(|l| l.text.clone()),
                 },
                 ast::ParamKind::Value(v) => {
@@ -173,7 +201,7 @@ impl Resolver<'_, '_> {
                 }
             };
             out.push(Param {
-                name: p.name.text.clone(),
+                name: p.name.text.to_string(),
                 kind,
                 span: p.name.span,
             });
@@ -311,12 +339,12 @@ impl Resolver<'_, '_> {
                 if name == "isType" {
                     CondKind::IsType {
                         x,
-                        ty: what.text.clone(),
+                        ty: what.text.to_string(),
                     }
                 } else {
                     CondKind::HasProperty {
                         x,
-                        property: what.text.clone(),
+                        property: what.text.to_string(),
                     }
                 }
             }
@@ -364,7 +392,7 @@ impl Resolver<'_, '_> {
                 CondKind::Property {
                     op: Cmp::parse(op).expect("the grammar only yields known operators"),
                     x: x?,
-                    property: property.text.clone(),
+                    property: property.text.to_string(),
                     value,
                 }
             }
@@ -625,7 +653,7 @@ impl Resolver<'_, '_> {
             return self.builtin_call(call, params).map(Child::Builtin);
         }
         let Some(&id) = self.scope.ids.get(name) else {
-            let names = self.scope.ids.keys().copied().chain(BUILTINS);
+            let names = self.scope.ids.keys().map(|k| k.as_str()).chain(BUILTINS);
             self.err(
                 Diagnostic::error("unknown-child", format!("no skill or primitive is called `{name}`"))
                     .label(call.name.span, "unknown child")
@@ -635,7 +663,7 @@ impl Resolver<'_, '_> {
             );
             return None;
         };
-        let target = self.scope.decls[id.0 as usize];
+        let target = &self.scope.sigs[id.0 as usize];
         let mut bindings = Vec::new();
         for arg in &call.args {
             let Some(pname) = &arg.name else {
@@ -649,22 +677,22 @@ impl Resolver<'_, '_> {
                 );
                 continue;
             };
-            let Some(pi) = target.params.iter().position(|p| p.name.text == pname.text) else {
-                let names = target.params.iter().map(|p| p.name.text.as_str());
+            let Some(pi) = target.params.iter().position(|p| p.name == pname.text) else {
+                let names = target.params.iter().map(|p| p.name.as_str());
                 self.err(
                     Diagnostic::error(
                         "unknown-param",
                         format!("`{}` is not a parameter of `{name}`", pname.text),
                     )
                     .label(pname.span, "unknown parameter")
-                    .label(target.name.span, format!("`{name}` is declared here"))
+                    .label(target.name_span, format!("`{name}` is declared here"))
                     .help(did_you_mean(&pname.text, names).unwrap_or_else(|| {
                         format!(
                             "the parameters of `{name}` are: {}",
                             target
                                 .params
                                 .iter()
-                                .map(|p| p.name.text.as_str())
+                                .map(|p| p.name.as_str())
                                 .collect::<Vec<_>>()
                                 .join(", ")
                         )
@@ -678,7 +706,7 @@ impl Resolver<'_, '_> {
                     let Some(k) = self.param_ref(key, params, "the binding") else {
                         continue;
                     };
-                    let (have, want_t) = (type_of(&params[k].kind), type_of_ast(&want.kind));
+                    let (have, want_t) = (type_of(&params[k].kind), want.ty.clone());
                     if have != want_t {
                         self.err(
                             Diagnostic::error(
@@ -689,7 +717,7 @@ impl Resolver<'_, '_> {
                                 ),
                             )
                             .label(key.span, format!("{have}"))
-                            .label(want.name.span, format!("declared as {want_t} here"))
+                            .label(want.span, format!("declared as {want_t} here"))
                             .help("bind a parameter of the same type"),
                         );
                         continue;
@@ -698,13 +726,13 @@ impl Resolver<'_, '_> {
                 }
                 ast::ArgValue::Value(v) => {
                     let lit = literal(v);
-                    let want_t = type_of_ast(&want.kind);
+                    let want_t = want.ty.clone();
                     let have = type_of(&ParamType::Value(lit.clone()));
                     if have != want_t {
                         self.err(
                             Diagnostic::error("binding-type", format!("`{name}`'s `{}` is {want_t}, given {have}", pname.text))
                                 .label(v.span(), format!("{have}"))
-                                .label(want.name.span, format!("declared as {want_t} here"))
+                                .label(want.span, format!("declared as {want_t} here"))
                                 .help("object parameters ground in the world and take no literal; give a value of the declared kind"),
                         );
                         continue;
@@ -736,8 +764,6 @@ impl Resolver<'_, '_> {
             }
             "Wait" => BuiltinKind::Wait(self.wait(call, params)?),
             other => {
-                let names = self.scope.ids.keys().copied();
-                let _ = names;
                 self.err(
                     Diagnostic::error(
                         "exec-not-builtin",

@@ -13,7 +13,7 @@ use std::collections::HashMap;
 pub use program::*;
 
 use crate::diag::{Diagnostic, FileId};
-use crate::syntax::{Loaded, ast};
+use crate::syntax::Loaded;
 
 #[derive(Debug, Default, Clone)]
 pub struct Options {
@@ -22,57 +22,66 @@ pub struct Options {
 }
 
 /// Checks loaded files. The program is complete only when no diagnostic is an error.
-pub fn check(loaded: &Loaded, opts: &Options) -> (Program, Vec<Diagnostic>) {
-    let mut diags = loaded.diags.clone();
-    let entry = loaded.files.first().map(|(id, _)| *id);
-    let library = loaded
-        .files
-        .first()
-        .is_some_and(|(_, f)| f.library.is_some());
+pub fn check(loaded: Loaded, opts: &Options) -> Checked {
+    let Loaded {
+        sources,
+        files: parsed,
+        mut diags,
+    } = loaded;
+    // After a syntax error some skills are missing: root and reachability would only mislead.
+    let parsed_whole = !diags.iter().any(Diagnostic::is_error);
+    let entry = parsed.first().map(|(id, _)| *id);
+    let library = parsed.first().is_some_and(|(_, f)| f.library.is_some());
 
-    // Every declaration, in load order, with the file it came from.
-    let decls: Vec<(&ast::Decl, FileId)> = loaded
-        .files
-        .iter()
-        .flat_map(|(id, f)| f.decls.iter().map(move |d| (d, *id)))
-        .collect();
-    let mut ids: HashMap<&str, SkillId> = HashMap::with_capacity(decls.len());
-    let mut unique: Vec<(&ast::Decl, FileId)> = Vec::with_capacity(decls.len());
-    for &(d, file) in &decls {
+    // Names and signatures first, so that each declaration can then be resolved
+    // and dropped: a 10 MB file never has its AST and its program in memory whole.
+    let count = parsed.iter().map(|(_, f)| f.decls.len()).sum();
+    let mut ids: HashMap<String, SkillId> = HashMap::with_capacity(count);
+    let mut sigs: Vec<decl::Signature> = Vec::with_capacity(count);
+    let mut keep: Vec<bool> = Vec::with_capacity(count);
+    for d in parsed.iter().flat_map(|(_, f)| &f.decls) {
         let name = d.name.text.as_str();
-        if decl::BUILTINS.contains(&name) {
-            diags.push(
+        let problem = if decl::BUILTINS.contains(&name) {
+            Some(
                 Diagnostic::error("builtin-name", format!("`{name}` is a built-in primitive"))
                     .label(d.name.span, "this name is taken")
                     .help(format!(
                         "name it after what it does, e.g. `my_{}`",
                         name.to_lowercase()
                     )),
-            );
-            continue;
-        }
-        if let Some(&first) = ids.get(name) {
-            diags.push(
+            )
+        } else {
+            ids.get(name).map(|first| {
                 Diagnostic::error("duplicate-skill", format!("`{name}` is declared twice"))
                     .label(d.name.span, "declared again here")
-                    .label(unique[first.0 as usize].0.name.span, "first declared here")
-                    .help("names are unique across a file and the files it uses; rename one"),
-            );
-            continue;
+                    .label(sigs[first.0 as usize].name_span, "first declared here")
+                    .help("names are unique across a file and the files it uses; rename one")
+            })
+        };
+        keep.push(problem.is_none());
+        match problem {
+            Some(p) => diags.push(p),
+            None => {
+                ids.insert(name.to_string(), SkillId(sigs.len() as u32));
+                sigs.push(decl::signature(d));
+            }
         }
-        ids.insert(name, SkillId(unique.len() as u32));
-        unique.push((d, file));
     }
-    let plain: Vec<&ast::Decl> = unique.iter().map(|(d, _)| *d).collect();
     let scope = decl::Scope {
         ids: &ids,
-        decls: &plain,
+        sigs: &sigs,
     };
-    let skills: Vec<Skill> = plain
-        .iter()
-        .map(|d| decl::resolve(d, &scope, &mut diags))
-        .collect();
-    let files: Vec<FileId> = unique.iter().map(|(_, f)| *f).collect();
+    let mut skills = Vec::with_capacity(sigs.len());
+    let mut files = Vec::with_capacity(sigs.len());
+    let mut keep = keep.into_iter();
+    for (file, f) in parsed {
+        for d in f.decls {
+            if keep.next() == Some(true) {
+                skills.push(decl::resolve(&d, &scope, &mut diags));
+                files.push(file);
+            }
+        }
+    }
     let mut program = Program {
         skills,
         root: None,
@@ -80,12 +89,16 @@ pub fn check(loaded: &Loaded, opts: &Options) -> (Program, Vec<Diagnostic>) {
     };
 
     cycles(&program, &mut diags);
-    program.root = root(&program, &files, entry, opts, &mut diags);
+    let mut graph_diags = Vec::new();
+    program.root = root(&program, &files, entry, opts, &mut graph_diags);
+    if parsed_whole || opts.skill.is_some() {
+        diags.append(&mut graph_diags);
+    }
     let reached = match program.root {
         Some(root) => reach(&program, root),
         None => vec![true; program.skills.len()],
     };
-    if program.root.is_some() && opts.skill.is_none() {
+    if program.root.is_some() && opts.skill.is_none() && parsed_whole {
         for (i, s) in program.skills.iter().enumerate() {
             if !reached[i] && Some(files[i]) == entry {
                 diags.push(
@@ -104,7 +117,11 @@ pub fn check(loaded: &Loaded, opts: &Options) -> (Program, Vec<Diagnostic>) {
         motion_without_ctrl(&program, root, &reached, &mut diags);
     }
     crate::diag::sort(&mut diags);
-    (program, diags)
+    Checked {
+        sources,
+        program,
+        diags,
+    }
 }
 
 fn child_skills(s: &Skill) -> impl Iterator<Item = (SkillId, &Child)> {
@@ -387,19 +404,10 @@ impl Checked {
 
 /// Loads a skill file with the files it uses, and checks it.
 pub fn check_path(path: &std::path::Path, opts: &Options) -> Checked {
-    finish(crate::syntax::load(path), opts)
+    check(crate::syntax::load(path), opts)
 }
 
 /// Checks text that is not in a file; `use` is not followed.
 pub fn check_bytes(name: &str, bytes: &[u8], opts: &Options) -> Checked {
-    finish(crate::syntax::load_str(name, bytes), opts)
-}
-
-fn finish(loaded: Loaded, opts: &Options) -> Checked {
-    let (program, diags) = check(&loaded, opts);
-    Checked {
-        sources: loaded.sources,
-        program,
-        diags,
-    }
+    check(crate::syntax::load_str(name, bytes), opts)
 }

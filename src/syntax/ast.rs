@@ -8,7 +8,8 @@ use crate::units::Dim;
 /// A name and where it was written.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Ident {
-    pub text: String,
+    /// Inline up to 24 bytes: names rarely allocate.
+    pub text: compact_str::CompactString,
     pub span: Span,
 }
 

@@ -172,6 +172,8 @@ fn pest_error(file: FileId, src: &str, base: usize, e: pest::error::Error<Rule>)
     };
     let help = if found_len == 0 {
         Some("a block is not closed: each `{` needs its `}`, each `(` its `)`".to_string())
+    } else if ["`skill`", "`primitive`", "`use`", "`library`"].contains(&found.as_str()) {
+        Some("the declaration before this one is not closed: its `{` needs a `}`".to_string())
     } else if expected
         .contains(&"a field (`params`, `pre`, `post`, `processor`, `children`, `exec`)")
     {
@@ -268,7 +270,7 @@ impl Builder<'_> {
     fn build_ident(&self, pair: Pair<Rule>) -> Ident {
         Ident {
             span: self.span(&pair),
-            text: pair.as_str().to_string(),
+            text: pair.as_str().into(),
         }
     }
 
