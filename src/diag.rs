@@ -7,15 +7,8 @@ use std::fmt;
 use std::sync::Arc;
 
 /// Which loaded file a span points into.
-#[derive(Clone, Copy, Debug, Eq, Hash, PartialOrd, Ord)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct FileId(pub u32);
-
-/// All file ids compare equal, like spans, so that ASTs compare by structure.
-impl PartialEq for FileId {
-    fn eq(&self, _: &Self) -> bool {
-        true
-    }
-}
 
 /// A byte range in one loaded file.
 ///
@@ -209,12 +202,47 @@ impl Diagnostic {
     }
 }
 
-/// Sorts diagnostics by file and position, errors before warnings at one place.
-pub fn sort(diags: &mut [Diagnostic]) {
+/// Orders diagnostics by file and position (errors before warnings at one place),
+/// and shortens names quoted in their texts, so that a 200,000-character
+/// identifier does not make a 200,000-character message.
+pub fn finish(diags: &mut [Diagnostic]) {
     diags.sort_by_key(|d| {
         let at = d.primary().map(|l| (l.span.file, l.span.start));
         (at, d.severity)
     });
+    for d in diags.iter_mut() {
+        clip_quoted(&mut d.message);
+        if let Some(h) = &mut d.help {
+            clip_quoted(h);
+        }
+        for l in &mut d.labels {
+            clip_quoted(&mut l.message);
+        }
+    }
+}
+
+/// Longer `quoted` names than this are shown by their start and end.
+const MAX_QUOTED: usize = 100;
+
+fn clip_quoted(text: &mut String) {
+    if text.len() <= MAX_QUOTED {
+        return;
+    }
+    let mut out = String::with_capacity(text.len().min(4 * MAX_QUOTED));
+    for (i, part) in text.split('`').enumerate() {
+        if i > 0 {
+            out.push('`');
+        }
+        // Odd parts are inside backticks.
+        if i % 2 == 1 && part.chars().count() > MAX_QUOTED {
+            let head: String = part.chars().take(MAX_QUOTED / 2).collect();
+            let tail: String = part.chars().skip(part.chars().count() - 10).collect();
+            out.push_str(&format!("{head}…{tail}"));
+        } else {
+            out.push_str(part);
+        }
+    }
+    *text = out;
 }
 
 /// How to draw diagnostics for people.

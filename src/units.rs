@@ -42,7 +42,7 @@ impl Dim {
     pub fn describe(self) -> String {
         let name = NAMED.iter().find(|(d, _, _)| *d == self);
         match name {
-            Some((_, what, unit)) if unit.is_empty() => what.to_string(),
+            Some((_, what, "")) => what.to_string(),
             Some((_, what, unit)) => format!("{what} ({unit})"),
             None => format!("a quantity in {self}"),
         }
@@ -73,10 +73,10 @@ const NAMED: &[(Dim, &str, &str)] = &[
 
 impl fmt::Display for Dim {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if let Some((_, _, unit)) = NAMED.iter().find(|(d, _, _)| d == self) {
-            if !unit.is_empty() {
-                return f.write_str(unit);
-            }
+        if let Some((_, _, unit)) = NAMED.iter().find(|(d, _, _)| d == self)
+            && !unit.is_empty()
+        {
+            return f.write_str(unit);
         }
         let names = ["m", "kg", "s", "rad"];
         let mut parts = Vec::new();

@@ -150,7 +150,7 @@ fn vector_dims_agree(v: &ast::Value, diags: &mut Vec<Diagnostic>) -> bool {
                     )
                     .label(
                         q.span,
-                        format!("{}", q.dim.map(|d| d.describe()).unwrap_or_default()),
+                        q.dim.map(|d| d.describe()).unwrap_or_default().to_string(),
                     )
                     .label(
                         f.span,
@@ -371,23 +371,22 @@ impl Resolver<'_, '_> {
                 let x = self.object_ref(object, params);
                 let value = literal(v);
                 if let (Some(known), Some(given)) = (sensed::dimension(&property.text), value.dim())
+                    && known != given
                 {
-                    if known != given {
-                        self.err(
-                            Diagnostic::error(
-                                "dimension",
-                                format!(
-                                    "`{}` is {}, compared here with {}",
-                                    property.text,
-                                    known.describe(),
-                                    given.describe()
-                                ),
-                            )
-                            .label(v.span(), format!("expected {}", known.describe()))
-                            .help(format!("write the value in {known}")),
-                        );
-                        return None;
-                    }
+                    self.err(
+                        Diagnostic::error(
+                            "dimension",
+                            format!(
+                                "`{}` is {}, compared here with {}",
+                                property.text,
+                                known.describe(),
+                                given.describe()
+                            ),
+                        )
+                        .label(v.span(), format!("expected {}", known.describe()))
+                        .help(format!("write the value in {known}")),
+                    );
+                    return None;
                 }
                 CondKind::Property {
                     op: Cmp::parse(op).expect("the grammar only yields known operators"),
@@ -716,7 +715,7 @@ impl Resolver<'_, '_> {
                                     key.text, pname.text
                                 ),
                             )
-                            .label(key.span, format!("{have}"))
+                            .label(key.span, have.to_string())
                             .label(want.span, format!("declared as {want_t} here"))
                             .help("bind a parameter of the same type"),
                         );
@@ -731,7 +730,7 @@ impl Resolver<'_, '_> {
                     if have != want_t {
                         self.err(
                             Diagnostic::error("binding-type", format!("`{name}`'s `{}` is {want_t}, given {have}", pname.text))
-                                .label(v.span(), format!("{have}"))
+                                .label(v.span(), have.to_string())
                                 .label(want.span, format!("declared as {want_t} here"))
                                 .help("object parameters ground in the world and take no literal; give a value of the declared kind"),
                         );
@@ -795,29 +794,29 @@ impl Resolver<'_, '_> {
             );
             return None;
         };
-        if let Some(n) = &arg.name {
-            if n.text != "duration" {
-                self.err(
-                    Diagnostic::error(
-                        "unknown-arg",
-                        format!("`Wait` has no argument `{}`", n.text),
-                    )
-                    .label(n.span, "unknown argument")
-                    .help("`Wait` takes one duration: `Wait(5 s)` or `Wait(duration: 5 s)`"),
-                );
-                return None;
-            }
+        if let Some(n) = &arg.name
+            && n.text != "duration"
+        {
+            self.err(
+                Diagnostic::error(
+                    "unknown-arg",
+                    format!("`Wait` has no argument `{}`", n.text),
+                )
+                .label(n.span, "unknown argument")
+                .help("`Wait` takes one duration: `Wait(5 s)` or `Wait(duration: 5 s)`"),
+            );
+            return None;
         }
         let value = self.operand(&arg.value, params, Dim::TIME, false)?;
-        if let Operand::Literal(Literal::Number { value, .. }) = value {
-            if value < 0.0 {
-                self.err(
-                    Diagnostic::error("impossible-value", "a negative duration")
-                        .label(arg.value.span(), "must be at least 0 s")
-                        .help("Wait waits on simulated time; give how long, e.g. `5 s`"),
-                );
-                return None;
-            }
+        if let Operand::Literal(Literal::Number { value, .. }) = value
+            && value < 0.0
+        {
+            self.err(
+                Diagnostic::error("impossible-value", "a negative duration")
+                    .label(arg.value.span(), "must be at least 0 s")
+                    .help("Wait waits on simulated time; give how long, e.g. `5 s`"),
+            );
+            return None;
         }
         Some(value)
     }
@@ -856,18 +855,18 @@ impl Resolver<'_, '_> {
                 if !vector_dims_agree(val, self.diags) {
                     return None;
                 }
-                if let Some(given) = lit.dim() {
-                    if given != dim {
-                        self.err(
-                            Diagnostic::error(
-                                "dimension",
-                                format!("expected {}, found {}", dim.describe(), given.describe()),
-                            )
-                            .label(val.span(), format!("this is {}", given.describe()))
-                            .help(format!("write it in {dim}")),
-                        );
-                        return None;
-                    }
+                if let Some(given) = lit.dim()
+                    && given != dim
+                {
+                    self.err(
+                        Diagnostic::error(
+                            "dimension",
+                            format!("expected {}, found {}", dim.describe(), given.describe()),
+                        )
+                        .label(val.span(), format!("this is {}", given.describe()))
+                        .help(format!("write it in {dim}")),
+                    );
+                    return None;
                 }
                 Some(Operand::Literal(lit))
             }
@@ -1037,35 +1036,34 @@ impl Resolver<'_, '_> {
             };
         }
         // An object gives its position (x_g) or attitude (q_g).
-        if let ast::ArgValue::Name(id) = v {
-            if let Some(i) = params.iter().position(|p| p.name == id.text) {
-                if let ParamType::Object { .. } = params[i].kind {
-                    if info.from_object && axis.is_none() {
-                        return Some(Operand::Param(i));
-                    }
-                    self.err(
+        if let ast::ArgValue::Name(id) = v
+            && let Some(i) = params.iter().position(|p| p.name == id.text)
+            && let ParamType::Object { .. } = params[i].kind
+        {
+            if info.from_object && axis.is_none() {
+                return Some(Operand::Param(i));
+            }
+            self.err(
                         Diagnostic::error("value-kind", format!("`{}` takes {}, not an object", info.name, info.dim.describe()))
                             .label(id.span, "an object parameter")
                             .help("only `x_g` and `q_g` (whole, not per axis) take an object: its position or attitude"),
                     );
-                    return None;
-                }
-            }
+            return None;
         }
         let vector_ok = axis.is_none() && info.shape != Shape::Scalar;
         let value = self.operand(v, params, info.dim, vector_ok)?;
-        if info.shape == Shape::Attitude {
-            if let Operand::Literal(Literal::Number { .. }) = value {
-                self.err(
-                    Diagnostic::error(
-                        "value-kind",
-                        format!("`{}` is an attitude: roll, pitch and yaw", info.name),
-                    )
-                    .label(v.span(), "expected a 3-vector of angles")
-                    .help(format!("write `{}: [0, 0, 90] deg`", info.name)),
-                );
-                return None;
-            }
+        if info.shape == Shape::Attitude
+            && let Operand::Literal(Literal::Number { .. }) = value
+        {
+            self.err(
+                Diagnostic::error(
+                    "value-kind",
+                    format!("`{}` is an attitude: roll, pitch and yaw", info.name),
+                )
+                .label(v.span(), "expected a 3-vector of angles")
+                .help(format!("write `{}: [0, 0, 90] deg`", info.name)),
+            );
+            return None;
         }
         if let Operand::Literal(lit) = &value {
             let values: Vec<f64> = match lit {
@@ -1093,7 +1091,7 @@ impl Resolver<'_, '_> {
                     .label(v.span(), why)
                     .help(match info.bound {
                         Bound::Positive => format!(
-                            "a limit of zero would stop the robot; give a positive {}",
+                            "a limit of zero would stop the robot; give {} above zero",
                             info.dim.describe()
                         ),
                         _ => format!("give a value of at least 0 {}", info.dim),

@@ -91,14 +91,17 @@ pub fn check(loaded: Loaded, opts: &Options) -> Checked {
     cycles(&program, &mut diags);
     let mut graph_diags = Vec::new();
     program.root = root(&program, &files, entry, opts, &mut graph_diags);
-    if parsed_whole || opts.skill.is_some() {
+    // Roots are only worth discussing in a file without errors: an unknown child or
+    // a syntax error leaves skills unused that the author did mean to use.
+    let clean = parsed_whole && !diags.iter().any(Diagnostic::is_error);
+    if clean || opts.skill.is_some() {
         diags.append(&mut graph_diags);
     }
     let reached = match program.root {
         Some(root) => reach(&program, root),
         None => vec![true; program.skills.len()],
     };
-    if program.root.is_some() && opts.skill.is_none() && parsed_whole {
+    if program.root.is_some() && opts.skill.is_none() && clean {
         for (i, s) in program.skills.iter().enumerate() {
             if !reached[i] && Some(files[i]) == entry {
                 diags.push(
@@ -116,7 +119,7 @@ pub fn check(loaded: Loaded, opts: &Options) -> Checked {
     if let Some(root) = program.root {
         motion_without_ctrl(&program, root, &reached, &mut diags);
     }
-    crate::diag::sort(&mut diags);
+    crate::diag::finish(&mut diags);
     Checked {
         sources,
         program,

@@ -70,8 +70,15 @@ pub fn parse(file: FileId, src: &str) -> (File, Vec<Diagnostic>) {
                 pos = end;
             }
             Err(e) => {
-                diags.push(pest_error(file, src, pos, e));
-                match resync(src, pos) {
+                // Detailed attempts (which tokens were expected where) cost time, so they
+                // are only recorded when parsing the failed item again.
+                pest::set_error_detail(true);
+                let detailed = SkillParser::parse(Rule::step, &src[pos..]).err();
+                pest::set_error_detail(false);
+                let d = pest_error(file, src, pos, detailed.unwrap_or(e));
+                let failed_at = d.primary().map_or(pos, |l| l.span.start as usize);
+                diags.push(d);
+                match resync(src, failed_at.max(pos + 1)) {
                     Some(next) => pos = next,
                     None => break,
                 }
@@ -120,11 +127,15 @@ fn check_nesting(file: FileId, src: &str) -> Option<Diagnostic> {
     None
 }
 
-/// The start of the next line, after `from`, that begins a top-level item.
+/// The start of the next line, from `from` on, that begins a top-level item.
 fn resync(src: &str, from: usize) -> Option<usize> {
     let mut at = from;
+    let mut first = from == 0 || src.as_bytes().get(from - 1) == Some(&b'\n');
     loop {
-        at += src[at..].find('\n')? + 1;
+        if !first {
+            at += src[at..].find('\n')? + 1;
+        }
+        first = false;
         let rest = &src[at..];
         let word_end = rest
             .find(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
@@ -138,10 +149,12 @@ fn resync(src: &str, from: usize) -> Option<usize> {
 /// Adapts a pest error to a diagnostic with the file, the exact position and
 /// human names for what was expected (pest's own miette support loses the file).
 fn pest_error(file: FileId, src: &str, base: usize, e: pest::error::Error<Rule>) -> Diagnostic {
+    let attempts = e.parse_attempts();
     let at = base
-        + match e.location {
-            pest::error::InputLocation::Pos(p) => p,
-            pest::error::InputLocation::Span((s, _)) => s,
+        + match (&attempts, e.location) {
+            (Some(a), _) => a.max_position,
+            (None, pest::error::InputLocation::Pos(p)) => p,
+            (None, pest::error::InputLocation::Span((s, _))) => s,
         };
     let rest = &src[at..];
     let found_len = match rest.chars().next() {
@@ -156,15 +169,40 @@ fn pest_error(file: FileId, src: &str, base: usize, e: pest::error::Error<Rule>)
     } else {
         format!("`{}`", &rest[..found_len])
     };
-    let expected = match &e.variant {
-        pest::error::ErrorVariant::ParsingError { positives, .. } => {
-            let mut names: Vec<&str> = positives.iter().filter_map(|r| rule_name(*r)).collect();
-            names.sort_unstable();
-            names.dedup();
-            names
+    let mut owned: Vec<String> = Vec::new();
+    if let Some(a) = &attempts {
+        for t in a.expected_tokens() {
+            // Literal tokens display as themselves; ranges and built-ins say little to a user.
+            let token = t.to_string();
+            let noise = matches!(
+                token.as_str(),
+                " " | "\n" | "\t" | "\r" | "#" | "BUILTIN_RULE"
+            ) || (token.chars().count() == 4 && token.contains(".."));
+            if !noise {
+                owned.push(token_name(&token));
+            }
         }
-        pest::error::ErrorVariant::CustomError { .. } => Vec::new(),
-    };
+        for stack in a.call_stacks() {
+            let rule = stack.deepest.get_rule().copied().or(stack.parent);
+            if let Some(name) = rule.and_then(rule_name) {
+                owned.push(name.to_string());
+            }
+        }
+    }
+    if owned.is_empty()
+        && let pest::error::ErrorVariant::ParsingError { positives, .. } = &e.variant
+    {
+        owned.extend(
+            positives
+                .iter()
+                .filter_map(|r| rule_name(*r))
+                .map(String::from),
+        );
+    }
+    owned.retain(|n| !n.is_empty());
+    owned.sort_unstable();
+    owned.dedup();
+    let expected: Vec<&str> = owned.iter().map(String::as_str).collect();
     let expected_text = match expected.as_slice() {
         [] => "something else".to_string(),
         [one] => one.to_string(),
@@ -174,6 +212,11 @@ fn pest_error(file: FileId, src: &str, base: usize, e: pest::error::Error<Rule>)
         Some("a block is not closed: each `{` needs its `}`, each `(` its `)`".to_string())
     } else if ["`skill`", "`primitive`", "`use`", "`library`"].contains(&found.as_str()) {
         Some("the declaration before this one is not closed: its `{` needs a `}`".to_string())
+    } else if expected.contains(&"`:`") {
+        Some(
+            "a `:` goes between a name and what it is: `processor: Serial`, `gripper: Gripper`"
+                .to_string(),
+        )
     } else if expected
         .contains(&"a field (`params`, `pre`, `post`, `processor`, `children`, `exec`)")
     {
@@ -195,6 +238,23 @@ fn pest_error(file: FileId, src: &str, base: usize, e: pest::error::Error<Rule>)
             format!("expected {expected_text}"),
         )
         .help_opt(help)
+}
+
+/// What an expected literal token is called in messages: structural tokens as
+/// themselves, the rest by what they begin; empty for tokens that only continue a word.
+fn token_name(token: &str) -> String {
+    match token {
+        "_" => String::new(),
+        "!=" | "<=" | "<" | "=" | ">=" | ">" => "a comparison operator".into(),
+        "\"" | "+" | "-" | "[" | "true" | "false" => "a value".into(),
+        "children" | "exec" | "params" | "post" | "pre" | "processor" => {
+            "a field (`params`, `pre`, `post`, `processor`, `children`, `exec`)".into()
+        }
+        "library" | "primitive" | "skill" | "use" => {
+            "`skill`, `primitive`, `use` or `library`".into()
+        }
+        other => format!("`{other}`"),
+    }
 }
 
 /// What a rule is called in messages; `None` for rules that only make noise there.

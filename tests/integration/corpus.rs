@@ -1,0 +1,82 @@
+//! The corpus of invalid skill files: each must be refused with exit 2, and its
+//! rendered diagnostics (plain theme) must match the reviewed snapshot.
+
+use crate::run::{ebt_in, root};
+
+#[test]
+fn every_invalid_file_is_refused_with_its_snapshot() {
+    let dir = root().join("tests/integration");
+    let mut count = 0;
+    insta::glob!("corpus/*.skill", |path| {
+        count += 1;
+        let rel = format!("corpus/{}", path.file_name().unwrap().to_string_lossy());
+        let run = ebt_in(&dir, &["check", &rel]);
+        assert_eq!(run.code, 2, "{rel} must be invalid:\n{}", run.stderr);
+        assert!(
+            run.stdout.is_empty(),
+            "{rel}: results go to stdout, diagnostics to stderr"
+        );
+        assert!(
+            !run.stderr.contains('\u{1b}'),
+            "{rel}: no colour without a terminal"
+        );
+        insta::assert_snapshot!(run.stderr);
+    });
+    assert!(
+        count >= 30,
+        "the corpus holds {count} files; it must hold at least 30"
+    );
+}
+
+#[test]
+fn json_reports_every_diagnostic_with_its_position() {
+    let dir = root().join("tests/integration");
+    let run = ebt_in(
+        &dir,
+        &[
+            "check",
+            "corpus/syntax_two_broken_skills.skill",
+            "--format",
+            "json",
+        ],
+    );
+    assert_eq!(run.code, 2);
+    let doc: serde_json::Value = serde_json::from_str(&run.stdout).expect("one JSON document");
+    assert_eq!(doc["valid"], false);
+    let diags = doc["diagnostics"].as_array().unwrap();
+    assert_eq!(diags.len(), 2, "both broken skills are reported: {doc:#}");
+    assert_eq!(diags[0]["file"], "corpus/syntax_two_broken_skills.skill");
+    assert_eq!(
+        (diags[0]["line"].as_u64(), diags[0]["column"].as_u64()),
+        (Some(3), Some(15))
+    );
+    assert_eq!(diags[1]["line"].as_u64(), Some(9));
+    for d in diags {
+        assert_eq!(d["severity"], "error");
+        assert_eq!(d["code"], "ebt::syntax");
+    }
+}
+
+#[test]
+fn one_run_reports_every_validation_error() {
+    let dir = root().join("tests/integration");
+    let run = ebt_in(
+        &dir,
+        &[
+            "check",
+            "corpus/cycle.skill",
+            "corpus/unknown_child.skill",
+            "--format",
+            "json",
+        ],
+    );
+    let doc: serde_json::Value = serde_json::from_str(&run.stdout).unwrap();
+    let codes: Vec<&str> = doc["diagnostics"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|d| d["code"].as_str().unwrap())
+        .collect();
+    assert_eq!(codes, ["ebt::cycle", "ebt::unknown-child"]);
+    assert_eq!(doc["files"].as_array().unwrap().len(), 2);
+}

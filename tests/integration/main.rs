@@ -1,0 +1,8 @@
+//! Integration tests: the real `ebt` binary through its command line, the
+//! diagnostic corpus, the grammar, and hostile input.
+
+mod bad_input;
+mod cli;
+mod corpus;
+mod grammar;
+mod run;

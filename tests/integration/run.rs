@@ -1,0 +1,39 @@
+//! Running the real binary.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// The project's root: tests refer to `skills/` and `tests/integration/corpus/` from it.
+pub fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// The result of one run of `ebt`.
+pub struct Run {
+    pub code: i32,
+    pub stdout: String,
+    pub stderr: String,
+}
+
+/// Runs `ebt ARGS` in `dir`, without colour, and waits for it.
+pub fn ebt_in(dir: &Path, args: &[&str]) -> Run {
+    let out: Output = Command::new(env!("CARGO_BIN_EXE_ebt"))
+        .args(args)
+        .current_dir(dir)
+        .env("NO_COLOR", "1")
+        .output()
+        .expect("the ebt binary runs");
+    Run {
+        code: out
+            .status
+            .code()
+            .expect("ebt exits with a code, not a signal"),
+        stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
+        stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
+    }
+}
+
+/// Runs `ebt ARGS` from the project's root.
+pub fn ebt(args: &[&str]) -> Run {
+    ebt_in(&root(), args)
+}
