@@ -129,8 +129,11 @@ fn check_nesting(file: FileId, src: &str) -> Option<Diagnostic> {
 
 /// The start of the next line, from `from` on, that begins a top-level item.
 fn resync(src: &str, from: usize) -> Option<usize> {
-    let mut at = from;
-    let mut first = from == 0 || src.as_bytes().get(from - 1) == Some(&b'\n');
+    let mut at = from.min(src.len());
+    while !src.is_char_boundary(at) {
+        at += 1;
+    }
+    let mut first = at == 0 || src.as_bytes().get(at - 1) == Some(&b'\n');
     loop {
         if !first {
             at += src[at..].find('\n')? + 1;

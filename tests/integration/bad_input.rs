@@ -126,3 +126,23 @@ fn a_ten_megabyte_file() {
 mod generated {
     include!("../../benches/gen.rs");
 }
+
+/// Inputs the fuzzer found, each named after the bug it caught.
+#[test]
+fn fuzz_regressions_end_in_a_diagnostic() {
+    let dir = crate::run::root().join("tests/integration/regressions");
+    let mut n = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        n += 1;
+        let run = ebt(&["check", path.to_str().unwrap()]);
+        assert!(
+            run.code == 0 || run.code == 2,
+            "{}: exit {}\n{}",
+            path.display(),
+            run.code,
+            run.stderr
+        );
+    }
+    assert!(n >= 1);
+}

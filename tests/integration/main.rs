@@ -4,5 +4,6 @@
 mod bad_input;
 mod cli;
 mod corpus;
+mod docs;
 mod grammar;
 mod run;

@@ -1,0 +1,112 @@
+//! Every example in `docs/` is run: ```skill blocks must check (```skill,invalid
+//! blocks must be refused), and ```console blocks must print what they show.
+
+use crate::cli::tempdir;
+use crate::run::{ebt, root};
+
+struct Block {
+    info: String,
+    body: String,
+    doc: String,
+    line: usize,
+}
+
+fn blocks() -> Vec<Block> {
+    let mut out = Vec::new();
+    let mut docs: Vec<_> = std::fs::read_dir(root().join("docs"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    docs.sort();
+    for path in docs
+        .into_iter()
+        .filter(|p| p.extension().is_some_and(|e| e == "md"))
+    {
+        let text = std::fs::read_to_string(&path).unwrap();
+        let doc = path.file_name().unwrap().to_string_lossy().into_owned();
+        let mut open: Option<Block> = None;
+        for (i, line) in text.lines().enumerate() {
+            if let Some(info) = line.strip_prefix("```") {
+                match open.take() {
+                    Some(b) => out.push(b),
+                    None => {
+                        open = Some(Block {
+                            info: info.trim().to_string(),
+                            body: String::new(),
+                            doc: doc.clone(),
+                            line: i + 1,
+                        })
+                    }
+                }
+            } else if let Some(b) = &mut open {
+                b.body.push_str(line);
+                b.body.push('\n');
+            }
+        }
+        assert!(open.is_none(), "{doc}: a code block is not closed");
+    }
+    out
+}
+
+#[test]
+fn skill_examples_check() {
+    let dir = tempdir();
+    let mut n = 0;
+    for b in blocks().iter().filter(|b| b.info.starts_with("skill")) {
+        n += 1;
+        let f = dir.join(format!("{}-{}.skill", b.doc, b.line));
+        std::fs::write(&f, &b.body).unwrap();
+        let run = ebt(&["check", f.to_str().unwrap()]);
+        let want = if b.info == "skill,invalid" { 2 } else { 0 };
+        assert_eq!(
+            run.code, want,
+            "{}:{}:\n{}{}",
+            b.doc, b.line, b.body, run.stderr
+        );
+        if want == 0 {
+            assert!(
+                run.stderr.is_empty(),
+                "{}:{} warns:\n{}",
+                b.doc,
+                b.line,
+                run.stderr
+            );
+        }
+    }
+    assert!(n >= 10, "docs hold {n} skill examples");
+}
+
+#[test]
+fn console_examples_print_what_they_show() {
+    let mut n = 0;
+    for b in blocks().iter().filter(|b| b.info == "console") {
+        n += 1;
+        let mut lines = b.body.lines();
+        let cmd = lines
+            .next()
+            .unwrap()
+            .strip_prefix("$ ebt ")
+            .unwrap_or_else(|| panic!("{}:{}: starts with `$ ebt`", b.doc, b.line));
+        let (cmd, want) = match cmd.split_once("# exit ") {
+            Some((c, code)) => (c, code.trim().parse::<i32>().unwrap()),
+            None => (cmd, 0),
+        };
+        let args: Vec<&str> = cmd.split_whitespace().collect();
+        let run = ebt(&args);
+        assert_eq!(
+            run.code, want,
+            "{}:{}: {cmd}\n{}",
+            b.doc, b.line, run.stderr
+        );
+        let all = format!("{}{}", run.stdout, run.stderr);
+        for expected in lines.map(str::trim).filter(|l| !l.is_empty()) {
+            assert!(
+                all.contains(expected),
+                "{}:{}: `{cmd}` does not print\n{expected}\nbut:\n{all}",
+                b.doc,
+                b.line
+            );
+        }
+    }
+    assert!(n >= 5, "docs hold {n} console examples");
+}
