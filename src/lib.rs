@@ -22,3 +22,4 @@ pub mod report;
 pub mod sensed;
 pub mod syntax;
 pub mod units;
+pub mod world;

@@ -1,0 +1,280 @@
+//! The world model (paper Sec. III-A.2): a scene graph of objects with poses,
+//! cuboids, properties and sensed values; and the physical description the
+//! runtimes simulate.
+//!
+//! Skills and conditions read the *belief* (the poses written in the file);
+//! only a physics runtime reads the *truth*, the belief composed with each
+//! object's perception error.
+
+pub mod file;
+
+use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
+
+use crate::allen::{Allen, Axis};
+use crate::diag::Span;
+
+/// A pose relative to the parent's frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pose {
+    pub position: Vector3<f64>,
+    pub orientation: UnitQuaternion<f64>,
+}
+
+impl Pose {
+    pub fn iso(&self) -> Isometry3<f64> {
+        Isometry3::from_parts(Translation3::from(self.position), self.orientation)
+    }
+}
+
+/// The scene-graph edge from an object's parent to it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Edge {
+    /// The parent contains the object (a bore in a block, a piston in a gripper).
+    Contain,
+    /// The object is a part of the parent (a gripper of a robot).
+    HasA,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum PropValue {
+    Num(f64),
+    Bool(bool),
+    Text(String),
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BodyKind {
+    Fixed,
+    Dynamic,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Shape {
+    Box,
+    Sphere,
+    Cylinder,
+    Capsule,
+    /// A block with a cylindrical hole.
+    Bore,
+}
+
+/// What the contact runtime simulates of an object; objects without one are regions.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Body {
+    pub kind: BodyKind,
+    pub shape: Shape,
+    pub mass: f64,
+    pub friction: f64,
+    pub radius: Option<f64>,
+    pub height: Option<f64>,
+}
+
+#[derive(Clone, Debug)]
+pub struct Object {
+    /// The key in the world file; `--set` and `parent:` use it.
+    pub name: String,
+    /// -1 for an abstract object, 0 and more for an instantiated one.
+    pub id: i64,
+    pub ty: String,
+    pub label: String,
+    pub parent: Option<usize>,
+    pub edge: Edge,
+    /// Believed pose relative to the parent.
+    pub pose: Pose,
+    /// Perception error: the true pose is `pose` followed by `error`. Only physics reads it.
+    pub error: Pose,
+    /// Full extents of the object's cuboid, in its own frame.
+    pub size: Vector3<f64>,
+    pub body: Option<Body>,
+    pub properties: Vec<(String, PropValue)>,
+    pub span: Option<Span>,
+}
+
+/// The robot and the motion generator's settings.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Robot {
+    /// Apparent end-effector mass m (kg).
+    pub mass: f64,
+    /// Apparent rotational inertia (kg m^2), the rotational m.
+    pub inertia: f64,
+    pub v_max: f64,
+    pub a_max: f64,
+    pub omega_max: f64,
+    pub alpha_max: f64,
+    /// Default linear stiffness per axis (N/m).
+    pub stiffness: Vector3<f64>,
+    /// Default angular stiffness per axis (N m/rad).
+    pub angular_stiffness: Vector3<f64>,
+    /// Ticks of the tree per second (the paper: 20 Hz).
+    pub tick_rate: f64,
+    /// Steps of the motion controller per second (a whole multiple of the tick rate).
+    pub controller_rate: f64,
+    /// Below this speed the end effector has settled.
+    pub settle_speed: f64,
+    /// Simulated seconds after which a run times out.
+    pub max_time: f64,
+    /// Allen endpoints closer than this are equal (m).
+    pub tolerance: f64,
+}
+
+impl Default for Robot {
+    /// Settings of the paper's piston insertion (docs/world.md justifies them).
+    fn default() -> Robot {
+        Robot {
+            mass: 2.0,
+            inertia: 0.05,
+            v_max: 0.6,
+            a_max: 100.0,
+            omega_max: 1.5,
+            alpha_max: 20.0,
+            stiffness: Vector3::new(1000.0, 1000.0, 1000.0),
+            angular_stiffness: Vector3::new(20.0, 20.0, 20.0),
+            tick_rate: 20.0,
+            controller_rate: 1000.0,
+            settle_speed: 0.005,
+            max_time: 60.0,
+            tolerance: 0.001,
+        }
+    }
+}
+
+/// Something the world file scripts over time, for the contact-free runtime.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ScriptEvent {
+    pub at: f64,
+    pub until: f64,
+    pub what: ScriptKind,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum ScriptKind {
+    /// A disturbance wrench on the end effector (F_d in the MG's equation).
+    Disturbance { force: Vector3<f64>, torque: Vector3<f64> },
+    /// A sensed property forced to a value.
+    Sensed { object: usize, property: String, value: f64 },
+}
+
+/// A loaded, valid world.
+#[derive(Clone, Debug)]
+pub struct World {
+    pub objects: Vec<Object>,
+    pub robot: Robot,
+    /// The object the motion generator drives; its subtree moves with it.
+    pub ee: Option<usize>,
+    pub script: Vec<ScriptEvent>,
+    /// Named values for the physics (`misalignment`, ...).
+    pub values: Vec<(String, f64)>,
+    /// Objects ordered parents first.
+    order: Vec<usize>,
+}
+
+impl World {
+    pub fn new(objects: Vec<Object>, robot: Robot, ee: Option<usize>, script: Vec<ScriptEvent>, values: Vec<(String, f64)>) -> World {
+        let mut order = Vec::with_capacity(objects.len());
+        let mut placed = vec![false; objects.len()];
+        // Parents first; the loader has refused cycles, the bound guards the loop anyway.
+        for _ in 0..=objects.len() {
+            for (i, o) in objects.iter().enumerate() {
+                if !placed[i] && o.parent.is_none_or(|p| placed[p]) {
+                    placed[i] = true;
+                    order.push(i);
+                }
+            }
+        }
+        World {
+            objects,
+            robot,
+            ee,
+            script,
+            values,
+            order,
+        }
+    }
+
+    pub fn find(&self, name: &str) -> Option<usize> {
+        self.objects.iter().position(|o| o.name == name)
+    }
+
+    pub fn value(&self, name: &str) -> Option<f64> {
+        self.values.iter().find(|(k, _)| k == name).map(|(_, v)| *v)
+    }
+
+    /// Objects a skill parameter of type `ty` (and label) can ground in.
+    pub fn candidates<'a>(&'a self, ty: &'a str, label: Option<&'a str>) -> impl Iterator<Item = usize> + 'a {
+        self.objects
+            .iter()
+            .enumerate()
+            .filter(move |(_, o)| o.ty == ty && label.is_none_or(|l| o.label == l || o.name == l))
+            .map(|(i, _)| i)
+    }
+
+    /// Whether `a` is an ancestor of `b` through edges of kind `edge` only.
+    pub fn related(&self, a: usize, edge: Edge, b: usize) -> bool {
+        let mut at = b;
+        while let Some(p) = self.objects[at].parent {
+            if self.objects[at].edge != edge {
+                return false;
+            }
+            if p == a {
+                return true;
+            }
+            at = p;
+        }
+        false
+    }
+
+    /// World-frame believed poses of every object, with the end effector at `ee_pose`.
+    pub fn poses(&self, ee_pose: Option<Isometry3<f64>>, out: &mut Vec<Isometry3<f64>>) {
+        out.clear();
+        out.resize(self.objects.len(), Isometry3::identity());
+        for &i in &self.order {
+            let o = &self.objects[i];
+            out[i] = match (Some(i) == self.ee, ee_pose) {
+                (true, Some(p)) => p,
+                _ => match o.parent {
+                    Some(p) => out[p] * o.pose.iso(),
+                    None => o.pose.iso(),
+                },
+            };
+        }
+    }
+
+    /// True world-frame poses: each object's believed pose followed by its perception error.
+    /// Only a physics runtime may call this.
+    pub fn true_poses(&self) -> Vec<Isometry3<f64>> {
+        let mut out = vec![Isometry3::identity(); self.objects.len()];
+        for &i in &self.order {
+            let o = &self.objects[i];
+            let local = o.pose.iso() * o.error.iso();
+            out[i] = match o.parent {
+                Some(p) => out[p] * local,
+                None => local,
+            };
+        }
+        out
+    }
+
+    /// Topological order of objects, parents first.
+    pub fn order(&self) -> &[usize] {
+        &self.order
+    }
+}
+
+/// The axis-aligned box of an object's cuboid at `pose`: per axis (min, max).
+pub fn aabb(pose: &Isometry3<f64>, size: &Vector3<f64>) -> [(f64, f64); 3] {
+    let r = pose.rotation.to_rotation_matrix();
+    let half = size / 2.0;
+    let mut out = [(0.0, 0.0); 3];
+    for (k, slot) in out.iter_mut().enumerate() {
+        // The half-extent of a rotated box on axis k is sum_j |R_kj| h_j.
+        let ext: f64 = (0..3).map(|j| r[(k, j)].abs() * half[j]).sum();
+        let c = pose.translation.vector[k];
+        *slot = (c - ext, c + ext);
+    }
+    out
+}
+
+/// `relation(dst, Rk, src)`: src's interval on axis k stands in R to dst's.
+pub fn allen_holds(rel: Allen, axis: Axis, dst: &[(f64, f64); 3], src: &[(f64, f64); 3], tol: f64) -> bool {
+    Allen::between(src[axis.index()], dst[axis.index()], tol) == rel
+}

@@ -1,0 +1,89 @@
+# A block with a hole and a peg in the gripper: the design card's example.
+#
+# Frames: the world origin is on the table top, z up. Poses are relative to the
+# parent. Lengths in metres unless a unit is given; angles roll, pitch, yaw.
+# The hole's target frame is where the gripper's tool point is when the peg is
+# seated: the peg (60 mm) hangs below the tool point, the hole is 40 mm deep.
+
+robot:
+  ee: gripper            # the object the motion generator drives
+  mass: 2 kg             # apparent end-effector mass m
+  inertia: 0.05          # kg m^2, apparent rotational inertia
+  v_max: 0.1 m/s         # b = m a_max / (2 v_max) = 1000 N s/m: Push's 80 N descends at 8 cm/s
+  a_max: 100 m/s^2       # F_max = m a_max / 2 = 100 N, above Push's 80 N
+  omega_max: 1.5         # rad/s
+  alpha_max: 20          # rad/s^2
+  stiffness: [1000, 1000, 1000]        # N/m; under-damping bound b^2/4m = 125000 N/m
+  angular_stiffness: [0.5, 0.5, 0.5]   # N m/rad; bound 0.55 N m/rad
+  tick_rate: 20 Hz       # the paper's eBT rate
+  controller_rate: 1000 Hz
+  settle_speed: 2 mm/s
+  max_time: 30 s
+  tolerance: 1 mm        # Allen endpoints closer than this are equal
+
+objects:
+  table:
+    id: 0
+    type: Table
+    position: [0, 0, -0.025]
+    size: [1.0, 1.0, 0.05]
+    body: { kind: fixed, shape: box }
+
+  block:
+    id: 1
+    type: Block
+    parent: table
+    position: [0.5, 0, 0.075]          # 10 cm high block on the table top
+    size: [0.2, 0.2, 0.1]
+    body: { kind: fixed, shape: bore, radius: 10.2 mm, height: 40 mm }
+    properties: { Material: steel }
+
+  hole:                                 # the target: the tool point's pose when seated
+    id: 2
+    type: Cylinder
+    parent: block
+    position: [0, 0, 0.07]              # seat 40 mm below the top, plus the peg's 60 mm
+    size: [0.04, 0.04, 0.01]            # Push's x-y window: +-15 mm for the 1 cm tool point
+    error: { position: [0, 0, 0] }      # perception error: only the physics sees it
+
+  seat:                                 # Done: the tool point within +-5 mm of the target
+    id: -1
+    type: Region
+    parent: hole
+    size: [0.02, 0.02, 0.02]
+
+  approach_zone:                        # Shake: from 1 cm below the rim to 4 cm above it
+    id: -1
+    type: Region
+    parent: hole
+    position: [0, 0, 0.065]
+    size: [0.2, 0.2, 0.05]
+
+  far_zone:                             # CheckCollision: more than 8 cm above the rim
+    id: -1
+    type: Region
+    parent: hole
+    position: [0, 0, 0.52]
+    size: [0.6, 0.6, 0.8]
+
+  robot:
+    id: 3
+    type: Robot
+    position: [0, 0, 0]
+    size: [0.1, 0.1, 0.1]
+
+  gripper:
+    id: 4
+    type: Gripper
+    parent: robot
+    relation: hasA
+    position: [0.512, -0.008, 0.3]      # starts 12 mm and 8 mm off the hole's axis, 30 cm up
+    size: [0.01, 0.01, 0.01]            # the tool point
+
+  peg:
+    id: 5
+    type: Peg
+    parent: gripper
+    position: [0, 0, -0.03]
+    size: [0.02, 0.02, 0.06]
+    body: { kind: dynamic, shape: cylinder, mass: 0.2 kg, radius: 10 mm, height: 60 mm }
