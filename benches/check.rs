@@ -15,7 +15,8 @@ fn check_sizes(c: &mut Criterion) {
         group.throughput(Throughput::Bytes(text.len() as u64));
         group.bench_with_input(BenchmarkId::from_parameter(bytes), &text, |b, text| {
             b.iter(|| {
-                let checked = ebt::check::check_bytes("big.skill", text.as_bytes(), &Default::default());
+                let checked =
+                    ebt::check::check_bytes("big.skill", text.as_bytes(), &Default::default());
                 assert!(checked.is_valid());
                 checked.program.skills.len()
             })

@@ -17,6 +17,7 @@ pub mod allen;
 pub mod check;
 pub mod cli;
 pub mod diag;
+pub mod exec;
 pub mod motion;
 pub mod report;
 pub mod sensed;

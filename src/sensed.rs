@@ -5,30 +5,52 @@
 
 use crate::units::Dim;
 
-/// (name, dimension, meaning).
-pub const SENSED: &[(&str, Dim, &str)] = &[
-    ("ForceNorm", Dim::FORCE, "norm of the sensed contact force"),
+/// A property the runtime senses on the end effector.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Sensed {
+    /// Norm of the sensed contact force (N).
+    ForceNorm,
+    /// sqrt(|F|^2 + |T|^2) of the sensed wrench, force in N and torque in N m.
+    WrenchNorm,
+    /// Norm of the sensed contact torque (N m).
+    TorqueNorm,
+    /// Norm of the linear velocity (m/s).
+    Speed,
+}
+
+/// (property, name, dimension, meaning).
+pub const SENSED: &[(Sensed, &str, Dim, &str)] = &[
     (
-        "WrenchNorm",
+        Sensed::ForceNorm,
+        "ForceNorm",
         Dim::FORCE,
-        "norm of the sensed wrench (force part, as in the paper)",
+        "norm of the sensed contact force",
     ),
     (
+        Sensed::WrenchNorm,
+        "WrenchNorm",
+        Dim::FORCE,
+        "norm of the sensed wrench, sqrt(|F|^2 + |T|^2)",
+    ),
+    (
+        Sensed::TorqueNorm,
         "TorqueNorm",
         Dim::TORQUE,
         "norm of the sensed contact torque",
     ),
     (
+        Sensed::Speed,
         "Speed",
         Dim::VELOCITY,
-        "norm of the object's linear velocity",
+        "norm of the end effector's linear velocity",
     ),
 ];
 
+pub fn parse(name: &str) -> Option<Sensed> {
+    SENSED.iter().find(|s| s.1 == name).map(|s| s.0)
+}
+
 /// The dimension of a sensed property, if `name` is one.
 pub fn dimension(name: &str) -> Option<Dim> {
-    SENSED
-        .iter()
-        .find(|(n, _, _)| *n == name)
-        .map(|(_, d, _)| *d)
+    SENSED.iter().find(|s| s.1 == name).map(|s| s.2)
 }

@@ -116,7 +116,10 @@ impl Config {
 
     /// The derived damping and force limit: `b = m a_max / (2 v_max)`, `F_max = m a_max / 2`.
     pub fn damping(&self, robot: &Robot) -> (f64, f64) {
-        (robot.mass * self.a_max / (2.0 * self.v_max), robot.mass * self.a_max / 2.0)
+        (
+            robot.mass * self.a_max / (2.0 * self.v_max),
+            robot.mass * self.a_max / 2.0,
+        )
     }
 
     pub fn angular_damping(&self, robot: &Robot) -> (f64, f64) {
@@ -181,10 +184,18 @@ pub fn command(cfg: &Config, robot: &Robot, s: &EeState, t: f64) -> Command {
 /// One step of the dynamics in free space plus a disturbance: semi-implicit Euler with
 /// implicit damping, which keeps `|v| <= v_max` and `|dv/dt| <= a_max` exactly when the
 /// commanded force is within `F_max`.
-pub fn integrate(s: &mut EeState, cmd: &Command, robot: &Robot, f_d: &Vector3<f64>, t_d: &Vector3<f64>, dt: f64) {
+pub fn integrate(
+    s: &mut EeState,
+    cmd: &Command,
+    robot: &Robot,
+    f_d: &Vector3<f64>,
+    t_d: &Vector3<f64>,
+    dt: f64,
+) {
     s.v = (s.v + (cmd.force + f_d) * (dt / robot.mass)) / (1.0 + dt * cmd.damping / robot.mass);
     s.x += s.v * dt;
-    s.w = (s.w + (cmd.torque + t_d) * (dt / robot.inertia)) / (1.0 + dt * cmd.angular_damping / robot.inertia);
+    s.w = (s.w + (cmd.torque + t_d) * (dt / robot.inertia))
+        / (1.0 + dt * cmd.angular_damping / robot.inertia);
     s.q = UnitQuaternion::from_scaled_axis(s.w * dt) * s.q;
 }
 
@@ -219,7 +230,10 @@ mod tests {
         cfg.k = Vector3::new(100.0, 400.0, 900.0);
         cfg.x_g = Vector3::new(0.05, -0.02, 0.01);
         let (b, f_max) = cfg.damping(&r);
-        assert!(cfg.k.component_mul(&cfg.x_g).norm() < f_max, "the step must stay unsaturated");
+        assert!(
+            cfg.k.component_mul(&cfg.x_g).norm() < f_max,
+            "the step must stay unsaturated"
+        );
         let dt = 1e-4;
         let mut s = rest();
         let mut worst: f64 = 0.0;

@@ -22,13 +22,42 @@ pub const MAX_NESTING: usize = 64;
 
 /// Parses one file's text into its AST and the syntax errors found.
 pub fn parse(file: FileId, src: &str) -> (File, Vec<Diagnostic>) {
+    if let Some(d) = check_nesting(file, src) {
+        return (File::default(), vec![d]);
+    }
+    // A large file is parsed in two halves, split where a top-level item starts, on
+    // two threads. Should either half fail, the whole file is parsed again in one
+    // piece, so that diagnostics never depend on where the split fell.
+    if src.len() >= PARALLEL_BYTES
+        && let Some(mid) = resync(src, src.len() / 2)
+    {
+        let (a, b) = std::thread::scope(|s| {
+            let second = s.spawn(|| parse_range(file, src, mid, src.len()));
+            (parse_range(file, src, 0, mid), second.join())
+        });
+        if let (a, Ok(b)) = (a, b)
+            && a.1.is_empty()
+            && b.1.is_empty()
+            && b.0.library.is_none()
+        {
+            let (mut ast, other) = (a.0, b.0);
+            ast.uses.extend(other.uses);
+            ast.decls.extend(other.decls);
+            return (ast, Vec::new());
+        }
+    }
+    parse_range(file, src, 0, src.len())
+}
+
+/// Files from this size on are parsed on two threads.
+const PARALLEL_BYTES: usize = 1 << 20;
+
+/// Parses the items of `src[start..end]`; spans are offsets in `src`.
+fn parse_range(file: FileId, src: &str, start: usize, end: usize) -> (File, Vec<Diagnostic>) {
     let mut ast = File::default();
     let mut diags = Vec::new();
-    if let Some(d) = check_nesting(file, src) {
-        diags.push(d);
-        return (ast, diags);
-    }
-    let mut pos = 0;
+    let mut pos = start;
+    let src = &src[..end];
     loop {
         match SkillParser::parse(Rule::step, &src[pos..]) {
             Ok(mut pairs) => {
@@ -716,5 +745,33 @@ fn field_name(rule: Rule) -> &'static str {
         Rule::children => "children",
         Rule::exec => "exec",
         _ => "field",
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parsing_in_two_halves_gives_the_one_piece_result() {
+        let mut src = String::new();
+        let mut i = 0;
+        while src.len() < 2 * PARALLEL_BYTES {
+            src.push_str(&format!(
+                "skill s{i} : T {{ params {{ g: Gripper }} pre {{ isGrounded(g) }} children {{ ConfigMotion(k.z: {i} N/m), Wait(1 s) }} }}\n"
+            ));
+            i += 1;
+        }
+        let (whole, d1) = parse_range(FileId(0), &src, 0, src.len());
+        let (halves, d2) = parse(FileId(0), &src);
+        assert!(d1.is_empty() && d2.is_empty());
+        assert_eq!(whole, halves);
+        let last = halves.decls.last().unwrap();
+        assert_eq!(last.name.text, format!("s{}", i - 1));
+        assert_eq!(
+            &src[last.name.span.range()],
+            last.name.text.as_str(),
+            "spans stay file offsets"
+        );
     }
 }

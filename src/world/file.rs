@@ -114,17 +114,27 @@ struct EventDef {
 }
 
 /// Loads, overrides and validates a world file; errors carry the file's positions.
-pub fn load(path: &std::path::Path, sets: &[String], sources: &mut SourceMap) -> Result<World, Vec<Diagnostic>> {
+pub fn load(
+    path: &std::path::Path,
+    sets: &[String],
+    sources: &mut SourceMap,
+) -> Result<World, Vec<Diagnostic>> {
     let name = path.display().to_string();
     let bytes = match std::fs::read(path) {
         Ok(b) => b,
-        Err(e) => return Err(vec![Diagnostic::error("unreadable", format!("cannot read `{name}`: {e}"))]),
+        Err(e) => {
+            return Err(vec![Diagnostic::error(
+                "unreadable",
+                format!("cannot read `{name}`: {e}"),
+            )]);
+        }
     };
     let text = match String::from_utf8(bytes) {
         Ok(t) => t,
         Err(_) => {
             return Err(vec![
-                Diagnostic::error("not-utf8", format!("`{name}` is not UTF-8 text")).help("a world file is YAML text"),
+                Diagnostic::error("not-utf8", format!("`{name}` is not UTF-8 text"))
+                    .help("a world file is YAML text"),
             ]);
         }
     };
@@ -154,12 +164,18 @@ pub fn parse(file: FileId, text: &str, sets: &[String]) -> Result<World, Vec<Dia
         diags: Vec::new(),
     };
     let world = v.world(raw);
-    if v.diags.is_empty() { Ok(world) } else { Err(v.diags) }
+    if v.diags.is_empty() {
+        Ok(world)
+    } else {
+        Err(v.diags)
+    }
 }
 
 fn yaml_error(file: FileId, text: &str, e: &serde_saphyr::Error) -> Diagnostic {
     use serde_saphyr::MessageFormatter;
-    let message = serde_saphyr::UserMessageFormatter.format_message(e).into_owned();
+    let message = serde_saphyr::UserMessageFormatter
+        .format_message(e)
+        .into_owned();
     let mut d = Diagnostic::error("world-file", message.clone());
     if let Some(loc) = e.location() {
         let at = span_of(file, text, &loc);
@@ -179,7 +195,11 @@ fn span_of(file: FileId, text: &str, loc: &Location) -> Span {
         return Span::new(file, start, (start + len.max(1) as usize).min(text.len()));
     }
     let (line, col) = (loc.line() as usize, loc.column() as usize);
-    let start: usize = text.split_inclusive('\n').take(line.saturating_sub(1)).map(str::len).sum();
+    let start: usize = text
+        .split_inclusive('\n')
+        .take(line.saturating_sub(1))
+        .map(str::len)
+        .sum();
     let start = (start + col.saturating_sub(1)).min(text.len());
     Span::new(file, start, (start + 1).min(text.len()))
 }
@@ -189,22 +209,37 @@ pub fn parse_quantity(text: &str) -> Result<(f64, Option<Dim>), String> {
     let t = text.trim();
     let split = t
         .char_indices()
-        .find(|&(i, c)| !(c.is_ascii_digit() || c == '.' || c == '-' || c == '+' || ((c == 'e' || c == 'E') && i > 0 && t[i + 1..].starts_with(|d: char| d.is_ascii_digit() || d == '-'))))
+        .find(|&(i, c)| {
+            !(c.is_ascii_digit()
+                || c == '.'
+                || c == '-'
+                || c == '+'
+                || ((c == 'e' || c == 'E')
+                    && i > 0
+                    && t[i + 1..].starts_with(|d: char| d.is_ascii_digit() || d == '-')))
+        })
         .map_or(t.len(), |(i, _)| i);
-    let number: f64 = t[..split].parse().map_err(|_| format!("`{t}` is not a number"))?;
+    let number: f64 = t[..split]
+        .parse()
+        .map_err(|_| format!("`{t}` is not a number"))?;
     let unit = t[split..].trim();
     if unit.is_empty() {
         return Ok((number, None));
     }
-    let (factor, dim) = units::parse_unit(unit).map_err(|e| format!("unknown unit `{}`", e.word))?;
+    let (factor, dim) =
+        units::parse_unit(unit).map_err(|e| format!("unknown unit `{}`", e.word))?;
     Ok((number * factor, Some(dim)))
 }
 
 /// `--set KEY=VALUE`: `robot.FIELD`, `OBJECT.FIELD[.x|y|z]` (position, orientation, size,
 /// error.position, error.orientation, body.FIELD, id), `values.NAME` or a bare value name.
 fn apply_set(raw: &mut WorldFile, set: &str) -> Result<(), Diagnostic> {
-    let bad = |why: String| Diagnostic::error("bad-set", format!("cannot apply `--set {set}`: {why}"));
-    let (key, value) = set.split_once('=').ok_or_else(|| bad("expected KEY=VALUE".into()).help("e.g. `--set robot.mass=2` or `--set hole.error.position.x=1.5mm`"))?;
+    let bad =
+        |why: String| Diagnostic::error("bad-set", format!("cannot apply `--set {set}`: {why}"));
+    let (key, value) = set.split_once('=').ok_or_else(|| {
+        bad("expected KEY=VALUE".into())
+            .help("e.g. `--set robot.mass=2` or `--set hole.error.position.x=1.5mm`")
+    })?;
     let value = RawNum::Text(value.trim().to_string());
     let parts: Vec<&str> = key.trim().split('.').collect();
     let here = || Location::UNKNOWN;
@@ -213,18 +248,25 @@ fn apply_set(raw: &mut WorldFile, set: &str) -> Result<(), Diagnostic> {
         match axis {
             None => {
                 // A whole vector as `[x, y, z]` with an optional unit after it.
-                let RawNum::Text(t) = &value else { unreachable!() };
+                let RawNum::Text(t) = &value else {
+                    unreachable!()
+                };
                 let (body, unit) = match t.rsplit_once(']') {
                     Some((b, u)) => (b.trim_start_matches('['), u.trim()),
                     None => return Err("a vector is written `[x, y, z]`".into()),
                 };
-                let items: Vec<RawNum> = body.split(',').map(|x| RawNum::Text(format!("{}{unit}", x.trim()))).collect();
+                let items: Vec<RawNum> = body
+                    .split(',')
+                    .map(|x| RawNum::Text(format!("{}{unit}", x.trim())))
+                    .collect();
                 *slot = Some(Spanned::new(items, here(), here()));
                 Ok(())
             }
             Some(a) => {
-                let i = crate::motion::params::axis_index(a).ok_or_else(|| format!("unknown axis `{a}`"))? as usize;
-                let v = slot.get_or_insert_with(|| Spanned::new(vec![RawNum::Num(0.0); 3], here(), here()));
+                let i = crate::motion::params::axis_index(a)
+                    .ok_or_else(|| format!("unknown axis `{a}`"))? as usize;
+                let v = slot
+                    .get_or_insert_with(|| Spanned::new(vec![RawNum::Num(0.0); 3], here(), here()));
                 if v.value.len() != 3 {
                     return Err("the vector does not have 3 elements".into());
                 }
@@ -260,8 +302,13 @@ fn apply_set(raw: &mut WorldFile, set: &str) -> Result<(), Diagnostic> {
                     Ok(())
                 }
                 (None, "stiffness", r2) => set_vec(&mut r.stiffness, r2.first().copied()),
-                (None, "angular_stiffness", r2) => set_vec(&mut r.angular_stiffness, r2.first().copied()),
-                _ => Err(format!("the robot has no numeric setting `{}`", parts[1..].join("."))),
+                (None, "angular_stiffness", r2) => {
+                    set_vec(&mut r.angular_stiffness, r2.first().copied())
+                }
+                _ => Err(format!(
+                    "the robot has no numeric setting `{}`",
+                    parts[1..].join(".")
+                )),
             }
         }
         [object, field, rest @ ..] => match raw.objects.get_mut(*object) {
@@ -269,8 +316,12 @@ fn apply_set(raw: &mut WorldFile, set: &str) -> Result<(), Diagnostic> {
             Some(o) => {
                 let o = &mut o.value;
                 match (*field, rest) {
-                    ("position", r2) if r2.len() <= 1 => set_vec(&mut o.position, r2.first().copied()),
-                    ("orientation", r2) if r2.len() <= 1 => set_vec(&mut o.orientation, r2.first().copied()),
+                    ("position", r2) if r2.len() <= 1 => {
+                        set_vec(&mut o.position, r2.first().copied())
+                    }
+                    ("orientation", r2) if r2.len() <= 1 => {
+                        set_vec(&mut o.orientation, r2.first().copied())
+                    }
                     ("size", r2) if r2.len() <= 1 => set_vec(&mut o.size, r2.first().copied()),
                     ("error", [what, r2 @ ..]) if r2.len() <= 1 => {
                         let e = o.error.get_or_insert(ErrorDef {
@@ -280,7 +331,9 @@ fn apply_set(raw: &mut WorldFile, set: &str) -> Result<(), Diagnostic> {
                         match *what {
                             "position" => set_vec(&mut e.position, r2.first().copied()),
                             "orientation" => set_vec(&mut e.orientation, r2.first().copied()),
-                            _ => Err(format!("an error has a position and an orientation, not `{what}`")),
+                            _ => Err(format!(
+                                "an error has a position and an orientation, not `{what}`"
+                            )),
                         }
                     }
                     ("body", [what]) => match o.body.as_mut() {
@@ -292,13 +345,20 @@ fn apply_set(raw: &mut WorldFile, set: &str) -> Result<(), Diagnostic> {
                                 "friction" => &mut b.friction,
                                 "radius" => &mut b.radius,
                                 "height" => &mut b.height,
-                                _ => return Err(bad(format!("a body has no numeric field `{what}`"))),
+                                _ => {
+                                    return Err(bad(format!(
+                                        "a body has no numeric field `{what}`"
+                                    )));
+                                }
                             };
                             *slot = Some(num(&value));
                             Ok(())
                         }
                     },
-                    _ => Err(format!("`{object}` has no numeric field `{}`", parts[1..].join("."))),
+                    _ => Err(format!(
+                        "`{object}` has no numeric field `{}`",
+                        parts[1..].join(".")
+                    )),
                 }
             }
         },
@@ -334,17 +394,32 @@ impl Validator<'_> {
             RawNum::Text(t) => match parse_quantity(t) {
                 Ok(q) => q,
                 Err(why) => {
-                    self.err(&n.referenced, "world-value", format!("{what}: {why}"), "write a number, or a string with a unit: `\"4 cm\"`");
+                    self.err(
+                        &n.referenced,
+                        "world-value",
+                        format!("{what}: {why}"),
+                        "write a number, or a string with a unit: `\"4 cm\"`",
+                    );
                     return 0.0;
                 }
             },
         };
         if let Some(g) = given.filter(|g| *g != dim) {
-            self.err(&n.referenced, "dimension", format!("{what} is {}, given {}", dim.describe(), g.describe()), "use a unit of the right dimension");
+            self.err(
+                &n.referenced,
+                "dimension",
+                format!("{what} is {}, given {}", dim.describe(), g.describe()),
+                "use a unit of the right dimension",
+            );
             return 0.0;
         }
         if !value.is_finite() {
-            self.err(&n.referenced, "not-finite", format!("{what} is not a finite number"), "NaN and infinity are not physical values");
+            self.err(
+                &n.referenced,
+                "not-finite",
+                format!("{what} is not a finite number"),
+                "NaN and infinity are not physical values",
+            );
             return 0.0;
         }
         value
@@ -354,15 +429,31 @@ impl Validator<'_> {
         let Some(n) = n else { return default };
         let v = self.num(n, dim, what);
         if v <= 0.0 && self.diags.is_empty() {
-            self.err(&n.referenced, "not-positive", format!("{what} must be greater than zero, not {v}"), "give a positive value");
+            self.err(
+                &n.referenced,
+                "not-positive",
+                format!("{what} must be greater than zero, not {v}"),
+                "give a positive value",
+            );
         }
         v
     }
 
-    fn vec3(&mut self, v: &Option<Vec3>, dim: Dim, what: &str, default: Vector3<f64>) -> Vector3<f64> {
+    fn vec3(
+        &mut self,
+        v: &Option<Vec3>,
+        dim: Dim,
+        what: &str,
+        default: Vector3<f64>,
+    ) -> Vector3<f64> {
         let Some(v) = v else { return default };
         if v.value.len() != 3 {
-            self.err(&v.referenced, "vector-size", format!("{what} has 3 elements, not {}", v.value.len()), "write `[x, y, z]`");
+            self.err(
+                &v.referenced,
+                "vector-size",
+                format!("{what} has 3 elements, not {}", v.value.len()),
+                "write `[x, y, z]`",
+            );
             return default;
         }
         let mut out = Vector3::zeros();
@@ -378,50 +469,129 @@ impl Validator<'_> {
         let defaults = Robot::default();
         let mut robot = Robot {
             mass: self.positive(&r.mass, Dim::MASS, "robot.mass", defaults.mass),
-            inertia: self.positive(&r.inertia, Dim([2, 1, 0, 0]), "robot.inertia", defaults.inertia),
+            inertia: self.positive(
+                &r.inertia,
+                Dim([2, 1, 0, 0]),
+                "robot.inertia",
+                defaults.inertia,
+            ),
             v_max: self.positive(&r.v_max, Dim::VELOCITY, "robot.v_max", defaults.v_max),
             a_max: self.positive(&r.a_max, Dim::ACCELERATION, "robot.a_max", defaults.a_max),
-            omega_max: self.positive(&r.omega_max, Dim::ANGULAR_VELOCITY, "robot.omega_max", defaults.omega_max),
-            alpha_max: self.positive(&r.alpha_max, Dim::ANGULAR_ACCELERATION, "robot.alpha_max", defaults.alpha_max),
-            stiffness: self.vec3(&r.stiffness, Dim::STIFFNESS, "robot.stiffness", defaults.stiffness),
-            angular_stiffness: self.vec3(&r.angular_stiffness, Dim::ANGULAR_STIFFNESS, "robot.angular_stiffness", defaults.angular_stiffness),
-            tick_rate: self.positive(&r.tick_rate, Dim::FREQUENCY, "robot.tick_rate", defaults.tick_rate),
-            controller_rate: self.positive(&r.controller_rate, Dim::FREQUENCY, "robot.controller_rate", defaults.controller_rate),
-            settle_speed: self.positive(&r.settle_speed, Dim::VELOCITY, "robot.settle_speed", defaults.settle_speed),
+            omega_max: self.positive(
+                &r.omega_max,
+                Dim::ANGULAR_VELOCITY,
+                "robot.omega_max",
+                defaults.omega_max,
+            ),
+            alpha_max: self.positive(
+                &r.alpha_max,
+                Dim::ANGULAR_ACCELERATION,
+                "robot.alpha_max",
+                defaults.alpha_max,
+            ),
+            stiffness: self.vec3(
+                &r.stiffness,
+                Dim::STIFFNESS,
+                "robot.stiffness",
+                defaults.stiffness,
+            ),
+            angular_stiffness: self.vec3(
+                &r.angular_stiffness,
+                Dim::ANGULAR_STIFFNESS,
+                "robot.angular_stiffness",
+                defaults.angular_stiffness,
+            ),
+            tick_rate: self.positive(
+                &r.tick_rate,
+                Dim::FREQUENCY,
+                "robot.tick_rate",
+                defaults.tick_rate,
+            ),
+            controller_rate: self.positive(
+                &r.controller_rate,
+                Dim::FREQUENCY,
+                "robot.controller_rate",
+                defaults.controller_rate,
+            ),
+            settle_speed: self.positive(
+                &r.settle_speed,
+                Dim::VELOCITY,
+                "robot.settle_speed",
+                defaults.settle_speed,
+            ),
             max_time: self.positive(&r.max_time, Dim::TIME, "robot.max_time", defaults.max_time),
-            tolerance: self.positive(&r.tolerance, Dim::LENGTH, "robot.tolerance", defaults.tolerance),
+            tolerance: self.positive(
+                &r.tolerance,
+                Dim::LENGTH,
+                "robot.tolerance",
+                defaults.tolerance,
+            ),
         };
         for (k, what, loc) in [
-            (robot.stiffness, "robot.stiffness", r.stiffness.as_ref().map(|s| s.referenced)),
-            (robot.angular_stiffness, "robot.angular_stiffness", r.angular_stiffness.as_ref().map(|s| s.referenced)),
+            (
+                robot.stiffness,
+                "robot.stiffness",
+                r.stiffness.as_ref().map(|s| s.referenced),
+            ),
+            (
+                robot.angular_stiffness,
+                "robot.angular_stiffness",
+                r.angular_stiffness.as_ref().map(|s| s.referenced),
+            ),
         ] {
             if k.iter().any(|v| *v < 0.0) {
-                self.err(&loc.unwrap_or(Location::UNKNOWN), "not-positive", format!("{what} must not be negative"), "stiffness is at least 0");
+                self.err(
+                    &loc.unwrap_or(Location::UNKNOWN),
+                    "not-positive",
+                    format!("{what} must not be negative"),
+                    "stiffness is at least 0",
+                );
             }
         }
         let ratio = robot.controller_rate / robot.tick_rate;
         if self.diags.is_empty() && (ratio < 1.0 || (ratio - ratio.round()).abs() > 1e-9) {
-            let loc = r.controller_rate.as_ref().or(r.tick_rate.as_ref()).map_or(Location::UNKNOWN, |n| n.referenced);
+            let loc = r
+                .controller_rate
+                .as_ref()
+                .or(r.tick_rate.as_ref())
+                .map_or(Location::UNKNOWN, |n| n.referenced);
             self.err(
                 &loc,
                 "rates",
-                format!("the controller rate ({} Hz) must be a whole multiple of the tick rate ({} Hz)", robot.controller_rate, robot.tick_rate),
+                format!(
+                    "the controller rate ({} Hz) must be a whole multiple of the tick rate ({} Hz)",
+                    robot.controller_rate, robot.tick_rate
+                ),
                 "e.g. a 1000 Hz controller under a 20 Hz tree",
             );
         }
         robot.controller_rate = robot.tick_rate * ratio.round().max(1.0);
 
         // Objects: names to indices first, so that parents may come after their children.
-        let index: IndexMap<&str, usize> = raw.objects.keys().enumerate().map(|(i, k)| (k.as_str(), i)).collect();
+        let index: IndexMap<&str, usize> = raw
+            .objects
+            .keys()
+            .enumerate()
+            .map(|(i, k)| (k.as_str(), i))
+            .collect();
         let mut objects = Vec::with_capacity(raw.objects.len());
         let mut ids: std::collections::HashMap<i64, &Location> = Default::default();
         for (name, def) in &raw.objects {
             let o = &def.value;
             if o.id.value < -1 {
-                self.err(&o.id.referenced, "bad-id", format!("object `{name}` has id {}", o.id.value), "ids are -1 (abstract) or 0 and more");
+                self.err(
+                    &o.id.referenced,
+                    "bad-id",
+                    format!("object `{name}` has id {}", o.id.value),
+                    "ids are -1 (abstract) or 0 and more",
+                );
             } else if o.id.value >= 0 {
                 if let Some(first) = ids.get(&o.id.value) {
-                    let mut d = Diagnostic::error("duplicate-id", format!("two objects have id {}", o.id.value)).help("give each instantiated object its own id");
+                    let mut d = Diagnostic::error(
+                        "duplicate-id",
+                        format!("two objects have id {}", o.id.value),
+                    )
+                    .help("give each instantiated object its own id");
                     if let Some(s) = self.at(&o.id.referenced) {
                         d = d.label(s, "used again here");
                     }
@@ -438,8 +608,18 @@ impl Validator<'_> {
                 Some(p) => match index.get(p.value.as_str()) {
                     Some(&i) => Some(i),
                     None => {
-                        let near = crate::check::suggest::did_you_mean(&p.value, index.keys().copied());
-                        self.err(&p.referenced, "missing-parent", format!("`{name}`'s parent `{}` is not an object of this world", p.value), near.as_deref().unwrap_or("declare the parent under `objects:`"));
+                        let near =
+                            crate::check::suggest::did_you_mean(&p.value, index.keys().copied());
+                        self.err(
+                            &p.referenced,
+                            "missing-parent",
+                            format!(
+                                "`{name}`'s parent `{}` is not an object of this world",
+                                p.value
+                            ),
+                            near.as_deref()
+                                .unwrap_or("declare the parent under `objects:`"),
+                        );
                         None
                     }
                 },
@@ -449,21 +629,59 @@ impl Validator<'_> {
                 Some("hasA") => Edge::HasA,
                 Some(other) => {
                     let loc = o.relation.as_ref().unwrap().referenced;
-                    self.err(&loc, "bad-relation", format!("`{other}` is not a scene-graph relation"), "write `contain` or `hasA`");
+                    self.err(
+                        &loc,
+                        "bad-relation",
+                        format!("`{other}` is not a scene-graph relation"),
+                        "write `contain` or `hasA`",
+                    );
                     Edge::Contain
                 }
             };
-            let size = self.vec3(&o.size, Dim::LENGTH, &format!("{name}.size"), Vector3::zeros());
-            if o.size.is_some() && size.iter().any(|s| *s <= 0.0) && self.diags.is_empty() {
-                self.err(&o.size.as_ref().unwrap().referenced, "not-positive", format!("`{name}`'s size must be positive on every axis"), "sizes are full extents in metres");
+            let size = self.vec3(
+                &o.size,
+                Dim::LENGTH,
+                &format!("{name}.size"),
+                Vector3::zeros(),
+            );
+            if let Some(given) = &o.size
+                && size.iter().any(|s| *s <= 0.0)
+                && self.diags.is_empty()
+            {
+                self.err(
+                    &given.referenced,
+                    "not-positive",
+                    format!("`{name}`'s size must be positive on every axis"),
+                    "sizes are full extents in metres",
+                );
             }
-            let position = self.vec3(&o.position, Dim::LENGTH, &format!("{name}.position"), Vector3::zeros());
-            let rpy = self.vec3(&o.orientation, Dim::ANGLE, &format!("{name}.orientation"), Vector3::zeros());
+            let position = self.vec3(
+                &o.position,
+                Dim::LENGTH,
+                &format!("{name}.position"),
+                Vector3::zeros(),
+            );
+            let rpy = self.vec3(
+                &o.orientation,
+                Dim::ANGLE,
+                &format!("{name}.orientation"),
+                Vector3::zeros(),
+            );
             let (err_p, err_r) = match &o.error {
                 None => (Vector3::zeros(), Vector3::zeros()),
                 Some(e) => (
-                    self.vec3(&e.position, Dim::LENGTH, &format!("{name}.error.position"), Vector3::zeros()),
-                    self.vec3(&e.orientation, Dim::ANGLE, &format!("{name}.error.orientation"), Vector3::zeros()),
+                    self.vec3(
+                        &e.position,
+                        Dim::LENGTH,
+                        &format!("{name}.error.position"),
+                        Vector3::zeros(),
+                    ),
+                    self.vec3(
+                        &e.orientation,
+                        Dim::ANGLE,
+                        &format!("{name}.error.orientation"),
+                        Vector3::zeros(),
+                    ),
                 ),
             };
             let body = o.body.as_ref().map(|b| self.body(name, &b.value));
@@ -479,10 +697,15 @@ impl Validator<'_> {
                             Err(_) => PropValue::Text(t.clone()),
                         },
                     };
-                    if let PropValue::Num(n) = value {
-                        if !n.is_finite() {
-                            self.err(&v.referenced, "not-finite", format!("property `{k}` of `{name}` is not finite"), "NaN and infinity are not physical values");
-                        }
+                    if let PropValue::Num(n) = value
+                        && !n.is_finite()
+                    {
+                        self.err(
+                            &v.referenced,
+                            "not-finite",
+                            format!("property `{k}` of `{name}` is not finite"),
+                            "NaN and infinity are not physical values",
+                        );
                     }
                     (k.clone(), value)
                 })
@@ -510,8 +733,17 @@ impl Validator<'_> {
             while let Some(p) = at {
                 steps += 1;
                 if p == start || steps > n {
-                    let loc = raw.objects[start].value.parent.as_ref().map_or(Location::UNKNOWN, |p| p.referenced);
-                    self.err(&loc, "parent-cycle", format!("`{}` is its own ancestor", objects[start].name), "the scene graph is a tree: follow the parents and break the loop");
+                    let loc = raw.objects[start]
+                        .value
+                        .parent
+                        .as_ref()
+                        .map_or(Location::UNKNOWN, |p| p.referenced);
+                    self.err(
+                        &loc,
+                        "parent-cycle",
+                        format!("`{}` is its own ancestor", objects[start].name),
+                        "the scene graph is a tree: follow the parents and break the loop",
+                    );
                     break;
                 }
                 at = objects[p].parent;
@@ -521,7 +753,15 @@ impl Validator<'_> {
             Some(e) => match index.get(e.value.as_str()) {
                 Some(&i) => Some(i),
                 None => {
-                    self.err(&e.referenced, "missing-ee", format!("the end effector `{}` is not an object of this world", e.value), "name the object the motion generator drives");
+                    self.err(
+                        &e.referenced,
+                        "missing-ee",
+                        format!(
+                            "the end effector `{}` is not an object of this world",
+                            e.value
+                        ),
+                        "name the object the motion generator drives",
+                    );
                     None
                 }
             },
@@ -531,7 +771,10 @@ impl Validator<'_> {
         for ev in &raw.script {
             let e = &ev.value;
             let at = self.num(&e.at, Dim::TIME, "script.at");
-            let duration = e.duration.as_ref().map_or(f64::INFINITY, |d| self.num(d, Dim::TIME, "script.for"));
+            let duration = e
+                .duration
+                .as_ref()
+                .map_or(f64::INFINITY, |d| self.num(d, Dim::TIME, "script.for"));
             let what = match (&e.force, &e.torque, &e.object, &e.property, &e.value) {
                 (f, t, None, None, None) if f.is_some() || t.is_some() => ScriptKind::Disturbance {
                     force: self.vec3(f, Dim::FORCE, "script.force", Vector3::zeros()),
@@ -551,7 +794,12 @@ impl Validator<'_> {
                         }
                     }
                     None => {
-                        self.err(&o.referenced, "missing-object", format!("the script names `{}`, which is not an object", o.value), "name an object of this world");
+                        self.err(
+                            &o.referenced,
+                            "missing-object",
+                            format!("the script names `{}`, which is not an object", o.value),
+                            "name an object of this world",
+                        );
                         continue;
                     }
                 },
@@ -560,7 +808,11 @@ impl Validator<'_> {
                     continue;
                 }
             };
-            script.push(ScriptEvent { at, until: at + duration, what });
+            script.push(ScriptEvent {
+                at,
+                until: at + duration,
+                what,
+            });
         }
         let values = raw
             .values
@@ -569,13 +821,23 @@ impl Validator<'_> {
                 let x = match &v.value {
                     RawNum::Num(x) if x.is_finite() => *x,
                     RawNum::Num(_) => {
-                        self.err(&v.referenced, "not-finite", format!("value `{k}` is not finite"), "NaN and infinity are not physical values");
+                        self.err(
+                            &v.referenced,
+                            "not-finite",
+                            format!("value `{k}` is not finite"),
+                            "NaN and infinity are not physical values",
+                        );
                         0.0
                     }
                     RawNum::Text(t) => match parse_quantity(t) {
                         Ok((x, _)) if x.is_finite() => x,
                         _ => {
-                            self.err(&v.referenced, "world-value", format!("value `{k}`: `{t}` is not a number"), "write a number, or a string with a unit");
+                            self.err(
+                                &v.referenced,
+                                "world-value",
+                                format!("value `{k}`: `{t}` is not a number"),
+                                "write a number, or a string with a unit",
+                            );
                             0.0
                         }
                     },
@@ -591,7 +853,12 @@ impl Validator<'_> {
             "fixed" => BodyKind::Fixed,
             "dynamic" => BodyKind::Dynamic,
             other => {
-                self.err(&b.kind.referenced, "bad-body", format!("`{name}`'s body kind `{other}` is unknown"), "write `fixed` or `dynamic`");
+                self.err(
+                    &b.kind.referenced,
+                    "bad-body",
+                    format!("`{name}`'s body kind `{other}` is unknown"),
+                    "write `fixed` or `dynamic`",
+                );
                 BodyKind::Fixed
             }
         };
@@ -602,23 +869,46 @@ impl Validator<'_> {
             Some("capsule") => Shape::Capsule,
             Some("bore") => Shape::Bore,
             Some(other) => {
-                self.err(&b.shape.as_ref().unwrap().referenced, "bad-shape", format!("`{name}`'s shape `{other}` is unknown"), "shapes: box, sphere, cylinder, capsule, bore");
+                self.err(
+                    &b.shape.as_ref().unwrap().referenced,
+                    "bad-shape",
+                    format!("`{name}`'s shape `{other}` is unknown"),
+                    "shapes: box, sphere, cylinder, capsule, bore",
+                );
                 Shape::Box
             }
         };
-        let mass = b.mass.as_ref().map(|m| self.num(m, Dim::MASS, &format!("{name}.body.mass")));
-        if let (Some(m), Some(def)) = (mass, &b.mass) {
-            if m <= 0.0 && self.diags.is_empty() {
-                self.err(&def.referenced, "not-positive", format!("`{name}`'s mass must be greater than zero"), "a body has a positive mass");
-            }
+        let mass = b
+            .mass
+            .as_ref()
+            .map(|m| self.num(m, Dim::MASS, &format!("{name}.body.mass")));
+        if let (Some(m), Some(def)) = (mass, &b.mass)
+            && m <= 0.0
+            && self.diags.is_empty()
+        {
+            self.err(
+                &def.referenced,
+                "not-positive",
+                format!("`{name}`'s mass must be greater than zero"),
+                "a body has a positive mass",
+            );
         }
         Body {
             kind,
             shape,
             mass: mass.unwrap_or(1.0),
-            friction: b.friction.as_ref().map_or(0.5, |f| self.num(f, Dim::NONE, "friction")),
-            radius: b.radius.as_ref().map(|r| self.num(r, Dim::LENGTH, "radius")),
-            height: b.height.as_ref().map(|h| self.num(h, Dim::LENGTH, "height")),
+            friction: b
+                .friction
+                .as_ref()
+                .map_or(0.5, |f| self.num(f, Dim::NONE, "friction")),
+            radius: b
+                .radius
+                .as_ref()
+                .map(|r| self.num(r, Dim::LENGTH, "radius")),
+            height: b
+                .height
+                .as_ref()
+                .map(|h| self.num(h, Dim::LENGTH, "height")),
         }
     }
 }

@@ -149,9 +149,16 @@ pub struct ScriptEvent {
 #[derive(Clone, Debug, PartialEq)]
 pub enum ScriptKind {
     /// A disturbance wrench on the end effector (F_d in the MG's equation).
-    Disturbance { force: Vector3<f64>, torque: Vector3<f64> },
+    Disturbance {
+        force: Vector3<f64>,
+        torque: Vector3<f64>,
+    },
     /// A sensed property forced to a value.
-    Sensed { object: usize, property: String, value: f64 },
+    Sensed {
+        object: usize,
+        property: String,
+        value: f64,
+    },
 }
 
 /// A loaded, valid world.
@@ -169,7 +176,13 @@ pub struct World {
 }
 
 impl World {
-    pub fn new(objects: Vec<Object>, robot: Robot, ee: Option<usize>, script: Vec<ScriptEvent>, values: Vec<(String, f64)>) -> World {
+    pub fn new(
+        objects: Vec<Object>,
+        robot: Robot,
+        ee: Option<usize>,
+        script: Vec<ScriptEvent>,
+        values: Vec<(String, f64)>,
+    ) -> World {
         let mut order = Vec::with_capacity(objects.len());
         let mut placed = vec![false; objects.len()];
         // Parents first; the loader has refused cycles, the bound guards the loop anyway.
@@ -200,7 +213,11 @@ impl World {
     }
 
     /// Objects a skill parameter of type `ty` (and label) can ground in.
-    pub fn candidates<'a>(&'a self, ty: &'a str, label: Option<&'a str>) -> impl Iterator<Item = usize> + 'a {
+    pub fn candidates<'a>(
+        &'a self,
+        ty: &'a str,
+        label: Option<&'a str>,
+    ) -> impl Iterator<Item = usize> + 'a {
         self.objects
             .iter()
             .enumerate()
@@ -275,6 +292,99 @@ pub fn aabb(pose: &Isometry3<f64>, size: &Vector3<f64>) -> [(f64, f64); 3] {
 }
 
 /// `relation(dst, Rk, src)`: src's interval on axis k stands in R to dst's.
-pub fn allen_holds(rel: Allen, axis: Axis, dst: &[(f64, f64); 3], src: &[(f64, f64); 3], tol: f64) -> bool {
+pub fn allen_holds(
+    rel: Allen,
+    axis: Axis,
+    dst: &[(f64, f64); 3],
+    src: &[(f64, f64); 3],
+    tol: f64,
+) -> bool {
     Allen::between(src[axis.index()], dst[axis.index()], tol) == rel
+}
+
+/// The world model as it stands in one tick: believed poses and boxes, and the
+/// sensed values the runtime wrote. Only the end effector's subtree moves.
+#[derive(Clone, Debug)]
+pub struct State {
+    pub poses: Vec<Isometry3<f64>>,
+    pub boxes: Vec<[(f64, f64); 3]>,
+    /// Sensed contact force and torque on the end effector, and its velocity.
+    pub force: Vector3<f64>,
+    pub torque: Vector3<f64>,
+    pub velocity: Vector3<f64>,
+    /// Sensed values the script forces this tick: (object, property, value).
+    pub forced: Vec<(usize, crate::sensed::Sensed, f64)>,
+    moving: Vec<usize>,
+}
+
+impl State {
+    pub fn new(world: &World) -> State {
+        let mut poses = Vec::new();
+        world.poses(None, &mut poses);
+        let boxes = poses
+            .iter()
+            .zip(&world.objects)
+            .map(|(p, o)| aabb(p, &o.size))
+            .collect();
+        let mut moving = Vec::new();
+        if let Some(ee) = world.ee {
+            for &i in world.order() {
+                let mut at = Some(i);
+                while let Some(a) = at {
+                    if a == ee {
+                        moving.push(i);
+                        break;
+                    }
+                    at = world.objects[a].parent;
+                }
+            }
+        }
+        State {
+            poses,
+            boxes,
+            force: Vector3::zeros(),
+            torque: Vector3::zeros(),
+            velocity: Vector3::zeros(),
+            forced: Vec::with_capacity(world.script.len()),
+            moving,
+        }
+    }
+
+    /// Moves the end effector (and what it holds) to `ee_pose`.
+    pub fn move_ee(&mut self, world: &World, ee_pose: Isometry3<f64>) {
+        for &i in &self.moving {
+            let o = &world.objects[i];
+            self.poses[i] = if Some(i) == world.ee {
+                ee_pose
+            } else {
+                self.poses[o
+                    .parent
+                    .expect("a moving object below the end effector has a parent")]
+                    * o.pose.iso()
+            };
+            self.boxes[i] = aabb(&self.poses[i], &o.size);
+        }
+    }
+
+    /// The value of a sensed property of `object`: forced by the script, or measured
+    /// (on the end effector and what it holds; 0 elsewhere).
+    pub fn sensed(&self, world: &World, object: usize, what: crate::sensed::Sensed) -> f64 {
+        use crate::sensed::Sensed;
+        if let Some(&(_, _, v)) = self
+            .forced
+            .iter()
+            .find(|(o, p, _)| *o == object && *p == what)
+        {
+            return v;
+        }
+        if !self.moving.contains(&object) && Some(object) != world.ee {
+            return 0.0;
+        }
+        match what {
+            Sensed::ForceNorm => self.force.norm(),
+            Sensed::TorqueNorm => self.torque.norm(),
+            Sensed::WrenchNorm => (self.force.norm_squared() + self.torque.norm_squared()).sqrt(),
+            Sensed::Speed => self.velocity.norm(),
+        }
+    }
 }
