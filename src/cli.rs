@@ -38,6 +38,36 @@ enum Command {
         /// The root skill, when a file has several candidates.
         #[arg(long, value_name = "NAME")]
         skill: Option<String>,
+        /// Also ground every object parameter in this world file.
+        #[arg(long, value_name = "WORLD")]
+        world: Option<PathBuf>,
+        #[arg(long, value_enum, default_value_t = Format::Human)]
+        format: Format,
+    },
+    /// Execute the root skill against a world, and report the outcome.
+    Run {
+        file: PathBuf,
+        /// The world file (YAML): the scene, the robot, and what the script does.
+        #[arg(long, value_name = "WORLD")]
+        world: PathBuf,
+        /// The root skill, when a file has several candidates.
+        #[arg(long, value_name = "NAME")]
+        skill: Option<String>,
+        /// Override a world value: `--set robot.mass=2`, `--set hole.error.position.x=1.5mm`.
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        sets: Vec<String>,
+        /// Seed of the world's random values (the free runtime has none).
+        #[arg(long, value_name = "N", default_value_t = 0)]
+        seed: u64,
+        /// `free`: the MG in free space with scripted disturbances.
+        #[arg(long, value_enum, default_value_t = RuntimeKind::Free)]
+        runtime: RuntimeKind,
+        /// Simulated seconds before the run times out (default: the world's `robot.max_time`).
+        #[arg(long, value_name = "SECONDS")]
+        max_time: Option<f64>,
+        /// Write one row per tick to OUT.csv, or OUT.jsonl for JSON lines.
+        #[arg(long, value_name = "OUT")]
+        trace: Option<PathBuf>,
         #[arg(long, value_enum, default_value_t = Format::Human)]
         format: Format,
     },
@@ -62,6 +92,12 @@ enum Format {
 }
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq)]
+enum RuntimeKind {
+    /// The motion generator in free space; disturbances and sensed values from the world's script.
+    Free,
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq)]
 enum TreeFormat {
     Ascii,
     Dot,
@@ -80,8 +116,43 @@ pub fn main(args: impl IntoIterator<Item = impl Into<OsString> + Clone>) -> i32 
         Command::Check {
             files,
             skill,
+            world,
             format,
-        } => cmd_check(&files, skill, format),
+        } => cmd_check(&files, skill, world.as_deref(), format),
+        Command::Run {
+            file,
+            world,
+            skill,
+            sets,
+            seed,
+            runtime,
+            max_time,
+            trace,
+            format,
+        } => {
+            let args = RunArgs {
+                file,
+                world,
+                skill,
+                sets,
+                seed,
+                runtime,
+                max_time,
+                trace,
+                format,
+            };
+            // Deep trees tick recursively: run on a thread with room for them.
+            match std::thread::Builder::new()
+                .stack_size(512 << 20)
+                .spawn(move || cmd_run(&args))
+            {
+                Ok(h) => h.join().unwrap_or(EXIT_INVALID),
+                Err(e) => {
+                    eprintln!("error: cannot start the run: {e}");
+                    EXIT_INVALID
+                }
+            }
+        }
         Command::Tree {
             file,
             skill,
@@ -112,13 +183,26 @@ fn plural(n: usize, word: &str) -> String {
     format!("{n} {word}{}", if n == 1 { "" } else { "s" })
 }
 
-fn cmd_check(files: &[PathBuf], skill: Option<String>, format: Format) -> i32 {
+fn cmd_check(
+    files: &[PathBuf],
+    skill: Option<String>,
+    world: Option<&std::path::Path>,
+    format: Format,
+) -> i32 {
     let opts = check::Options { skill };
     let mut all_valid = true;
     let mut reports = Vec::new();
     let mut diagnostics = Vec::new();
     for file in files {
-        let checked = check::check_path(file, &opts);
+        let mut checked = check::check_path(file, &opts);
+        if let (Some(w), true) = (world, checked.is_valid()) {
+            match crate::world::file::load(w, &[], &mut checked.sources) {
+                Ok(world) => checked
+                    .diags
+                    .extend(crate::exec::ground_check(&checked.program, &world)),
+                Err(d) => checked.diags.extend(d),
+            }
+        }
         let valid = checked.is_valid();
         all_valid &= valid;
         let name = file.display().to_string();
@@ -188,6 +272,143 @@ fn cmd_check(files: &[PathBuf], skill: Option<String>, format: Format) -> i32 {
         );
     }
     if all_valid { EXIT_OK } else { EXIT_INVALID }
+}
+
+struct RunArgs {
+    file: PathBuf,
+    world: PathBuf,
+    skill: Option<String>,
+    sets: Vec<String>,
+    seed: u64,
+    runtime: RuntimeKind,
+    max_time: Option<f64>,
+    trace: Option<PathBuf>,
+    format: Format,
+}
+
+fn cmd_run(a: &RunArgs) -> i32 {
+    let mut checked = check::check_path(
+        &a.file,
+        &check::Options {
+            skill: a.skill.clone(),
+        },
+    );
+    if !checked.is_valid() {
+        print_diagnostics(&checked);
+        eprintln!(
+            "error: {} is not valid: {}",
+            a.file.display(),
+            plural(checked.errors(), "error")
+        );
+        return EXIT_INVALID;
+    }
+    let Some(root) = checked.program.root else {
+        eprintln!(
+            "error: {} is a library and has no root; pick the skill to run with `--skill NAME`",
+            a.file.display()
+        );
+        return EXIT_INVALID;
+    };
+    let world = match crate::world::file::load(&a.world, &a.sets, &mut checked.sources) {
+        Ok(w) => w,
+        Err(d) => {
+            checked.diags = d;
+            print_diagnostics(&checked);
+            eprintln!("error: the world {} is not valid", a.world.display());
+            return EXIT_INVALID;
+        }
+    };
+    let mut exec = match crate::exec::build(&checked.program, root, &world) {
+        Ok(e) => e,
+        Err(d) => {
+            checked.diags = d;
+            print_diagnostics(&checked);
+            eprintln!(
+                "error: {} does not ground in {}",
+                a.file.display(),
+                a.world.display()
+            );
+            return EXIT_INVALID;
+        }
+    };
+    let max_time = match a.max_time {
+        Some(t) if t.is_finite() && t >= 0.0 => t,
+        Some(t) => {
+            eprintln!("error: --max-time must be a non-negative number of seconds, not {t}");
+            return EXIT_INVALID;
+        }
+        None => world.robot.max_time,
+    };
+    let mut runtime = match a.runtime {
+        RuntimeKind::Free => crate::runtime::free::Free::new(&world),
+    };
+    let mut trace = match &a.trace {
+        None => None,
+        Some(path) => {
+            let file = match std::fs::File::create(path) {
+                Ok(f) => std::io::BufWriter::new(f),
+                Err(e) => {
+                    eprintln!("error: cannot write the trace `{}`: {e}", path.display());
+                    return EXIT_INVALID;
+                }
+            };
+            match report::trace::Trace::new(file, report::trace::Format::from_path(path)) {
+                Ok(t) => Some(t),
+                Err(e) => {
+                    eprintln!("error: cannot write the trace `{}`: {e}", path.display());
+                    return EXIT_INVALID;
+                }
+            }
+        }
+    };
+    let mut write_error = None;
+    let report = crate::sim::run(&mut exec, &world, &mut runtime, max_time, &mut |row| {
+        if let Some(t) = &mut trace {
+            if let Err(e) = t.row(row) {
+                write_error.get_or_insert(e);
+            }
+        }
+    });
+    if let Some(t) = trace {
+        if let Err(e) = t.finish() {
+            write_error.get_or_insert(e);
+        }
+    }
+    if let Some(e) = write_error {
+        eprintln!("error: writing the trace failed: {e}");
+        return EXIT_INVALID;
+    }
+    let p = report.final_position;
+    match a.format {
+        Format::Human => println!(
+            "{}: {} after {:.3} s ({} ticks); final position [{:.4}, {:.4}, {:.4}] m; max force {:.2} N",
+            report.outcome.name(),
+            report.reason,
+            report.sim_time,
+            report.ticks,
+            p.x,
+            p.y,
+            p.z,
+            report.max_force
+        ),
+        Format::Json => println!(
+            "{}",
+            serde_json::json!({
+                "outcome": report.outcome.name(),
+                "reason": report.reason,
+                "sim_time": report.sim_time,
+                "ticks": report.ticks,
+                "final_position": [p.x, p.y, p.z],
+                "max_force": report.max_force,
+                "runtime": "free",
+                "seed": a.seed,
+            })
+        ),
+    }
+    match report.outcome {
+        crate::sim::Outcome::Success => EXIT_OK,
+        _ => EXIT_FAILED,
+    }
 }
 
 fn cmd_tree(

@@ -153,6 +153,7 @@ pub struct Ctx<'a> {
     pub ee: &'a EeState,
     /// Simulated time at this tick.
     pub t: f64,
+    pub tick_period: f64,
     pub settle_speed: f64,
 }
 
@@ -165,6 +166,8 @@ impl Executor {
         if status != Status::Running {
             tick::halt(self, 0);
         }
+        // Held contributions join late; tick order is preorder.
+        self.active.sort_unstable();
         status
     }
 
@@ -318,5 +321,41 @@ fn merge_one(settings: &[SettingInst], bb: &[Slot], ctx: &Ctx, out: &mut Config)
                 phase,
             });
         }
+    }
+}
+
+/// `ebt check --world`: the diagnostics of grounding the program in `world`, without running it.
+/// A program with a root is expanded and grounded; a library's object parameters must
+/// each find an object of their type.
+pub fn ground_check(
+    program: &crate::check::Program,
+    world: &World,
+) -> Vec<crate::diag::Diagnostic> {
+    use crate::check::ParamType;
+    match program.root {
+        Some(root) => build(program, root, world).err().unwrap_or_default(),
+        None => program
+            .skills
+            .iter()
+            .flat_map(|s| &s.params)
+            .filter_map(|p| match &p.kind {
+                ParamType::Object { ty, label }
+                    if world.candidates(ty, label.as_deref()).next().is_none() =>
+                {
+                    Some(
+                        crate::diag::Diagnostic::error(
+                            "grounding",
+                            format!(
+                                "parameter `{}` grounds in no object: the world has no {ty}",
+                                p.name
+                            ),
+                        )
+                        .label(p.span, "declared here")
+                        .help("add such an object to the world, or change the parameter's type"),
+                    )
+                }
+                _ => None,
+            })
+            .collect(),
     }
 }

@@ -133,7 +133,8 @@ pub fn halt(ex: &mut Executor, n: u32) {
 fn hold(ex: &mut Executor, child: u32) {
     let (start, end) = (child as usize, ex.nodes[child as usize].end as usize);
     for i in start..end {
-        if matches!(ex.nodes[i].kind, Kind::Config(_)) && ex.mem.alive[i] + 1 == ex.tick_count {
+        let alive = ex.mem.alive[i];
+        if matches!(ex.nodes[i].kind, Kind::Config(_)) && alive + 1 == ex.tick_count {
             ex.mem.alive[i] = ex.tick_count;
             ex.active.push(i as u32);
         }
@@ -171,13 +172,16 @@ fn processor(ex: &mut Executor, n: u32, p: &Processor, ctx: &Ctx) -> Status {
         }
         Processor::Serial { memory: true } => {
             let from = ex.mem.index[i] as usize;
-            for k in 0..from.min(count) {
-                hold(ex, child(ex, k));
-            }
             for k in from..count {
                 match node(ex, child(ex, k), ctx) {
                     Status::Success => ex.mem.index[i] = k as u32 + 1,
-                    Status::Running => return Status::Running,
+                    Status::Running => {
+                        // Still running: the finished children it skips keep contributing.
+                        for h in 0..ex.mem.index[i] as usize {
+                            hold(ex, child(ex, h));
+                        }
+                        return Status::Running;
+                    }
                     _ => return Status::Failure,
                 }
             }
@@ -209,7 +213,6 @@ fn processor(ex: &mut Executor, n: u32, p: &Processor, ctx: &Ctx) -> Status {
             for k in 0..count {
                 let c = child(ex, k);
                 if ex.mem.done[c as usize] {
-                    hold(ex, c);
                     continue;
                 }
                 match node(ex, c, ctx) {
@@ -224,6 +227,12 @@ fn processor(ex: &mut Executor, n: u32, p: &Processor, ctx: &Ctx) -> Status {
                 }
             }
             if running {
+                for k in 0..count {
+                    let c = child(ex, k);
+                    if ex.mem.done[c as usize] {
+                        hold(ex, c);
+                    }
+                }
                 Status::Running
             } else {
                 Status::Success
