@@ -171,8 +171,10 @@ impl Executor {
         status
     }
 
-    /// The superposed configuration of the alive contributions over `base` (tick order:
-    /// later settings of one parameter win; excitations and constant wrenches sum).
+    /// The superposed configuration of the alive contributions over `base`, in tick
+    /// order: a parameter set twice takes the later value (constant wrenches included,
+    /// so a retreat can cancel a push); each contribution's oscillation is a term of
+    /// its own, and the terms sum.
     pub fn merge(&mut self, base: &Config, ctx: &Ctx, out: &mut Config) {
         out.reset_to(base);
         for &n in &self.active {
@@ -240,8 +242,6 @@ fn merge_one(settings: &[SettingInst], bb: &[Slot], ctx: &Ctx, out: &mut Config)
     // This contribution's excitation, per axis: amplitude, frequency, phase.
     let mut force = [(0.0, 0.0, 0.0); 3];
     let mut torque = [(0.0, 0.0, 0.0); 3];
-    let mut c_f = Vector3::zeros();
-    let mut c_t = Vector3::zeros();
     for s in settings {
         let axis = s.axis.map(|a| a as usize);
         let each = |f: &mut dyn FnMut(usize, f64)| {
@@ -278,8 +278,6 @@ fn merge_one(settings: &[SettingInst], bb: &[Slot], ctx: &Ctx, out: &mut Config)
             MgParam::TorqueAmplitude => each(&mut |a, x| torque[a].0 = x),
             MgParam::TorqueFrequency => each(&mut |a, x| torque[a].1 = x),
             MgParam::TorquePhase => each(&mut |a, x| torque[a].2 = x),
-            MgParam::ForceConstant => each(&mut |a, x| c_f[a] = x),
-            MgParam::TorqueConstant => each(&mut |a, x| c_t[a] = x),
             p => each(&mut |a, x| {
                 out.set(
                     p,
@@ -300,8 +298,6 @@ fn merge_one(settings: &[SettingInst], bb: &[Slot], ctx: &Ctx, out: &mut Config)
             }),
         }
     }
-    out.c_f += c_f;
-    out.c_t += c_t;
     for (axis, &(amplitude, frequency, phase)) in force.iter().enumerate() {
         if amplitude != 0.0 {
             out.force_osc.push(Osc {

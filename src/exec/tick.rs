@@ -90,8 +90,10 @@ pub fn node(ex: &mut Executor, n: u32, ctx: &Ctx) -> Status {
                 ex.mem.started[i] = ctx.t;
             }
             let d = super::num(*d, &ex.blackboard).unwrap_or(0.0);
-            // Half a controller step of slack, so that a 5 s wait at 20 Hz takes 100 ticks.
-            if ctx.t - ex.mem.started[i] + 1e-9 >= d {
+            // Succeeds on the first tick at which `d` has passed since it started: what its
+            // running ancestors contribute meanwhile stays in force for exactly `d`
+            // (Wait(5 s) at 20 Hz: 100 tick periods, ticked 101 times).
+            if ctx.t - ex.mem.started[i] >= d - 1e-9 {
                 Status::Success
             } else {
                 Status::Running

@@ -20,6 +20,15 @@ pub enum RawNum {
     Text(String),
 }
 
+impl RawNum {
+    fn as_text(&self) -> Option<&str> {
+        match self {
+            RawNum::Text(t) => Some(t),
+            RawNum::Num(_) => None,
+        }
+    }
+}
+
 type Num = Spanned<RawNum>;
 type Vec3 = Spanned<Vec<RawNum>>;
 
@@ -316,6 +325,15 @@ fn apply_set(raw: &mut WorldFile, set: &str) -> Result<(), Diagnostic> {
             Some(o) => {
                 let o = &mut o.value;
                 match (*field, rest) {
+                    ("id", []) => {
+                        match value.as_text().and_then(|t| t.trim().parse::<i64>().ok()) {
+                            Some(id) => {
+                                o.id.value = id;
+                                Ok(())
+                            }
+                            None => Err("an id is a whole number".into()),
+                        }
+                    }
                     ("position", r2) if r2.len() <= 1 => {
                         set_vec(&mut o.position, r2.first().copied())
                     }

@@ -5,5 +5,7 @@ mod bad_input;
 mod cli;
 mod corpus;
 mod docs;
+mod fig6;
 mod grammar;
 mod run;
+mod semantics;
