@@ -80,3 +80,62 @@ fn one_run_reports_every_validation_error() {
     assert_eq!(codes, ["ebt::cycle", "ebt::unknown-child"]);
     assert_eq!(doc["files"].as_array().unwrap().len(), 2);
 }
+
+#[test]
+fn every_broken_world_is_refused_at_its_line_and_column() {
+    let dir = root();
+    let mut count = 0;
+    insta::glob!("world_corpus/*.yaml", |path| {
+        count += 1;
+        let rel = format!(
+            "tests/integration/world_corpus/{}",
+            path.file_name().unwrap().to_string_lossy()
+        );
+        let run = crate::run::ebt_in(&dir, &["check", "skills/insert.skill", "--world", &rel]);
+        assert_eq!(run.code, 2, "{rel} must be refused:\n{}", run.stderr);
+        let located = run.stderr.lines().any(|l| l.contains(&format!("[{rel}:")));
+        assert!(
+            located,
+            "{rel}: the diagnostic names the file, line and column:\n{}",
+            run.stderr
+        );
+        insta::assert_snapshot!(run.stderr);
+        let run = crate::run::ebt_in(&dir, &["run", "skills/insert.skill", "--world", &rel]);
+        assert_eq!(run.code, 2, "run refuses {rel} too");
+    });
+    assert!(count >= 10);
+}
+
+#[test]
+fn check_with_a_world_grounds_every_parameter() {
+    let ok = crate::run::ebt(&[
+        "check",
+        "skills/insert.skill",
+        "--world",
+        "worlds/block.yaml",
+    ]);
+    assert_eq!(ok.code, 0, "{}", ok.stderr);
+    let bad = crate::run::ebt(&[
+        "check",
+        "skills/insert.skill",
+        "--world",
+        "tests/integration/worlds/no_cylinder.yaml",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(bad.code, 2);
+    let doc: serde_json::Value = serde_json::from_str(&bad.stdout).unwrap();
+    let d = &doc["diagnostics"][0];
+    assert_eq!(d["code"], "ebt::grounding");
+    assert_eq!(
+        d["file"], "skills/insert.skill",
+        "the label points at the parameter's declaration"
+    );
+    let lib = crate::run::ebt(&[
+        "check",
+        "skills/motions.skill",
+        "--world",
+        "worlds/block.yaml",
+    ]);
+    assert_eq!(lib.code, 0, "{}", lib.stderr);
+}

@@ -7,5 +7,6 @@ mod corpus;
 mod docs;
 mod fig6;
 mod grammar;
+mod properties;
 mod run;
 mod semantics;

@@ -1,0 +1,2 @@
+robot: [ee: gripper
+objects: {
