@@ -363,16 +363,16 @@ fn cmd_run(a: &RunArgs) -> i32 {
     };
     let mut write_error = None;
     let report = crate::sim::run(&mut exec, &world, &mut runtime, max_time, &mut |row| {
-        if let Some(t) = &mut trace {
-            if let Err(e) = t.row(row) {
-                write_error.get_or_insert(e);
-            }
-        }
-    });
-    if let Some(t) = trace {
-        if let Err(e) = t.finish() {
+        if let Some(t) = &mut trace
+            && let Err(e) = t.row(row)
+        {
             write_error.get_or_insert(e);
         }
+    });
+    if let Some(t) = trace
+        && let Err(e) = t.finish()
+    {
+        write_error.get_or_insert(e);
     }
     if let Some(e) = write_error {
         eprintln!("error: writing the trace failed: {e}");

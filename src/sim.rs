@@ -80,12 +80,11 @@ pub fn run(
                 property,
                 value,
             } = &e.what
+                && e.at <= t
+                && t < e.until
+                && let Some(what) = sensed::parse(property)
             {
-                if e.at <= t && t < e.until {
-                    if let Some(what) = sensed::parse(property) {
-                        state.forced.push((*object, what, *value));
-                    }
-                }
+                state.forced.push((*object, what, *value));
             }
         }
         let ctx = Ctx {
@@ -134,11 +133,12 @@ pub fn run(
             let t = step as f64 * dt;
             let (mut f_d, mut t_d) = (Vector3::zeros(), Vector3::zeros());
             for e in &world.script {
-                if let ScriptKind::Disturbance { force, torque } = &e.what {
-                    if e.at <= t && t < e.until {
-                        f_d += force;
-                        t_d += torque;
-                    }
+                if let ScriptKind::Disturbance { force, torque } = &e.what
+                    && e.at <= t
+                    && t < e.until
+                {
+                    f_d += force;
+                    t_d += torque;
                 }
             }
             let cmd = mg::command(&cfg, robot, &ee, t);
