@@ -66,6 +66,13 @@ objects:
     position: [0, 0, 0.52]
     size: [0.6, 0.6, 0.8]
 
+  clear_zone:                           # Withdrawal: 9 to 13 cm above the target
+    id: -1
+    type: Region
+    parent: hole
+    position: [0, 0, 0.11]
+    size: [0.2, 0.2, 0.04]
+
   robot:
     id: 3
     type: Robot

@@ -196,3 +196,34 @@ pub fn tempdir() -> std::path::PathBuf {
     std::fs::create_dir_all(&dir).unwrap();
     dir
 }
+
+#[test]
+fn every_shipped_skill_runs_on_the_block_world() {
+    let dir = tempdir();
+    // Free space has no contact: guarded motion is given one, a 6 N reaction from t = 2 s.
+    let touched = dir.join("touched.yaml");
+    let block = std::fs::read_to_string(root().join("worlds/block.yaml")).unwrap();
+    std::fs::write(
+        &touched,
+        format!("{block}\nscript:\n  - {{ at: 2 s, force: [0, 0, 6] }}\n"),
+    )
+    .unwrap();
+    for f in shipped_skills() {
+        if std::fs::read_to_string(root().join(&f))
+            .unwrap()
+            .lines()
+            .any(|l| l.trim() == "library")
+        {
+            continue;
+        }
+        let world = if f.ends_with("guarded_motion.skill") {
+            touched.to_str().unwrap().to_string()
+        } else {
+            "worlds/block.yaml".to_string()
+        };
+        let run = ebt(&["run", &f, "--world", &world, "--format", "json"]);
+        assert_eq!(run.code, 0, "{f}: {}{}", run.stdout, run.stderr);
+        let doc: serde_json::Value = serde_json::from_str(&run.stdout).unwrap();
+        assert_eq!(doc["outcome"], "success", "{f}");
+    }
+}

@@ -110,3 +110,50 @@ fn console_examples_print_what_they_show() {
     }
     assert!(n >= 5, "docs hold {n} console examples");
 }
+
+#[test]
+fn world_reference_examples_apply() {
+    let text = std::fs::read_to_string(root().join("docs/world.md")).unwrap();
+    let sets: Vec<&str> = text
+        .split_whitespace()
+        .collect::<Vec<_>>()
+        .windows(2)
+        .filter(|w| w[0] == "--set")
+        .map(|w| w[1])
+        .collect();
+    assert!(sets.len() >= 8, "{sets:?}");
+    for set in sets {
+        let r = ebt(&[
+            "run",
+            "skills/insert.skill",
+            "--world",
+            "worlds/block.yaml",
+            "--max-time",
+            "0.1",
+            "--set",
+            set,
+        ]);
+        assert_ne!(r.code, 2, "--set {set}: {}", r.stderr);
+    }
+    let events: Vec<&str> = text
+        .lines()
+        .map(str::trim)
+        .filter(|l| l.starts_with("- { at:"))
+        .collect();
+    assert_eq!(events.len(), 2);
+    let dir = tempdir();
+    let world = dir.join("scripted.yaml");
+    let block = std::fs::read_to_string(root().join("worlds/block.yaml")).unwrap();
+    let script: String = events
+        .iter()
+        .map(|e| format!("  {}\n", e.split(" # ").next().unwrap()))
+        .collect();
+    std::fs::write(&world, format!("{block}\nscript:\n{script}")).unwrap();
+    let r = ebt(&[
+        "run",
+        "skills/insert.skill",
+        "--world",
+        world.to_str().unwrap(),
+    ]);
+    assert_ne!(r.code, 2, "{}", r.stderr);
+}
