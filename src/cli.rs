@@ -71,6 +71,30 @@ enum Command {
         #[arg(long, value_enum, default_value_t = Format::Human)]
         format: Format,
     },
+    /// Every motion combination the tree can produce, with merged configuration, overlaps and safety.
+    Enumerate {
+        file: PathBuf,
+        /// The root skill, when a file has several candidates.
+        #[arg(long, value_name = "NAME")]
+        skill: Option<String>,
+        /// Take the defaults and the zones' geometry from this world (prunes disjoint zones).
+        #[arg(long, value_name = "WORLD")]
+        world: Option<PathBuf>,
+        /// Count the combinations and judge them all, without listing them.
+        #[arg(long)]
+        count: bool,
+        /// List at most N combinations (they are produced one by one).
+        #[arg(long, value_name = "N")]
+        limit: Option<u64>,
+        /// Say why each pruned combination was pruned.
+        #[arg(long)]
+        explain: bool,
+        /// `unsafe`: exit 1 when a reachable combination is unsafe.
+        #[arg(long, value_enum, value_name = "WHAT")]
+        deny: Option<Deny>,
+        #[arg(long, value_enum, default_value_t = Format::Human)]
+        format: Format,
+    },
     /// Draw the tree of a skill file (the paper's Fig. 6 as text or Graphviz).
     Tree {
         file: PathBuf,
@@ -89,6 +113,11 @@ enum Command {
 enum Format {
     Human,
     Json,
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq)]
+enum Deny {
+    Unsafe,
 }
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq)]
@@ -149,6 +178,38 @@ pub fn main(args: impl IntoIterator<Item = impl Into<OsString> + Clone>) -> i32 
                 Ok(h) => h.join().unwrap_or(EXIT_INVALID),
                 Err(e) => {
                     eprintln!("error: cannot start the run: {e}");
+                    EXIT_INVALID
+                }
+            }
+        }
+        Command::Enumerate {
+            file,
+            skill,
+            world,
+            count,
+            limit,
+            explain,
+            deny,
+            format,
+        } => {
+            let a = EnumArgs {
+                file,
+                skill,
+                world,
+                count,
+                limit,
+                explain,
+                deny: deny.is_some(),
+                format,
+            };
+            // Deep trees are analysed recursively in places: give them room.
+            match std::thread::Builder::new()
+                .stack_size(512 << 20)
+                .spawn(move || cmd_enumerate(&a))
+            {
+                Ok(h) => h.join().unwrap_or(EXIT_INVALID),
+                Err(e) => {
+                    eprintln!("error: cannot start: {e}");
                     EXIT_INVALID
                 }
             }
@@ -409,6 +470,224 @@ fn cmd_run(a: &RunArgs) -> i32 {
         crate::sim::Outcome::Success => EXIT_OK,
         _ => EXIT_FAILED,
     }
+}
+
+struct EnumArgs {
+    file: PathBuf,
+    skill: Option<String>,
+    world: Option<PathBuf>,
+    count: bool,
+    limit: Option<u64>,
+    explain: bool,
+    deny: bool,
+    format: Format,
+}
+
+/// Abstract states the safety summary may use before it gives up.
+const SUMMARY_BUDGET: usize = 2_000_000;
+
+fn cmd_enumerate(a: &EnumArgs) -> i32 {
+    use crate::enumerate;
+    let mut checked = check::check_path(
+        &a.file,
+        &check::Options {
+            skill: a.skill.clone(),
+        },
+    );
+    if !checked.is_valid() {
+        print_diagnostics(&checked);
+        eprintln!(
+            "error: {} is not valid: {}",
+            a.file.display(),
+            plural(checked.errors(), "error")
+        );
+        return EXIT_INVALID;
+    }
+    let Some(root) = checked.program.root else {
+        eprintln!(
+            "error: {} is a library and has no root; pick the skill with `--skill NAME`",
+            a.file.display()
+        );
+        return EXIT_INVALID;
+    };
+    let world = match &a.world {
+        Some(w) => match crate::world::file::load(w, &[], &mut checked.sources) {
+            Ok(w) => Some(w),
+            Err(d) => {
+                checked.diags = d;
+                print_diagnostics(&checked);
+                return EXIT_INVALID;
+            }
+        },
+        None => None,
+    };
+    let stand_in = enumerate::stand_in_world(&checked.program);
+    let w = world.as_ref().unwrap_or(&stand_in);
+    let mut ex = match crate::exec::build(&checked.program, root, w) {
+        Ok(e) => e,
+        Err(d) => {
+            checked.diags = d;
+            print_diagnostics(&checked);
+            return EXIT_INVALID;
+        }
+    };
+    let an = enumerate::analyse(&ex, world.as_ref());
+    let total = an.zdd.count(an.all);
+    let deltas = enumerate::safety::deltas(&ex);
+    let listing_all = !a.count && a.limit.is_none_or(|l| u128::from(l) >= total);
+    let summary = (a.count || a.deny || listing_all)
+        .then(|| enumerate::safety::summarise(&an.zdd, an.all, &deltas, &w.robot, SUMMARY_BUDGET))
+        .flatten();
+    let summary_text = match &summary {
+        Some(s) if s.unsafe_sets == 0 => "all safe".to_string(),
+        Some(s) => format!(
+            "{} unsafe ({})",
+            s.unsafe_sets,
+            s.by_kind
+                .iter()
+                .map(|(k, n)| format!("{k} {n}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+        None if a.count || a.deny || listing_all => {
+            format!("safety not summarised: more than {SUMMARY_BUDGET} distinct configurations")
+        }
+        None => "safety summary: run with --count".to_string(),
+    };
+    let explain: Vec<serde_json::Value> = an
+        .pruned
+        .iter()
+        .map(|p| {
+            let names = |v: &[u32]| {
+                v.iter()
+                    .map(|&n| ex.nodes[n as usize].path.clone())
+                    .collect::<Vec<_>>()
+            };
+            serde_json::json!({"with": names(&p.a), "and": names(&p.b), "why": p.why})
+        })
+        .collect();
+    let mut listed = Vec::new();
+    let mut unsafe_listed = 0u128;
+    if !a.count {
+        let limit = a.limit.map_or(u128::MAX, u128::from);
+        let mut sets: Vec<Vec<u32>> = Vec::new();
+        an.zdd.each(an.all, &mut |s| {
+            sets.push(s.to_vec());
+            (sets.len() as u128) < limit
+        });
+        for s in &sets {
+            let c = enumerate::describe(&mut ex, w, &deltas, s);
+            unsafe_listed += u128::from(!c.violations.is_empty());
+            listed.push(c);
+        }
+    }
+    let unsafe_known = summary
+        .as_ref()
+        .map(|s| s.unsafe_sets)
+        .or(listing_all.then_some(unsafe_listed));
+    match a.format {
+        Format::Human => {
+            println!(
+                "{total} combination{}: {summary_text}",
+                if total == 1 { "" } else { "s" }
+            );
+            for (i, c) in listed.iter().enumerate() {
+                println!(
+                    "[{}] {}",
+                    i + 1,
+                    if c.active.is_empty() {
+                        "(nothing in force)".to_string()
+                    } else {
+                        c.active.join(" + ")
+                    }
+                );
+                let cf = &c.config;
+                println!(
+                    "    k {} N/m, c_F {} N, oscillations {}, v_max {} m/s, a_max {} m/s^2, b {:.1} N s/m, F_max {:.1} N{}",
+                    cf["k"],
+                    cf["c_F"],
+                    cf["force_oscillations"].as_array().map_or(0, |o| o.len()),
+                    cf["v_max"],
+                    cf["a_max"],
+                    cf["b"].as_f64().unwrap_or(0.0),
+                    cf["F_max"].as_f64().unwrap_or(0.0),
+                    if cf["stop"] == true { ", stop" } else { "" }
+                );
+                for o in &c.overlaps {
+                    println!(
+                        "    overlap {}: {} ({})",
+                        o["parameter"].as_str().unwrap_or(""),
+                        o["set_by"]
+                            .as_array()
+                            .map(|v| v
+                                .iter()
+                                .filter_map(|x| x.as_str())
+                                .collect::<Vec<_>>()
+                                .join(", "))
+                            .unwrap_or_default(),
+                        o["rule"].as_str().unwrap_or("")
+                    );
+                }
+                if c.violations.is_empty() {
+                    println!("    safe");
+                } else {
+                    for v in &c.violations {
+                        println!("    UNSAFE: {}", v.describe());
+                    }
+                }
+            }
+            if (listed.len() as u128) < total && !a.count {
+                println!("... {} more (raise --limit)", total - listed.len() as u128);
+            }
+            if a.explain {
+                for e in &explain {
+                    println!(
+                        "pruned: {} together with {}: {}",
+                        e["with"],
+                        e["and"],
+                        e["why"].as_str().unwrap_or("")
+                    );
+                }
+                if explain.is_empty() {
+                    println!("pruned: nothing (no two members' conditions contradict each other)");
+                }
+            }
+        }
+        Format::Json => {
+            let combos: Vec<serde_json::Value> = listed
+                .iter()
+                .map(|c| {
+                    serde_json::json!({
+                        "active": c.active, "config": c.config, "overlaps": c.overlaps,
+                        "safety": {"ok": c.violations.is_empty(), "violations": c.violations.iter().map(|v| v.json()).collect::<Vec<_>>()},
+                    })
+                })
+                .collect();
+            let mut doc = serde_json::json!({
+                "count": u64::try_from(total).map(serde_json::Value::from).unwrap_or_else(|_| total.to_string().into()),
+                "combinations": combos,
+                "safety": match &summary {
+                    Some(s) => serde_json::json!({"unsafe": u64::try_from(s.unsafe_sets).unwrap_or(u64::MAX), "by_kind": s.by_kind.iter().map(|(k, n)| (k.to_string(), serde_json::Value::from(u64::try_from(*n).unwrap_or(u64::MAX)))).collect::<serde_json::Map<_, _>>()}),
+                    None => serde_json::Value::Null,
+                },
+            });
+            if a.explain {
+                doc["pruned"] = explain.into();
+            }
+            println!("{doc}");
+        }
+    }
+    if a.deny {
+        return match unsafe_known {
+            Some(0) => EXIT_OK,
+            Some(_) => EXIT_FAILED,
+            None => {
+                eprintln!("error: cannot decide --deny unsafe: {summary_text}");
+                EXIT_INVALID
+            }
+        };
+    }
+    EXIT_OK
 }
 
 fn cmd_tree(

@@ -17,6 +17,7 @@ pub mod allen;
 pub mod check;
 pub mod cli;
 pub mod diag;
+pub mod enumerate;
 pub mod exec;
 pub mod motion;
 pub mod report;

@@ -128,7 +128,7 @@ impl Default for Robot {
             omega_max: 1.5,
             alpha_max: 20.0,
             stiffness: Vector3::new(1000.0, 1000.0, 1000.0),
-            angular_stiffness: Vector3::new(20.0, 20.0, 20.0),
+            angular_stiffness: Vector3::new(0.5, 0.5, 0.5),
             tick_rate: 20.0,
             controller_rate: 1000.0,
             settle_speed: 0.005,

@@ -349,3 +349,42 @@ fn contributions_merge_in_tick_order() {
         "oscillations sum: one term per contribution"
     );
 }
+
+#[test]
+fn scene_graph_relations_follow_the_world() {
+    let world = std::fs::read_to_string(crate::run::root().join("worlds/block.yaml")).unwrap();
+    let tree = |pre: &str| {
+        let mut t = Tree::with_world(
+            &format!(
+                "skill root {{ params {{ robot: Robot, gripper: Gripper, block: Block, target: Cylinder, peg: Peg }} pre {{ {pre} }} children {{ S }} }}"
+            ),
+            &world,
+        );
+        t.tick()
+    };
+    assert_eq!(tree("relation(robot, hasA, gripper)"), S);
+    assert_eq!(tree("relation(block, contain, target)"), S);
+    assert_eq!(tree("relation(gripper, contain, peg)"), S);
+    assert_eq!(
+        tree("relation(block, hasA, target)"),
+        K,
+        "the edge is contain, not hasA"
+    );
+    assert_eq!(
+        tree("relation(target, contain, block)"),
+        K,
+        "containment has a direction"
+    );
+    assert_eq!(
+        tree(
+            "isGrounded(block) isType(target, Cylinder) hasProperty(block, Material) property(= block[Material] \"steel\")"
+        ),
+        S
+    );
+    assert_eq!(tree("property(= block[Material] \"wood\")"), K);
+    // Allen on the believed cuboids: the peg hangs from the gripper, overlapping it on z.
+    assert_eq!(
+        tree("relation(gripper, oz, peg) relation(block, dx, target)"),
+        S
+    );
+}
