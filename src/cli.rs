@@ -587,8 +587,14 @@ fn cmd_enumerate(a: &EnumArgs) -> i32 {
         .or(listing_all.then_some(unsafe_listed));
     match a.format {
         Format::Human => {
+            // Past 2^128 the exact count saturates: say how large instead.
+            let shown = if total == u128::MAX {
+                format!("about 2^{:.1}", an.zdd.count_log2(an.all))
+            } else {
+                total.to_string()
+            };
             println!(
-                "{total} combination{}: {summary_text}",
+                "{shown} combination{}: {summary_text}",
                 if total == 1 { "" } else { "s" }
             );
             for (i, c) in listed.iter().enumerate() {
@@ -665,6 +671,7 @@ fn cmd_enumerate(a: &EnumArgs) -> i32 {
                 .collect();
             let mut doc = serde_json::json!({
                 "count": u64::try_from(total).map(serde_json::Value::from).unwrap_or_else(|_| total.to_string().into()),
+                "count_log2": an.zdd.count_log2(an.all),
                 "combinations": combos,
                 "safety": match &summary {
                     Some(s) => serde_json::json!({"unsafe": u64::try_from(s.unsafe_sets).unwrap_or(u64::MAX), "by_kind": s.by_kind.iter().map(|(k, n)| (k.to_string(), serde_json::Value::from(u64::try_from(*n).unwrap_or(u64::MAX)))).collect::<serde_json::Map<_, _>>()}),

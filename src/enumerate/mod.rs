@@ -161,18 +161,22 @@ fn fail_or_skip(z: &mut Zdd, f: Fam) -> Id {
     }
 }
 
+/// The families of a processor over its children's. Every fold runs from the last
+/// child to the first, so that each join puts a child's family (smaller
+/// variables) in front of the rest's, which costs the child's size only: linear
+/// in the tree, where a left-to-right fold would be quadratic.
 fn processor(z: &mut Zdd, p: &Processor, kids: &[Fam]) -> Fam {
     match p {
         Processor::Serial { .. } => {
-            // Children 1..k-1 succeeded (or are held), child k ends the tick.
-            let (mut ok, mut fail, mut prefix) = (EMPTY, EMPTY, UNIT);
-            for k in kids {
+            // ok: children 1..j all ticked without failing, for some j;
+            // fail: children 1..j-1 succeeded (or are held) and child j failed.
+            let (mut ok, mut fail) = (EMPTY, EMPTY);
+            for k in kids.iter().rev() {
+                let rest = z.union(UNIT, ok);
+                ok = z.join(k.ok, rest);
                 let f = fail_or_skip(z, *k);
-                let stop = z.join(prefix, f);
-                fail = z.union(fail, stop);
-                let run = z.join(prefix, k.ok);
-                ok = z.union(ok, run);
-                prefix = run;
+                let on = z.join(k.ok, fail);
+                fail = z.union(f, on);
             }
             if kids.is_empty() {
                 ok = UNIT;
@@ -184,49 +188,52 @@ fn processor(z: &mut Zdd, p: &Processor, kids: &[Fam]) -> Fam {
             }
         }
         Processor::Selector { .. } => {
-            let (mut ok, mut prefix) = (EMPTY, UNIT);
-            for k in kids {
-                let here = z.join(prefix, k.ok);
-                ok = z.union(ok, here);
+            // ok: children 1..j-1 failed and child j did not; fail: all failed.
+            let (mut ok, mut fail) = (EMPTY, UNIT);
+            for k in kids.iter().rev() {
                 let f = fail_or_skip(z, *k);
-                prefix = z.join(prefix, f);
+                let on = z.join(f, ok);
+                ok = z.union(k.ok, on);
+                fail = z.join(f, fail);
             }
             Fam {
                 ok,
-                fail: prefix,
+                fail,
                 skip: false,
             }
         }
         Processor::Parallel | Processor::ParallelFf => {
+            // ok: every child ran (or, for the cooperative parallel, was skipped);
+            // fail: children 1..j-1 went on and child j failed, so later ones were not ticked.
             let coop = matches!(p, Processor::Parallel);
-            let (mut fail, mut prefix) = (EMPTY, UNIT);
+            let (mut ok, mut fail) = (UNIT, EMPTY);
             let mut all_skip = coop;
-            for k in kids {
-                // The cooperative parallel ignores a skipped child; ParallelFf fails on it.
+            for k in kids.iter().rev() {
                 let fails = if coop { k.fail } else { fail_or_skip(z, *k) };
-                let stop = z.join(prefix, fails);
-                fail = z.union(fail, stop);
                 let goes = if coop && k.skip {
                     z.union(k.ok, UNIT)
                 } else {
                     k.ok
                 };
-                prefix = z.join(prefix, goes);
+                let on = z.join(goes, fail);
+                fail = z.union(fails, on);
+                ok = z.join(goes, ok);
                 all_skip &= k.skip;
             }
             Fam {
-                ok: prefix,
+                ok,
                 fail,
                 skip: all_skip && !kids.is_empty(),
             }
         }
         Processor::ParallelFs => {
-            let (mut any, mut prefix) = (EMPTY, UNIT);
-            for k in kids {
+            // Children 1..j ticked, for some j, each ending any way.
+            let mut any = EMPTY;
+            for k in kids.iter().rev() {
                 let f = fail_or_skip(z, *k);
                 let either = z.union(k.ok, f);
-                prefix = z.join(prefix, either);
-                any = z.union(any, prefix);
+                let rest = z.union(UNIT, any);
+                any = z.join(either, rest);
             }
             Fam {
                 ok: any,

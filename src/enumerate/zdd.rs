@@ -194,6 +194,41 @@ impl Zdd {
         }
     }
 
+    /// log2 of the number of sets of `f`, for families past 2^128 (`-inf` for none).
+    pub fn count_log2(&self, f: Id) -> f64 {
+        let mut memo: HashMap<Id, f64> = HashMap::new();
+        let mut stack = vec![(f, false)];
+        while let Some((id, ready)) = stack.pop() {
+            if memo.contains_key(&id) {
+                continue;
+            }
+            match id {
+                EMPTY => {
+                    memo.insert(id, f64::NEG_INFINITY);
+                }
+                UNIT => {
+                    memo.insert(id, 0.0);
+                }
+                _ => {
+                    let n = self.nodes[id as usize];
+                    if !ready {
+                        stack.extend([(id, true), (n.lo, false), (n.hi, false)]);
+                        continue;
+                    }
+                    let (a, b) = (memo[&n.lo], memo[&n.hi]);
+                    let (hi, lo) = if a > b { (a, b) } else { (b, a) };
+                    let v = if lo == f64::NEG_INFINITY {
+                        hi
+                    } else {
+                        hi + (1.0 + (lo - hi).exp2()).log2()
+                    };
+                    memo.insert(id, v);
+                }
+            }
+        }
+        memo[&f]
+    }
+
     /// Calls `each` with the sets of `f` in order (smaller variables first, a set
     /// before its extensions), until it returns false. Memory is the depth of `f`.
     pub fn each(&self, f: Id, each: &mut dyn FnMut(&[u32]) -> bool) {

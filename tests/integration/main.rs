@@ -5,6 +5,7 @@ mod bad_input;
 mod cli;
 mod corpus;
 mod docs;
+mod enumerate;
 mod fig6;
 mod grammar;
 mod properties;
