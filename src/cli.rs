@@ -347,50 +347,78 @@ struct RunArgs {
     format: Format,
 }
 
-fn cmd_run(a: &RunArgs) -> i32 {
-    let mut checked = check::check_path(
-        &a.file,
+/// Checks a skill file and finds its root; on failure prints why and gives the exit code.
+fn checked_root(
+    file: &std::path::Path,
+    skill: &Option<String>,
+) -> Result<(Checked, crate::check::SkillId), i32> {
+    let checked = check::check_path(
+        file,
         &check::Options {
-            skill: a.skill.clone(),
+            skill: skill.clone(),
         },
     );
     if !checked.is_valid() {
         print_diagnostics(&checked);
         eprintln!(
             "error: {} is not valid: {}",
-            a.file.display(),
+            file.display(),
             plural(checked.errors(), "error")
         );
-        return EXIT_INVALID;
+        return Err(EXIT_INVALID);
     }
-    let Some(root) = checked.program.root else {
-        eprintln!(
-            "error: {} is a library and has no root; pick the skill to run with `--skill NAME`",
-            a.file.display()
-        );
-        return EXIT_INVALID;
-    };
-    let world = match crate::world::file::load(&a.world, &a.sets, &mut checked.sources) {
-        Ok(w) => w,
-        Err(d) => {
-            checked.diags = d;
-            print_diagnostics(&checked);
-            eprintln!("error: the world {} is not valid", a.world.display());
-            return EXIT_INVALID;
-        }
-    };
-    let mut exec = match crate::exec::build(&checked.program, root, &world) {
-        Ok(e) => e,
-        Err(d) => {
-            checked.diags = d;
-            print_diagnostics(&checked);
+    match checked.program.root {
+        Some(root) => Ok((checked, root)),
+        None => {
             eprintln!(
-                "error: {} does not ground in {}",
-                a.file.display(),
-                a.world.display()
+                "error: {} is a library and has no root; pick a skill with `--skill NAME`",
+                file.display()
             );
-            return EXIT_INVALID;
+            Err(EXIT_INVALID)
         }
+    }
+}
+
+/// Loads a world file into the checked file's sources, so that its diagnostics render too.
+fn load_world(
+    path: &std::path::Path,
+    sets: &[String],
+    checked: &mut Checked,
+) -> Result<crate::world::World, i32> {
+    crate::world::file::load(path, sets, &mut checked.sources).map_err(|d| {
+        checked.diags = d;
+        print_diagnostics(checked);
+        eprintln!("error: the world {} is not valid", path.display());
+        EXIT_INVALID
+    })
+}
+
+/// Expands and grounds the tree under `root` in `world`.
+fn build_exec(
+    checked: &mut Checked,
+    root: crate::check::SkillId,
+    world: &crate::world::World,
+) -> Result<crate::exec::Executor, i32> {
+    crate::exec::build(&checked.program, root, world).map_err(|d| {
+        checked.diags = d;
+        print_diagnostics(checked);
+        eprintln!("error: the tree does not ground in the world");
+        EXIT_INVALID
+    })
+}
+
+fn cmd_run(a: &RunArgs) -> i32 {
+    let (mut checked, root) = match checked_root(&a.file, &a.skill) {
+        Ok(x) => x,
+        Err(code) => return code,
+    };
+    let world = match load_world(&a.world, &a.sets, &mut checked) {
+        Ok(w) => w,
+        Err(code) => return code,
+    };
+    let mut exec = match build_exec(&mut checked, root, &world) {
+        Ok(e) => e,
+        Err(code) => return code,
     };
     let max_time = match a.max_time {
         Some(t) if t.is_finite() && t >= 0.0 => t,
@@ -488,48 +516,22 @@ const SUMMARY_BUDGET: usize = 2_000_000;
 
 fn cmd_enumerate(a: &EnumArgs) -> i32 {
     use crate::enumerate;
-    let mut checked = check::check_path(
-        &a.file,
-        &check::Options {
-            skill: a.skill.clone(),
-        },
-    );
-    if !checked.is_valid() {
-        print_diagnostics(&checked);
-        eprintln!(
-            "error: {} is not valid: {}",
-            a.file.display(),
-            plural(checked.errors(), "error")
-        );
-        return EXIT_INVALID;
-    }
-    let Some(root) = checked.program.root else {
-        eprintln!(
-            "error: {} is a library and has no root; pick the skill with `--skill NAME`",
-            a.file.display()
-        );
-        return EXIT_INVALID;
+    let (mut checked, root) = match checked_root(&a.file, &a.skill) {
+        Ok(x) => x,
+        Err(code) => return code,
     };
     let world = match &a.world {
-        Some(w) => match crate::world::file::load(w, &[], &mut checked.sources) {
+        Some(w) => match load_world(w, &[], &mut checked) {
             Ok(w) => Some(w),
-            Err(d) => {
-                checked.diags = d;
-                print_diagnostics(&checked);
-                return EXIT_INVALID;
-            }
+            Err(code) => return code,
         },
         None => None,
     };
     let stand_in = enumerate::stand_in_world(&checked.program);
     let w = world.as_ref().unwrap_or(&stand_in);
-    let mut ex = match crate::exec::build(&checked.program, root, w) {
+    let mut ex = match build_exec(&mut checked, root, w) {
         Ok(e) => e,
-        Err(d) => {
-            checked.diags = d;
-            print_diagnostics(&checked);
-            return EXIT_INVALID;
-        }
+        Err(code) => return code,
     };
     let an = enumerate::analyse(&ex, world.as_ref());
     let total = an.zdd.count(an.all);
