@@ -60,7 +60,7 @@ enum Command {
         #[arg(long, value_name = "N", default_value_t = 0)]
         seed: u64,
         /// `free`: the MG in free space with scripted disturbances.
-        #[arg(long, value_enum, default_value_t = RuntimeKind::Free)]
+        #[arg(long, value_enum, default_value_t = RuntimeKind::Rapier)]
         runtime: RuntimeKind,
         /// Simulated seconds before the run times out (default: the world's `robot.max_time`).
         #[arg(long, value_name = "SECONDS")]
@@ -122,6 +122,8 @@ enum Deny {
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq)]
 enum RuntimeKind {
+    /// Contact physics (rapier3d-f64): the MG drives a body that holds the workpiece.
+    Rapier,
     /// The motion generator in free space; disturbances and sensed values from the world's script.
     Free,
 }
@@ -428,8 +430,15 @@ fn cmd_run(a: &RunArgs) -> i32 {
         }
         None => world.robot.max_time,
     };
-    let mut runtime = match a.runtime {
-        RuntimeKind::Free => crate::runtime::free::Free::new(&world),
+    let mut runtime: Box<dyn crate::runtime::Runtime> = match a.runtime {
+        RuntimeKind::Free => Box::new(crate::runtime::free::Free::new(&world)),
+        RuntimeKind::Rapier => match crate::runtime::rapier::Rapier::new(&world) {
+            Ok(r) => Box::new(r),
+            Err(why) => {
+                eprintln!("error: the world cannot be simulated: {why}");
+                return EXIT_INVALID;
+            }
+        },
     };
     let mut trace = match &a.trace {
         None => None,
@@ -451,7 +460,7 @@ fn cmd_run(a: &RunArgs) -> i32 {
         }
     };
     let mut write_error = None;
-    let report = crate::sim::run(&mut exec, &world, &mut runtime, max_time, &mut |row| {
+    let report = crate::sim::run(&mut exec, &world, runtime.as_mut(), max_time, &mut |row| {
         if let Some(t) = &mut trace
             && let Err(e) = t.row(row)
         {
@@ -489,7 +498,7 @@ fn cmd_run(a: &RunArgs) -> i32 {
                 "ticks": report.ticks,
                 "final_position": [p.x, p.y, p.z],
                 "max_force": report.max_force,
-                "runtime": "free",
+                "runtime": match a.runtime { RuntimeKind::Free => "free", RuntimeKind::Rapier => "rapier" },
                 "seed": a.seed,
             })
         ),

@@ -8,17 +8,17 @@
 robot:
   ee: gripper            # the object the motion generator drives
   mass: 2 kg             # apparent end-effector mass m
-  inertia: 0.05          # kg m^2, apparent rotational inertia
+  inertia: 0.5           # kg m^2, apparent rotational inertia
   v_max: 0.1 m/s         # b = m a_max / (2 v_max) = 1000 N s/m: Push's 80 N descends at 8 cm/s
   a_max: 100 m/s^2       # F_max = m a_max / 2 = 100 N, above Push's 80 N
   omega_max: 1.5         # rad/s
-  alpha_max: 20          # rad/s^2
+  alpha_max: 1000        # rad/s^2: b_rot = I alpha_max / (2 omega_max) = 166.7 N m s/rad
   stiffness: [1000, 1000, 1000]        # N/m; under-damping bound b^2/4m = 125000 N/m
-  angular_stiffness: [0.5, 0.5, 0.5]   # N m/rad; bound 0.55 N m/rad
+  angular_stiffness: [2000, 2000, 2000]   # N m/rad: a stiff wrist; bound b_rot^2/4I = 13889 N m/rad
   tick_rate: 20 Hz       # the paper's eBT rate
   controller_rate: 1000 Hz
   settle_speed: 2 mm/s
-  max_time: 30 s
+  max_time: 60 s
   tolerance: 1 mm        # Allen endpoints closer than this are equal
 
 objects:
@@ -35,7 +35,7 @@ objects:
     parent: table
     position: [0.5, 0, 0.075]          # 10 cm high block on the table top
     size: [0.2, 0.2, 0.1]
-    body: { kind: fixed, shape: bore, radius: 10.2 mm, height: 40 mm }
+    body: { kind: fixed, shape: bore, radius: 10.2 mm, height: 40 mm, chamfer: 3 mm }
     properties: { Material: steel }
 
   hole:                                 # the target: the tool point's pose when seated
@@ -52,11 +52,11 @@ objects:
     parent: hole
     size: [0.02, 0.02, 0.02]
 
-  approach_zone:                        # Shake: from 1 cm below the rim to 4 cm above it
+  approach_zone:                        # Shake: the tool point from 1 cm below the rim contact to 4 cm above it
     id: -1
     type: Region
     parent: hole
-    position: [0, 0, 0.065]
+    position: [0, 0, 0.055]
     size: [0.2, 0.2, 0.05]
 
   far_zone:                             # CheckCollision: more than 8 cm above the rim
@@ -84,7 +84,7 @@ objects:
     type: Gripper
     parent: robot
     relation: hasA
-    position: [0.512, -0.008, 0.3]      # starts 12 mm and 8 mm off the hole's axis, 30 cm up
+    position: [0.512, -0.008, 0.5]      # starts 12 mm and 8 mm off the hole axis, 50 cm up
     size: [0.01, 0.01, 0.01]            # the tool point
 
   peg:

@@ -5,7 +5,9 @@
 //! in free space with the world file's scripted disturbances; the contact
 //! runtime (rapier) is the next one.
 
+pub mod convert;
 pub mod free;
+pub mod rapier;
 
 use nalgebra::Vector3;
 

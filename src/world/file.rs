@@ -99,6 +99,7 @@ struct BodyDef {
     friction: Option<Num>,
     radius: Option<Num>,
     height: Option<Num>,
+    chamfer: Option<Num>,
 }
 
 #[derive(Deserialize, Debug, Clone)]
@@ -363,6 +364,7 @@ fn apply_set(raw: &mut WorldFile, set: &str) -> Result<(), Diagnostic> {
                                 "friction" => &mut b.friction,
                                 "radius" => &mut b.radius,
                                 "height" => &mut b.height,
+                                "chamfer" => &mut b.chamfer,
                                 _ => {
                                     return Err(bad(format!(
                                         "a body has no numeric field `{what}`"
@@ -927,6 +929,10 @@ impl Validator<'_> {
                 .height
                 .as_ref()
                 .map(|h| self.num(h, Dim::LENGTH, "height")),
+            chamfer: b
+                .chamfer
+                .as_ref()
+                .map(|h| self.num(h, Dim::LENGTH, "chamfer")),
         }
     }
 }

@@ -67,6 +67,8 @@ pub struct Body {
     pub friction: f64,
     pub radius: Option<f64>,
     pub height: Option<f64>,
+    /// A bore's 45-degree chamfer at its rim (m).
+    pub chamfer: Option<f64>,
 }
 
 #[derive(Clone, Debug)]

@@ -216,14 +216,26 @@ fn every_shipped_skill_runs_on_the_block_world() {
         {
             continue;
         }
-        let world = if f.ends_with("guarded_motion.skill") {
-            touched.to_str().unwrap().to_string()
-        } else {
-            "worlds/block.yaml".to_string()
-        };
-        let run = ebt(&["run", &f, "--world", &world, "--format", "json"]);
-        assert_eq!(run.code, 0, "{f}: {}{}", run.stdout, run.stderr);
-        let doc: serde_json::Value = serde_json::from_str(&run.stdout).unwrap();
-        assert_eq!(doc["outcome"], "success", "{f}");
+        for runtime in ["rapier", "free"] {
+            let world = if runtime == "free" && f.ends_with("guarded_motion.skill") {
+                touched.to_str().unwrap().to_string()
+            } else {
+                "worlds/block.yaml".to_string()
+            };
+            let run = ebt(&[
+                "run",
+                &f,
+                "--world",
+                &world,
+                "--runtime",
+                runtime,
+                "--format",
+                "json",
+            ]);
+            assert_eq!(run.code, 0, "{f} ({runtime}): {}{}", run.stdout, run.stderr);
+            let doc: serde_json::Value = serde_json::from_str(&run.stdout).unwrap();
+            assert_eq!(doc["outcome"], "success", "{f}");
+            assert_eq!(doc["runtime"], runtime);
+        }
     }
 }

@@ -17,9 +17,12 @@ fn run(script: &str, extra: &[&str]) -> (i32, String, Vec<Tick>) {
     let base = std::fs::read_to_string(root().join("worlds/block.yaml")).unwrap();
     std::fs::write(&world, format!("{base}\n{script}")).unwrap();
     let trace = dir.join("trace.csv");
+    // The contact-free runtime: the scripted force is the only one.
     let mut args = vec![
         "run",
         "skills/insert.skill",
+        "--runtime",
+        "free",
         "--world",
         world.to_str().unwrap(),
         "--trace",
@@ -94,16 +97,16 @@ fn optional_branches_neither_abort_nor_end_the_task_and_done_ends_it() {
 #[test]
 fn shake_contributes_only_while_its_conditions_hold() {
     let (code, out, ticks) = run(
-        "script:\n  - { at: 1.5 s, for: 0.3 s, object: gripper, property: ForceNorm, value: 15 N }\n",
+        "script:\n  - { at: 3.9 s, for: 0.3 s, object: gripper, property: ForceNorm, value: 15 N }\n",
         &[],
     );
     assert_eq!(code, 0, "{out}");
-    // Approach zone on z: the gripper's 1 cm box inside [0.16, 0.21] with 1 mm tolerance.
-    let in_zone = |z: f64| z - 0.005 > 0.161 && z + 0.005 < 0.209;
-    let near_edge = |z: f64| [0.166, 0.204].iter().any(|e| (z - e).abs() < 1e-4);
+    // Approach zone on z: the gripper's 1 cm box inside [0.15, 0.20] with 1 mm tolerance.
+    let in_zone = |z: f64| z - 0.005 > 0.151 && z + 0.005 < 0.199;
+    let near_edge = |z: f64| [0.156, 0.194].iter().any(|e| (z - e).abs() < 1e-4);
     let mut shaken = 0;
     for t in &ticks {
-        let forced = t.t >= 1.5 - 1e-9 && t.t < 1.8 - 1e-9;
+        let forced = t.t >= 3.9 - 1e-9 && t.t < 4.2 - 1e-9;
         if near_edge(t.z) {
             continue;
         }
@@ -156,7 +159,7 @@ fn check_collision_holds_its_retreat_through_the_whole_wait() {
 #[test]
 fn the_same_inputs_give_the_same_trace_bytes() {
     let dir = tempdir();
-    let script = "script:\n  - { at: 1.5 s, for: 0.3 s, object: gripper, property: ForceNorm, value: 15 N }\n";
+    let script = "script:\n  - { at: 3.9 s, for: 0.3 s, object: gripper, property: ForceNorm, value: 15 N }\n";
     let world = dir.join("w.yaml");
     std::fs::write(
         &world,

@@ -8,6 +8,7 @@ mod docs;
 mod enumerate;
 mod fig6;
 mod grammar;
+mod physics;
 mod properties;
 mod run;
 mod semantics;

@@ -1,0 +1,20 @@
+//! The one place where nalgebra (the project's math) meets glam (rapier's, since 0.32).
+
+use nalgebra::{Isometry3, UnitQuaternion, Vector3};
+use rapier3d_f64::math::{Pose, Rotation, Vector};
+
+pub fn vec(v: &Vector3<f64>) -> Vector {
+    Vector::new(v.x, v.y, v.z)
+}
+
+pub fn na_vec(v: Vector) -> Vector3<f64> {
+    Vector3::new(v.x, v.y, v.z)
+}
+
+pub fn pose(p: &Isometry3<f64>) -> Pose {
+    (*p).into()
+}
+
+pub fn na_rot(r: &Rotation) -> UnitQuaternion<f64> {
+    (*r).into()
+}
