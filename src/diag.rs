@@ -268,10 +268,23 @@ const MAX_DRAWN_LINE: usize = 240;
 
 /// Renders one diagnostic in the manner of rustc, through miette's graphical handler.
 pub fn render_human(sources: &SourceMap, diag: &Diagnostic, style: Style) -> String {
-    if !drawable(sources, diag) {
-        return render_excerpt(sources, diag);
+    // Spans from other parsers (YAML) may fall inside a character: widen them to whole ones.
+    let mut diag = diag.clone();
+    for l in &mut diag.labels {
+        let text = &sources.get(l.span.file()).text;
+        let (mut a, mut b) = ((l.span.start as usize).min(text.len()), (l.span.end as usize).min(text.len()));
+        while !text.is_char_boundary(a) {
+            a -= 1;
+        }
+        while !text.is_char_boundary(b) {
+            b += 1;
+        }
+        l.span = Span::new(l.span.file(), a, b.max(a));
     }
-    render_miette(sources, diag, style)
+    if !drawable(sources, &diag) {
+        return render_excerpt(sources, &diag);
+    }
+    render_miette(sources, &diag, style)
 }
 
 /// Whether every line miette would draw (the labelled lines and one either side) is short, plain text.

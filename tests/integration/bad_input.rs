@@ -135,7 +135,8 @@ fn fuzz_regressions_end_in_a_diagnostic() {
     for entry in std::fs::read_dir(&dir).unwrap() {
         let path = entry.unwrap().path();
         n += 1;
-        let run = ebt(&["check", path.to_str().unwrap()]);
+        let p = path.to_str().unwrap();
+        let run = if p.ends_with(".yaml") { ebt(&["check", "skills/insert.skill", "--world", p]) } else { ebt(&["check", p]) };
         assert!(
             run.code == 0 || run.code == 2,
             "{}: exit {}\n{}",
