@@ -95,6 +95,37 @@ enum Command {
         #[arg(long, value_enum, default_value_t = Format::Human)]
         format: Format,
     },
+    /// Monte-Carlo: run the tree many times with a world value drawn per trial; success rates per bin.
+    Sweep {
+        file: PathBuf,
+        #[arg(long, value_name = "WORLD")]
+        world: PathBuf,
+        /// The world value to vary and its range: `block.error.position.x=0..5mm`.
+        #[arg(long, value_name = "KEY=FROM..TO")]
+        vary: String,
+        /// Bin edges within the range, comma-separated: `0,1mm,2mm,5mm`.
+        #[arg(long, value_name = "EDGES")]
+        bins: String,
+        /// Trials per bin.
+        #[arg(long, value_name = "N", default_value_t = 20)]
+        trials: usize,
+        #[arg(long, value_name = "N", default_value_t = 0)]
+        seed: u64,
+        /// Threads; the result does not depend on it (default: the machine's cores).
+        #[arg(long, value_name = "N")]
+        jobs: Option<usize>,
+        #[arg(long, value_name = "NAME")]
+        skill: Option<String>,
+        /// Fixed overrides for every trial.
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        sets: Vec<String>,
+        #[arg(long, value_enum, default_value_t = RuntimeKind::Rapier)]
+        runtime: RuntimeKind,
+        #[arg(long, value_name = "SECONDS")]
+        max_time: Option<f64>,
+        #[arg(long, value_enum, default_value_t = Format::Human)]
+        format: Format,
+    },
     /// Draw the tree of a skill file (the paper's Fig. 6 as text or Graphviz).
     Tree {
         file: PathBuf,
@@ -215,6 +246,36 @@ pub fn main(args: impl IntoIterator<Item = impl Into<OsString> + Clone>) -> i32 
                     EXIT_INVALID
                 }
             }
+        }
+        Command::Sweep {
+            file,
+            world,
+            vary,
+            bins,
+            trials,
+            seed,
+            jobs,
+            skill,
+            sets,
+            runtime,
+            max_time,
+            format,
+        } => {
+            let a = SweepArgs {
+                file,
+                world,
+                vary,
+                bins,
+                trials,
+                seed,
+                jobs,
+                skill,
+                sets,
+                runtime,
+                max_time,
+                format,
+            };
+            cmd_sweep(&a)
         }
         Command::Tree {
             file,
@@ -704,6 +765,142 @@ fn cmd_enumerate(a: &EnumArgs) -> i32 {
                 EXIT_INVALID
             }
         };
+    }
+    EXIT_OK
+}
+
+struct SweepArgs {
+    file: PathBuf,
+    world: PathBuf,
+    vary: String,
+    bins: String,
+    trials: usize,
+    seed: u64,
+    jobs: Option<usize>,
+    skill: Option<String>,
+    sets: Vec<String>,
+    runtime: RuntimeKind,
+    max_time: Option<f64>,
+    format: Format,
+}
+
+fn cmd_sweep(a: &SweepArgs) -> i32 {
+    let bad = |why: String| {
+        eprintln!("error: {why}");
+        EXIT_INVALID
+    };
+    let num = |t: &str| crate::world::file::parse_quantity(t).map(|(v, _)| v);
+    let Some((key, range)) = a.vary.split_once('=') else {
+        return bad(format!("--vary takes KEY=FROM..TO, not `{}`", a.vary));
+    };
+    let Some((from, to)) = range.split_once("..") else {
+        return bad(format!("--vary takes KEY=FROM..TO, not `{}`", a.vary));
+    };
+    let (from, to) = match (num(from), num(to)) {
+        (Ok(f), Ok(t)) if f < t => (f, t),
+        _ => {
+            return bad(format!(
+                "--vary: `{range}` is not a range FROM..TO with FROM < TO"
+            ));
+        }
+    };
+    let edges: Result<Vec<f64>, String> = a.bins.split(',').map(num).collect();
+    let edges = match edges {
+        Ok(e) if e.len() >= 2 && e.windows(2).all(|w| w[0] < w[1]) => e,
+        _ => {
+            return bad(format!(
+                "--bins takes at least two increasing edges, not `{}`",
+                a.bins
+            ));
+        }
+    };
+    if edges[0] < from - 1e-12 || edges[edges.len() - 1] > to + 1e-12 {
+        return bad(format!(
+            "--bins {} lie outside the range {from}..{to}",
+            a.bins
+        ));
+    }
+    if a.trials == 0 {
+        return bad("--trials must be at least 1".into());
+    }
+    let (mut checked, root) = match checked_root(&a.file, &a.skill) {
+        Ok(x) => x,
+        Err(code) => return code,
+    };
+    // Load once to report a broken world with positions; trials re-parse the same text.
+    if let Err(code) = load_world(&a.world, &a.sets, &mut checked) {
+        return code;
+    }
+    let text = std::fs::read_to_string(&a.world).unwrap_or_default();
+    let file = crate::diag::FileId(checked.sources.len() as u32 - 1);
+    let plan = crate::sweep::Plan {
+        program: &checked.program,
+        root,
+        world_text: &text,
+        world_file: file,
+        sets: &a.sets,
+        key,
+        edges: &edges,
+        trials: a.trials,
+        seed: a.seed,
+        runtime: match a.runtime {
+            RuntimeKind::Rapier => crate::sweep::RuntimeKind::Rapier,
+            RuntimeKind::Free => crate::sweep::RuntimeKind::Free,
+        },
+        max_time: a.max_time,
+    };
+    if let Err(d) = crate::sweep::template(&plan) {
+        checked.diags = d;
+        print_diagnostics(&checked);
+        return EXIT_INVALID;
+    }
+    let jobs = a
+        .jobs
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    let total = (edges.len() - 1) * a.trials;
+    let bar = if std::io::stderr().is_terminal() {
+        indicatif::ProgressBar::new(total as u64)
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    let started = std::time::Instant::now();
+    let bins = match crate::sweep::run(&plan, jobs, &|| bar.inc(1)) {
+        Ok(b) => b,
+        Err(why) => return bad(format!("a trial could not run: {why}")),
+    };
+    bar.finish_and_clear();
+    let wall = started.elapsed().as_secs_f64();
+    match a.format {
+        Format::Human => {
+            println!(
+                "{key}: {} trials per bin, seed {}, {jobs} jobs, {wall:.1} s",
+                a.trials, a.seed
+            );
+            println!(
+                "{:>12} {:>12} {:>7} {:>10} {:>6}",
+                "from", "to", "trials", "successes", "rate"
+            );
+            for b in &bins {
+                println!(
+                    "{:>12} {:>12} {:>7} {:>10} {:>5.0}%",
+                    format!("{}", b.from),
+                    format!("{}", b.to),
+                    b.trials,
+                    b.successes,
+                    100.0 * b.successes as f64 / b.trials as f64
+                );
+            }
+        }
+        Format::Json => {
+            let bins: Vec<serde_json::Value> = bins
+                .iter()
+                .map(|b| serde_json::json!({"from": b.from, "to": b.to, "trials": b.trials, "successes": b.successes, "timeouts": b.timeouts}))
+                .collect();
+            println!(
+                "{}",
+                serde_json::json!({"key": key, "bins": bins, "seed": a.seed, "trials": a.trials})
+            );
+        }
     }
     EXIT_OK
 }

@@ -272,7 +272,10 @@ pub fn render_human(sources: &SourceMap, diag: &Diagnostic, style: Style) -> Str
     let mut diag = diag.clone();
     for l in &mut diag.labels {
         let text = &sources.get(l.span.file()).text;
-        let (mut a, mut b) = ((l.span.start as usize).min(text.len()), (l.span.end as usize).min(text.len()));
+        let (mut a, mut b) = (
+            (l.span.start as usize).min(text.len()),
+            (l.span.end as usize).min(text.len()),
+        );
         while !text.is_char_boundary(a) {
             a -= 1;
         }

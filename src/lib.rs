@@ -24,6 +24,7 @@ pub mod report;
 pub mod runtime;
 pub mod sensed;
 pub mod sim;
+pub mod sweep;
 pub mod syntax;
 pub mod units;
 pub mod world;

@@ -136,7 +136,11 @@ fn fuzz_regressions_end_in_a_diagnostic() {
         let path = entry.unwrap().path();
         n += 1;
         let p = path.to_str().unwrap();
-        let run = if p.ends_with(".yaml") { ebt(&["check", "skills/insert.skill", "--world", p]) } else { ebt(&["check", p]) };
+        let run = if p.ends_with(".yaml") {
+            ebt(&["check", "skills/insert.skill", "--world", p])
+        } else {
+            ebt(&["check", p])
+        };
         assert!(
             run.code == 0 || run.code == 2,
             "{}: exit {}\n{}",

@@ -12,3 +12,4 @@ mod physics;
 mod properties;
 mod run;
 mod semantics;
+mod sweep;
