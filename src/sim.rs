@@ -126,7 +126,7 @@ pub fn run(
         if t >= max_time - 1e-9 {
             return end(
                 Outcome::Timeout,
-                format!("still running after {max_time} s"),
+                format!("the time limit of {max_time} s passed"),
             );
         }
         for _ in 0..steps {
