@@ -360,15 +360,10 @@ impl Builder<'_> {
         }
     }
 
-    /// A fact to decide after grounding, kept as `Fixed` with its index for now.
+    /// A fact to decide once the objects are grounded.
     fn placeholder(&mut self, f: Fact) -> Cond {
         self.facts.push(f);
-        Cond::Sensed {
-            slot: u32::MAX,
-            what: Sensed::Speed,
-            op: Cmp::Eq,
-            value: (self.facts.len() - 1) as f64,
-        }
+        Cond::Pending(self.facts.len() as u32 - 1)
     }
 
     fn ground(&mut self) {
@@ -474,13 +469,8 @@ impl Builder<'_> {
         let decided: Vec<bool> = self.facts.iter().map(|f| self.decide(f)).collect();
         for node in &mut self.nodes {
             for c in node.pre.iter_mut().chain(node.post.iter_mut()) {
-                if let Cond::Sensed {
-                    slot: u32::MAX,
-                    value,
-                    ..
-                } = c.cond
-                {
-                    c.cond = Cond::Fixed(decided[value as usize]);
+                if let Cond::Pending(i) = c.cond {
+                    c.cond = Cond::Fixed(decided[i as usize]);
                 }
             }
         }

@@ -87,6 +87,8 @@ pub enum Cond {
         axis: Axis,
         src: u32,
     },
+    /// A fact of the grounding, by index, while the tree is built; replaced by `Fixed` before it runs.
+    Pending(u32),
 }
 
 #[derive(Clone, Debug)]

@@ -7,6 +7,8 @@ use super::*;
 fn holds(c: &CondInst, ex: &Executor, ctx: &Ctx) -> bool {
     let v = match &c.cond {
         Cond::Fixed(b) => *b,
+        // `build` decides every pending fact before the tree runs.
+        Cond::Pending(_) => false,
         Cond::Sensed {
             slot,
             what,
