@@ -23,6 +23,8 @@ const FORCE_WINDOW: usize = 50;
 
 pub struct Rapier {
     world: PhysicsWorld,
+    /// Each object's body, if it has one of its own (not grasped).
+    bodies: Vec<Option<RigidBodyHandle>>,
     ee: RigidBodyHandle,
     robot: Robot,
     v_prev: Vector3<f64>,
@@ -165,9 +167,14 @@ impl Rapier {
                     Vector::splat(robot.inertia),
                 )),
         );
+        // Grasped: the end effector's subtree, but for parts that hang on a joint.
+        let jointed: Vec<usize> = world.joints.iter().map(|j| j.child).collect();
         let moving = |o: usize| {
             let mut at = Some(o);
             while let Some(a) = at {
+                if jointed.contains(&a) {
+                    return false;
+                }
                 if a == ee_obj {
                     return true;
                 }
@@ -175,6 +182,8 @@ impl Rapier {
             }
             false
         };
+        let mut handles: Vec<Option<(RigidBodyHandle, Isometry3<f64>)>> =
+            vec![None; world.objects.len()];
         for (i, o) in world.objects.iter().enumerate() {
             let Some(body) = &o.body else { continue };
             let parts = shape_of(&o.name, body.shape, &o.size, body)?;
@@ -183,18 +192,62 @@ impl Rapier {
                 let local = ee_pose.inverse() * truth[i];
                 let c = collider(parts, &local).friction(body.friction).density(0.0);
                 pw.insert_collider(c, Some(ee));
+                handles[i] = Some((ee, local));
             } else {
                 let c = collider(parts, &Isometry3::identity()).friction(body.friction);
                 let b = match body.kind {
                     BodyKind::Fixed => RigidBodyBuilder::fixed(),
-                    BodyKind::Dynamic => RigidBodyBuilder::dynamic(),
+                    BodyKind::Dynamic => RigidBodyBuilder::dynamic().can_sleep(false),
                 };
                 let h = pw.insert_body(b.pose(convert::pose(&truth[i])));
                 pw.insert_collider(c.mass(body.mass), Some(h));
+                handles[i] = Some((h, Isometry3::identity()));
             }
         }
+        for j in &world.joints {
+            let (Some((b1, in1)), Some((b2, in2))) = (handles[j.parent], handles[j.child]) else {
+                return Err(format!(
+                    "the joint between `{}` and `{}` needs both bodies",
+                    world.objects[j.parent].name, world.objects[j.child].name
+                ));
+            };
+            // The pivot and the axis, in each body's own frame.
+            let pivot = truth[j.parent] * nalgebra::Point3::from(j.anchor);
+            let a1 = in1 * nalgebra::Point3::from(j.anchor);
+            let a2 = (truth[j.child] * in2).inverse() * pivot;
+            let axis_world = truth[j.parent].rotation * j.axis;
+            let axis1 = in1.rotation * j.axis;
+            let axis2 = (truth[j.child] * in2).rotation.inverse() * axis_world;
+            let joint: GenericJoint = match j.kind {
+                crate::world::JointKind::Revolute => {
+                    let mut b = RevoluteJointBuilder::new(convert::vec(&axis1))
+                        .local_anchor1(convert::vec(&a1.coords))
+                        .local_anchor2(convert::vec(&a2.coords))
+                        .contacts_enabled(false);
+                    if j.friction > 0.0 {
+                        // Pin friction: a motor holding zero speed with this factor.
+                        b = b.motor_velocity(0.0, j.friction);
+                    }
+                    let mut g: GenericJoint = b.build().into();
+                    g.set_local_axis2(convert::vec(&axis2));
+                    g
+                }
+                crate::world::JointKind::Spherical => SphericalJointBuilder::new()
+                    .local_anchor1(convert::vec(&a1.coords))
+                    .local_anchor2(convert::vec(&a2.coords))
+                    .contacts_enabled(false)
+                    .build()
+                    .into(),
+            };
+            pw.insert_impulse_joint(b1, b2, joint);
+        }
+        let bodies = handles
+            .iter()
+            .map(|h| h.filter(|(b, _)| *b != ee).map(|(b, _)| b))
+            .collect();
         Ok(Rapier {
             world: pw,
+            bodies,
             ee,
             robot,
             v_prev: Vector3::zeros(),
@@ -202,6 +255,18 @@ impl Rapier {
             window: vec![(Vector3::zeros(), Vector3::zeros()); FORCE_WINDOW],
             next: 0,
         })
+    }
+}
+
+impl Rapier {
+    /// The true pose of an object that has a body of its own (for tests and plots).
+    pub fn pose_of(&self, object: usize) -> Option<Isometry3<f64>> {
+        let h = (*self.bodies.get(object)?)?;
+        let b = &self.world.bodies[h];
+        Some(Isometry3::from_parts(
+            nalgebra::Translation3::from(convert::na_vec(b.translation())),
+            convert::na_rot(b.rotation()),
+        ))
     }
 }
 

@@ -44,6 +44,19 @@ struct WorldFile {
     /// Named values the physics reads (e.g. `misalignment`), overridable with `--set`.
     #[serde(default)]
     values: IndexMap<String, Num>,
+    #[serde(default)]
+    joints: Vec<Spanned<JointDef>>,
+}
+
+#[derive(Deserialize, Debug)]
+#[serde(deny_unknown_fields)]
+struct JointDef {
+    kind: Spanned<String>,
+    parent: Spanned<String>,
+    child: Spanned<String>,
+    anchor: Option<Vec3>,
+    axis: Option<Vec3>,
+    friction: Option<Num>,
 }
 
 #[derive(Deserialize, Debug, Default)]
@@ -865,7 +878,103 @@ impl Validator<'_> {
                 (k.clone(), x)
             })
             .collect();
-        World::new(objects, robot, ee, script, values)
+        let mut joints = Vec::new();
+        for j in &raw.joints {
+            if let Some(joint) = self.joint(&j.value, &index, &objects) {
+                joints.push(joint);
+            }
+        }
+        let mut world = World::new(objects, robot, ee, script, values);
+        world.joints = joints;
+        world
+    }
+
+    /// A joint between two objects with bodies; the child swings, so it must be dynamic.
+    fn joint(
+        &mut self,
+        j: &JointDef,
+        index: &IndexMap<&str, usize>,
+        objects: &[Object],
+    ) -> Option<Joint> {
+        let kind = match j.kind.value.as_str() {
+            "revolute" => JointKind::Revolute,
+            "spherical" => JointKind::Spherical,
+            other => {
+                self.err(
+                    &j.kind.referenced,
+                    "bad-joint",
+                    format!("`{other}` is not a joint kind"),
+                    "write `revolute` or `spherical`",
+                );
+                return None;
+            }
+        };
+        let end = |n: &Spanned<String>, this: &mut Self| -> Option<usize> {
+            match index.get(n.value.as_str()) {
+                Some(&i) if objects[i].body.is_some() => Some(i),
+                Some(_) => {
+                    this.err(
+                        &n.referenced,
+                        "joint-body",
+                        format!("`{}` has no body to join", n.value),
+                        "a joint connects two objects with a `body`",
+                    );
+                    None
+                }
+                None => {
+                    let near = crate::check::suggest::did_you_mean(&n.value, index.keys().copied());
+                    this.err(
+                        &n.referenced,
+                        "joint-body",
+                        format!("the joint names `{}`, which is not an object", n.value),
+                        near.as_deref().unwrap_or("name two objects of this world"),
+                    );
+                    None
+                }
+            }
+        };
+        let (parent, child) = (end(&j.parent, self), end(&j.child, self));
+        let (parent, child) = (parent?, child?);
+        if parent == child
+            || objects[child]
+                .body
+                .as_ref()
+                .is_some_and(|b| b.kind != BodyKind::Dynamic)
+        {
+            self.err(
+                &j.child.referenced,
+                "joint-body",
+                format!(
+                    "the joint's child `{}` must be a dynamic body other than its parent",
+                    j.child.value
+                ),
+                "the child is the part that swings",
+            );
+            return None;
+        }
+        let anchor = self.vec3(&j.anchor, Dim::LENGTH, "joint.anchor", Vector3::zeros());
+        let axis = self.vec3(&j.axis, Dim::NONE, "joint.axis", Vector3::x());
+        if axis.norm() == 0.0 {
+            self.err(
+                &j.axis.as_ref().map_or(Location::UNKNOWN, |a| a.referenced),
+                "joint-axis",
+                "a joint's axis must not be zero".into(),
+                "e.g. `axis: [1, 0, 0]`",
+            );
+            return None;
+        }
+        let friction = j
+            .friction
+            .as_ref()
+            .map_or(0.0, |f| self.num(f, Dim([2, 1, -1, -1]), "joint.friction"));
+        Some(Joint {
+            kind,
+            parent,
+            child,
+            anchor,
+            axis: axis.normalize(),
+            friction,
+        })
     }
 
     fn body(&mut self, name: &str, b: &BodyDef) -> Body {

@@ -163,6 +163,28 @@ pub enum ScriptKind {
     },
 }
 
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum JointKind {
+    /// A hinge about `axis`.
+    Revolute,
+    /// A ball joint.
+    Spherical,
+}
+
+/// A joint between two bodies, for a swinging part such as a piston rod.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Joint {
+    pub kind: JointKind,
+    pub parent: usize,
+    pub child: usize,
+    /// The pivot, in the parent object's frame.
+    pub anchor: Vector3<f64>,
+    /// The hinge axis, in the parent object's frame.
+    pub axis: Vector3<f64>,
+    /// Pin friction, as a velocity-target motor's factor (N m s/rad).
+    pub friction: f64,
+}
+
 /// A loaded, valid world.
 #[derive(Clone, Debug)]
 pub struct World {
@@ -173,6 +195,7 @@ pub struct World {
     pub script: Vec<ScriptEvent>,
     /// Named values for the physics (`misalignment`, ...).
     pub values: Vec<(String, f64)>,
+    pub joints: Vec<Joint>,
     /// Objects ordered parents first.
     order: Vec<usize>,
 }
@@ -202,6 +225,7 @@ impl World {
             ee,
             script,
             values,
+            joints: Vec::new(),
             order,
         }
     }

@@ -76,3 +76,87 @@ fn the_belief_drives_the_skills_and_the_truth_the_contacts() {
     assert_eq!(bad, 1);
     assert!(z(&doc) > 0.15, "the peg never entered: {}", z(&doc));
 }
+
+/// A rod hanging on a revolute joint swings with the period of a physical pendulum.
+#[test]
+fn a_rod_on_a_hinge_swings_with_the_pendulum_period() {
+    use ebt::runtime::Runtime;
+    let (l, w, m, theta0) = (0.152f64, 0.02f64, 0.5f64, 0.1f64);
+    let (y, z) = ((l / 2.0) * theta0.sin(), 1.0 - (l / 2.0) * theta0.cos());
+    let yaml = format!(
+        "robot: {{ ee: hand }}
+objects:
+  hand: {{ id: 0, type: Gripper, position: [2, 0, 1] }}
+  pivot: {{ id: 1, type: Pin, position: [0, 0, 1], size: [0.01, 0.01, 0.01], body: {{ kind: fixed }} }}
+  rod: {{ id: 2, type: Rod, position: [0, {y}, {z}], orientation: [{theta0}, 0, 0], size: [{w}, {w}, {l}], body: {{ kind: dynamic, mass: {m} }} }}
+joints:
+  - {{ kind: revolute, parent: pivot, child: rod, anchor: [0, 0, 0], axis: [1, 0, 0] }}
+"
+    );
+    let mut sources = ebt::diag::SourceMap::default();
+    let file = sources.add("pendulum.yaml".into(), yaml.clone().into());
+    let world =
+        ebt::world::file::parse(file, &yaml, &[]).unwrap_or_else(|d| panic!("{}", d[0].message));
+    let mut rt = ebt::runtime::rapier::Rapier::new(&world).unwrap();
+    let rod = world.find("rod").unwrap();
+    let hold = ebt::motion::mg::Command {
+        force: nalgebra::Vector3::zeros(),
+        torque: nalgebra::Vector3::zeros(),
+        damping: 0.0,
+        angular_damping: 0.0,
+    };
+    let dt = 1e-3;
+    let angle = |rt: &ebt::runtime::rapier::Rapier| {
+        let r = rt.pose_of(rod).unwrap().rotation.to_rotation_matrix();
+        r[(2, 1)].atan2(r[(1, 1)])
+    };
+    let (mut crossings, mut prev) = (Vec::new(), angle(&rt));
+    for n in 1..=5000 {
+        rt.step(
+            &hold,
+            &nalgebra::Vector3::zeros(),
+            &nalgebra::Vector3::zeros(),
+            dt,
+        );
+        let a = angle(&rt);
+        if prev < 0.0 && a >= 0.0 {
+            crossings.push(n as f64 * dt - dt * a / (a - prev));
+        }
+        prev = a;
+    }
+    assert!(
+        crossings.len() >= 5,
+        "{crossings:?} final angle {}",
+        angle(&rt)
+    );
+    let measured = (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
+    // Small-angle period of a box swinging about its end: 2 pi sqrt(I_pivot / (m g d)).
+    let i_pivot = m * (w * w + l * l) / 12.0 + m * (l / 2.0) * (l / 2.0);
+    let expected = std::f64::consts::TAU * (i_pivot / (m * 9.81 * l / 2.0)).sqrt();
+    assert!(
+        (measured / expected - 1.0).abs() < 0.02,
+        "period {measured:.4} s, expected {expected:.4} s"
+    );
+}
+
+#[test]
+fn joints_between_missing_bodies_are_refused() {
+    let yaml = "robot: { ee: hand }\nobjects:\n  hand: { id: 0, type: Gripper }\n  rod: { id: 1, type: Rod, body: { kind: dynamic } }\njoints:\n  - { kind: revolute, parent: hand, child: rdo }\n";
+    let mut sources = ebt::diag::SourceMap::default();
+    let file = sources.add("j.yaml".into(), yaml.into());
+    let errs = ebt::world::file::parse(file, yaml, &[]).unwrap_err();
+    let msgs: Vec<&str> = errs.iter().map(|d| d.message.as_str()).collect();
+    assert!(
+        msgs.iter().any(|m| m.contains("`hand` has no body")),
+        "{msgs:?}"
+    );
+    assert!(
+        msgs.iter()
+            .any(|m| m.contains("`rdo`, which is not an object")),
+        "{msgs:?}"
+    );
+    assert!(
+        errs.iter().all(|d| d.primary().is_some()),
+        "each points at the file"
+    );
+}
