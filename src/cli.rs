@@ -203,17 +203,7 @@ pub fn main(args: impl IntoIterator<Item = impl Into<OsString> + Clone>) -> i32 
                 trace,
                 format,
             };
-            // Deep trees tick recursively: run on a thread with room for them.
-            match std::thread::Builder::new()
-                .stack_size(512 << 20)
-                .spawn(move || cmd_run(&args))
-            {
-                Ok(h) => h.join().unwrap_or(EXIT_INVALID),
-                Err(e) => {
-                    eprintln!("error: cannot start the run: {e}");
-                    EXIT_INVALID
-                }
-            }
+            on_big_stack(move || cmd_run(&args))
         }
         Command::Enumerate {
             file,
@@ -235,17 +225,7 @@ pub fn main(args: impl IntoIterator<Item = impl Into<OsString> + Clone>) -> i32 
                 deny: deny.is_some(),
                 format,
             };
-            // Deep trees are analysed recursively in places: give them room.
-            match std::thread::Builder::new()
-                .stack_size(512 << 20)
-                .spawn(move || cmd_enumerate(&a))
-            {
-                Ok(h) => h.join().unwrap_or(EXIT_INVALID),
-                Err(e) => {
-                    eprintln!("error: cannot start: {e}");
-                    EXIT_INVALID
-                }
-            }
+            on_big_stack(move || cmd_enumerate(&a))
         }
         Command::Sweep {
             file,
@@ -283,6 +263,18 @@ pub fn main(args: impl IntoIterator<Item = impl Into<OsString> + Clone>) -> i32 
             format,
             max_depth,
         } => cmd_tree(&file, skill, format, max_depth),
+    }
+}
+
+/// Runs a command on a thread with a 512 MiB stack (reserved, not committed): deep
+/// trees are ticked and analysed recursively, and must not overflow the main stack.
+fn on_big_stack(f: impl FnOnce() -> i32 + Send + 'static) -> i32 {
+    match std::thread::Builder::new().stack_size(512 << 20).spawn(f) {
+        Ok(h) => h.join().unwrap_or(EXIT_INVALID),
+        Err(e) => {
+            eprintln!("error: cannot start: {e}");
+            EXIT_INVALID
+        }
     }
 }
 
