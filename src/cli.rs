@@ -45,87 +45,11 @@ enum Command {
         format: Format,
     },
     /// Execute the root skill against a world, and report the outcome.
-    Run {
-        file: PathBuf,
-        /// The world file (YAML): the scene, the robot, and what the script does.
-        #[arg(long, value_name = "WORLD")]
-        world: PathBuf,
-        /// The root skill, when a file has several candidates.
-        #[arg(long, value_name = "NAME")]
-        skill: Option<String>,
-        /// Override a world value: `--set robot.mass=2`, `--set hole.error.position.x=1.5mm`.
-        #[arg(long = "set", value_name = "KEY=VALUE")]
-        sets: Vec<String>,
-        /// Seed of the world's random values (the free runtime has none).
-        #[arg(long, value_name = "N", default_value_t = 0)]
-        seed: u64,
-        /// `free`: the MG in free space with scripted disturbances.
-        #[arg(long, value_enum, default_value_t = RuntimeKind::Rapier)]
-        runtime: RuntimeKind,
-        /// Simulated seconds before the run times out (default: the world's `robot.max_time`).
-        #[arg(long, value_name = "SECONDS")]
-        max_time: Option<f64>,
-        /// Write one row per tick to OUT.csv, or OUT.jsonl for JSON lines.
-        #[arg(long, value_name = "OUT")]
-        trace: Option<PathBuf>,
-        #[arg(long, value_enum, default_value_t = Format::Human)]
-        format: Format,
-    },
+    Run(RunArgs),
     /// Every motion combination the tree can produce, with merged configuration, overlaps and safety.
-    Enumerate {
-        file: PathBuf,
-        /// The root skill, when a file has several candidates.
-        #[arg(long, value_name = "NAME")]
-        skill: Option<String>,
-        /// Take the defaults and the zones' geometry from this world (prunes disjoint zones).
-        #[arg(long, value_name = "WORLD")]
-        world: Option<PathBuf>,
-        /// Count the combinations and judge them all, without listing them.
-        #[arg(long)]
-        count: bool,
-        /// List at most N combinations (they are produced one by one).
-        #[arg(long, value_name = "N")]
-        limit: Option<u64>,
-        /// Say why each pruned combination was pruned.
-        #[arg(long)]
-        explain: bool,
-        /// `unsafe`: exit 1 when a reachable combination is unsafe.
-        #[arg(long, value_enum, value_name = "WHAT")]
-        deny: Option<Deny>,
-        #[arg(long, value_enum, default_value_t = Format::Human)]
-        format: Format,
-    },
+    Enumerate(EnumArgs),
     /// Monte-Carlo: run the tree many times with a world value drawn per trial; success rates per bin.
-    Sweep {
-        file: PathBuf,
-        #[arg(long, value_name = "WORLD")]
-        world: PathBuf,
-        /// The world value to vary and its range: `block.error.position.x=0..5mm`.
-        #[arg(long, value_name = "KEY=FROM..TO")]
-        vary: String,
-        /// Bin edges within the range, comma-separated: `0,1mm,2mm,5mm`.
-        #[arg(long, value_name = "EDGES")]
-        bins: String,
-        /// Trials per bin.
-        #[arg(long, value_name = "N", default_value_t = 20)]
-        trials: usize,
-        #[arg(long, value_name = "N", default_value_t = 0)]
-        seed: u64,
-        /// Threads; the result does not depend on it (default: the machine's cores).
-        #[arg(long, value_name = "N")]
-        jobs: Option<usize>,
-        #[arg(long, value_name = "NAME")]
-        skill: Option<String>,
-        /// Fixed overrides for every trial.
-        #[arg(long = "set", value_name = "KEY=VALUE")]
-        sets: Vec<String>,
-        #[arg(long, value_enum, default_value_t = RuntimeKind::Rapier)]
-        runtime: RuntimeKind,
-        #[arg(long, value_name = "SECONDS")]
-        max_time: Option<f64>,
-        #[arg(long, value_enum, default_value_t = Format::Human)]
-        format: Format,
-    },
+    Sweep(SweepArgs),
     /// Draw the tree of a skill file (the paper's Fig. 6 as text or Graphviz).
     Tree {
         file: PathBuf,
@@ -138,6 +62,91 @@ enum Command {
         #[arg(long, value_name = "N", default_value_t = 64)]
         max_depth: usize,
     },
+}
+
+#[derive(clap::Args, Debug)]
+struct RunArgs {
+    file: PathBuf,
+    /// The world file (YAML): the scene, the robot, and what the script does.
+    #[arg(long, value_name = "WORLD")]
+    world: PathBuf,
+    /// The root skill, when a file has several candidates.
+    #[arg(long, value_name = "NAME")]
+    skill: Option<String>,
+    /// Override a world value: `--set robot.mass=2`, `--set hole.error.position.x=1.5mm`.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    sets: Vec<String>,
+    /// Seed of the world's random values (the free runtime has none).
+    #[arg(long, value_name = "N", default_value_t = 0)]
+    seed: u64,
+    /// `free`: the MG in free space with scripted disturbances.
+    #[arg(long, value_enum, default_value_t = RuntimeKind::Rapier)]
+    runtime: RuntimeKind,
+    /// Simulated seconds before the run times out (default: the world's `robot.max_time`).
+    #[arg(long, value_name = "SECONDS")]
+    max_time: Option<f64>,
+    /// Write one row per tick to OUT.csv, or OUT.jsonl for JSON lines.
+    #[arg(long, value_name = "OUT")]
+    trace: Option<PathBuf>,
+    #[arg(long, value_enum, default_value_t = Format::Human)]
+    format: Format,
+}
+
+#[derive(clap::Args, Debug)]
+struct EnumArgs {
+    file: PathBuf,
+    /// The root skill, when a file has several candidates.
+    #[arg(long, value_name = "NAME")]
+    skill: Option<String>,
+    /// Take the defaults and the zones' geometry from this world (prunes disjoint zones).
+    #[arg(long, value_name = "WORLD")]
+    world: Option<PathBuf>,
+    /// Count the combinations and judge them all, without listing them.
+    #[arg(long)]
+    count: bool,
+    /// List at most N combinations (they are produced one by one).
+    #[arg(long, value_name = "N")]
+    limit: Option<u64>,
+    /// Say why each pruned combination was pruned.
+    #[arg(long)]
+    explain: bool,
+    /// `unsafe`: exit 1 when a reachable combination is unsafe.
+    #[arg(long, value_enum, value_name = "WHAT")]
+    deny: Option<Deny>,
+    #[arg(long, value_enum, default_value_t = Format::Human)]
+    format: Format,
+}
+
+#[derive(clap::Args, Debug)]
+struct SweepArgs {
+    file: PathBuf,
+    #[arg(long, value_name = "WORLD")]
+    world: PathBuf,
+    /// The world value to vary and its range: `block.error.position.x=0..5mm`.
+    #[arg(long, value_name = "KEY=FROM..TO")]
+    vary: String,
+    /// Bin edges within the range, comma-separated: `0,1mm,2mm,5mm`.
+    #[arg(long, value_name = "EDGES")]
+    bins: String,
+    /// Trials per bin.
+    #[arg(long, value_name = "N", default_value_t = 20)]
+    trials: usize,
+    #[arg(long, value_name = "N", default_value_t = 0)]
+    seed: u64,
+    /// Threads; the result does not depend on it (default: the machine's cores).
+    #[arg(long, value_name = "N")]
+    jobs: Option<usize>,
+    #[arg(long, value_name = "NAME")]
+    skill: Option<String>,
+    /// Fixed overrides for every trial.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    sets: Vec<String>,
+    #[arg(long, value_enum, default_value_t = RuntimeKind::Rapier)]
+    runtime: RuntimeKind,
+    #[arg(long, value_name = "SECONDS")]
+    max_time: Option<f64>,
+    #[arg(long, value_enum, default_value_t = Format::Human)]
+    format: Format,
 }
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq)]
@@ -181,82 +190,9 @@ pub fn main(args: impl IntoIterator<Item = impl Into<OsString> + Clone>) -> i32 
             world,
             format,
         } => cmd_check(&files, skill, world.as_deref(), format),
-        Command::Run {
-            file,
-            world,
-            skill,
-            sets,
-            seed,
-            runtime,
-            max_time,
-            trace,
-            format,
-        } => {
-            let args = RunArgs {
-                file,
-                world,
-                skill,
-                sets,
-                seed,
-                runtime,
-                max_time,
-                trace,
-                format,
-            };
-            on_big_stack(move || cmd_run(&args))
-        }
-        Command::Enumerate {
-            file,
-            skill,
-            world,
-            count,
-            limit,
-            explain,
-            deny,
-            format,
-        } => {
-            let a = EnumArgs {
-                file,
-                skill,
-                world,
-                count,
-                limit,
-                explain,
-                deny: deny.is_some(),
-                format,
-            };
-            on_big_stack(move || cmd_enumerate(&a))
-        }
-        Command::Sweep {
-            file,
-            world,
-            vary,
-            bins,
-            trials,
-            seed,
-            jobs,
-            skill,
-            sets,
-            runtime,
-            max_time,
-            format,
-        } => {
-            let a = SweepArgs {
-                file,
-                world,
-                vary,
-                bins,
-                trials,
-                seed,
-                jobs,
-                skill,
-                sets,
-                runtime,
-                max_time,
-                format,
-            };
-            cmd_sweep(&a)
-        }
+        Command::Run(a) => on_big_stack(move || cmd_run(&a)),
+        Command::Enumerate(a) => on_big_stack(move || cmd_enumerate(&a)),
+        Command::Sweep(a) => cmd_sweep(&a),
         Command::Tree {
             file,
             skill,
@@ -388,18 +324,6 @@ fn cmd_check(
         );
     }
     if all_valid { EXIT_OK } else { EXIT_INVALID }
-}
-
-struct RunArgs {
-    file: PathBuf,
-    world: PathBuf,
-    skill: Option<String>,
-    sets: Vec<String>,
-    seed: u64,
-    runtime: RuntimeKind,
-    max_time: Option<f64>,
-    trace: Option<PathBuf>,
-    format: Format,
 }
 
 /// Checks a skill file and finds its root; on failure prints why and gives the exit code.
@@ -562,17 +486,6 @@ fn cmd_run(a: &RunArgs) -> i32 {
     }
 }
 
-struct EnumArgs {
-    file: PathBuf,
-    skill: Option<String>,
-    world: Option<PathBuf>,
-    count: bool,
-    limit: Option<u64>,
-    explain: bool,
-    deny: bool,
-    format: Format,
-}
-
 /// Abstract states the safety summary may use before it gives up.
 const SUMMARY_BUDGET: usize = 2_000_000;
 
@@ -599,7 +512,7 @@ fn cmd_enumerate(a: &EnumArgs) -> i32 {
     let total = an.zdd.count(an.all);
     let deltas = enumerate::safety::deltas(&ex);
     let listing_all = !a.count && a.limit.is_none_or(|l| u128::from(l) >= total);
-    let summary = (a.count || a.deny || listing_all)
+    let summary = (a.count || a.deny.is_some() || listing_all)
         .then(|| enumerate::safety::summarise(&an.zdd, an.all, &deltas, &w.robot, SUMMARY_BUDGET))
         .flatten();
     let summary_text = match &summary {
@@ -613,7 +526,7 @@ fn cmd_enumerate(a: &EnumArgs) -> i32 {
                 .collect::<Vec<_>>()
                 .join(", ")
         ),
-        None if a.count || a.deny || listing_all => {
+        None if a.count || a.deny.is_some() || listing_all => {
             format!("safety not summarised: more than {SUMMARY_BUDGET} distinct configurations")
         }
         None => "safety summary: run with --count".to_string(),
@@ -748,7 +661,7 @@ fn cmd_enumerate(a: &EnumArgs) -> i32 {
             println!("{doc}");
         }
     }
-    if a.deny {
+    if a.deny.is_some() {
         return match unsafe_known {
             Some(0) => EXIT_OK,
             Some(_) => EXIT_FAILED,
@@ -759,21 +672,6 @@ fn cmd_enumerate(a: &EnumArgs) -> i32 {
         };
     }
     EXIT_OK
-}
-
-struct SweepArgs {
-    file: PathBuf,
-    world: PathBuf,
-    vary: String,
-    bins: String,
-    trials: usize,
-    seed: u64,
-    jobs: Option<usize>,
-    skill: Option<String>,
-    sets: Vec<String>,
-    runtime: RuntimeKind,
-    max_time: Option<f64>,
-    format: Format,
 }
 
 fn cmd_sweep(a: &SweepArgs) -> i32 {
