@@ -248,7 +248,7 @@ fn cmd_check(
     for file in files {
         let mut checked = check::check_path(file, &opts);
         if let (Some(w), true) = (world, checked.is_valid()) {
-            match crate::world::file::load(w, &[], &mut checked.sources) {
+            match crate::world::file::load(w, &[], 0, &mut checked.sources) {
                 Ok(world) => checked
                     .diags
                     .extend(crate::exec::ground_check(&checked.program, &world)),
@@ -362,9 +362,10 @@ fn checked_root(
 fn load_world(
     path: &std::path::Path,
     sets: &[String],
+    seed: u64,
     checked: &mut Checked,
 ) -> Result<crate::world::World, i32> {
-    crate::world::file::load(path, sets, &mut checked.sources).map_err(|d| {
+    crate::world::file::load(path, sets, seed, &mut checked.sources).map_err(|d| {
         checked.diags = d;
         print_diagnostics(checked);
         eprintln!("error: the world {} is not valid", path.display());
@@ -391,7 +392,7 @@ fn cmd_run(a: &RunArgs) -> i32 {
         Ok(x) => x,
         Err(code) => return code,
     };
-    let world = match load_world(&a.world, &a.sets, &mut checked) {
+    let world = match load_world(&a.world, &a.sets, a.seed, &mut checked) {
         Ok(w) => w,
         Err(code) => return code,
     };
@@ -475,6 +476,8 @@ fn cmd_run(a: &RunArgs) -> i32 {
                 "ticks": report.ticks,
                 "final_position": [p.x, p.y, p.z],
                 "max_force": report.max_force,
+                "goal": report.goal.map(|v| serde_json::json!({"depth": v.depth, "radial": v.radial, "met": v.met})),
+                "contacts": report.contacts.iter().map(|(n, t)| (n.clone(), serde_json::json!(t))).collect::<serde_json::Map<_, _>>(),
                 "runtime": match a.runtime { RuntimeKind::Free => "free", RuntimeKind::Rapier => "rapier" },
                 "seed": a.seed,
             })
@@ -496,7 +499,7 @@ fn cmd_enumerate(a: &EnumArgs) -> i32 {
         Err(code) => return code,
     };
     let world = match &a.world {
-        Some(w) => match load_world(w, &[], &mut checked) {
+        Some(w) => match load_world(w, &[], 0, &mut checked) {
             Ok(w) => Some(w),
             Err(code) => return code,
         },
@@ -718,7 +721,7 @@ fn cmd_sweep(a: &SweepArgs) -> i32 {
         Err(code) => return code,
     };
     // Load once to report a broken world with positions; trials re-parse the same text.
-    if let Err(code) = load_world(&a.world, &a.sets, &mut checked) {
+    if let Err(code) = load_world(&a.world, &a.sets, a.seed, &mut checked) {
         return code;
     }
     let text = std::fs::read_to_string(&a.world).unwrap_or_default();
@@ -766,25 +769,52 @@ fn cmd_sweep(a: &SweepArgs) -> i32 {
                 "{key}: {} trials per bin, seed {}, {jobs} jobs, {wall:.1} s",
                 a.trials, a.seed
             );
-            println!(
-                "{:>12} {:>12} {:>7} {:>10} {:>6}",
-                "from", "to", "trials", "successes", "rate"
+            let names: Vec<&str> = bins
+                .first()
+                .map(|b| b.contacts.iter().map(|c| c.0.as_str()).collect())
+                .unwrap_or_default();
+            let mut head = format!(
+                "{:>12} {:>12} {:>7} {:>10} {:>6} {:>9}",
+                "from", "to", "trials", "successes", "rate", "timeouts"
             );
+            for n in &names {
+                head.push_str(&format!(" {n:>w$}", w = n.len().max(12)));
+            }
+            println!("{head}");
             for b in &bins {
-                println!(
-                    "{:>12} {:>12} {:>7} {:>10} {:>5.0}%",
+                let mut line = format!(
+                    "{:>12} {:>12} {:>7} {:>10} {:>5.0}% {:>9}",
                     format!("{}", b.from),
                     format!("{}", b.to),
                     b.trials,
                     b.successes,
-                    100.0 * b.successes as f64 / b.trials as f64
+                    100.0 * b.successes as f64 / b.trials as f64,
+                    b.timeouts
+                );
+                for (n, c) in names.iter().zip(&b.contacts) {
+                    line.push_str(&format!(" {:>w$}", c.1, w = n.len().max(12)));
+                }
+                println!("{line}");
+            }
+            if !names.is_empty() {
+                println!(
+                    "(contact columns: trials in which the pair touched; `--format json` adds how many of those succeeded)"
                 );
             }
         }
         Format::Json => {
             let bins: Vec<serde_json::Value> = bins
                 .iter()
-                .map(|b| serde_json::json!({"from": b.from, "to": b.to, "trials": b.trials, "successes": b.successes, "timeouts": b.timeouts}))
+                .map(|b| {
+                    let contacts: serde_json::Map<String, serde_json::Value> = b
+                        .contacts
+                        .iter()
+                        .map(|(n, touched, ok)| {
+                            (n.clone(), serde_json::json!({"trials": touched, "successes": ok}))
+                        })
+                        .collect();
+                    serde_json::json!({"from": b.from, "to": b.to, "trials": b.trials, "successes": b.successes, "timeouts": b.timeouts, "contacts": contacts})
+                })
                 .collect();
             println!(
                 "{}",

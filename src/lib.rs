@@ -20,6 +20,7 @@ pub mod diag;
 pub mod enumerate;
 pub mod exec;
 pub mod motion;
+pub mod random;
 pub mod report;
 pub mod runtime;
 pub mod sensed;

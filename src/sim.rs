@@ -7,7 +7,7 @@ use crate::exec::{Ctx, Executor, Status};
 use crate::motion::mg::{self, Config, EeState};
 use crate::runtime::Runtime;
 use crate::sensed;
-use crate::world::{ScriptKind, State, World};
+use crate::world::{ScriptKind, State, Verdict, World};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Outcome {
@@ -37,6 +37,10 @@ pub struct Report {
     pub final_position: Vector3<f64>,
     /// The largest sensed force norm over every controller step (N).
     pub max_force: f64,
+    /// Where the world has a goal: the referee's verdict at the end.
+    pub goal: Option<Verdict>,
+    /// Each contact monitor of the world, and when its pair first touched.
+    pub contacts: Vec<(String, Option<f64>)>,
 }
 
 /// One row of the trace: the state at a tick, and the contributions in force after it.
@@ -104,6 +108,7 @@ pub fn run(
             force: &force,
             active: &paths,
         });
+        let verdict = world.goal.as_ref().map(|g| g.judge(world, &pose(&ee)));
         let end = |outcome, reason: String| Report {
             outcome,
             reason,
@@ -111,9 +116,29 @@ pub fn run(
             ticks: exec.tick_count,
             final_position: ee.x,
             max_force,
+            goal: verdict,
+            contacts: world
+                .monitors
+                .iter()
+                .enumerate()
+                .map(|(k, m)| (m.name.clone(), runtime.touched().get(k).copied().flatten()))
+                .collect(),
         };
         match status {
-            Status::Success => return end(Outcome::Success, "the root skill succeeded".into()),
+            Status::Success => {
+                return match verdict {
+                    Some(v) if !v.met => end(
+                        Outcome::Failure,
+                        format!(
+                            "the root skill succeeded, but the goal is not met: {:.2} mm {} the goal's depth, {:.2} mm off its axis",
+                            v.depth.abs() * 1000.0,
+                            if v.depth >= 0.0 { "above" } else { "below" },
+                            v.radial * 1000.0
+                        ),
+                    ),
+                    _ => end(Outcome::Success, "the root skill succeeded".into()),
+                };
+            }
             Status::Failure => return end(Outcome::Failure, "the root skill failed".into()),
             Status::Skipped => {
                 return end(

@@ -9,6 +9,7 @@ use crate::check::{Program, SkillId};
 use crate::diag::{Diagnostic, FileId};
 use crate::exec::Executor;
 use crate::runtime::Runtime;
+use crate::random::{splitmix, unit};
 use crate::sim::{self, Outcome};
 
 /// Which runtime each trial runs on.
@@ -42,14 +43,9 @@ pub struct Bin {
     pub trials: usize,
     pub successes: usize,
     pub timeouts: usize,
-}
-
-/// SplitMix64: a small, well-mixed generator, enough to draw one value per trial.
-fn splitmix(mut x: u64) -> u64 {
-    x = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    x = (x ^ (x >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    x = (x ^ (x >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    x ^ (x >> 31)
+    /// Per contact monitor of the world: its name, the trials in which its pair
+    /// touched, and how many of those succeeded.
+    pub contacts: Vec<(String, usize, usize)>,
 }
 
 /// The seed of trial `t` of bin `b`.
@@ -57,22 +53,19 @@ pub fn trial_seed(seed: u64, b: usize, t: usize) -> u64 {
     splitmix(splitmix(seed ^ splitmix(b as u64)) ^ t as u64)
 }
 
-/// A uniform draw in [0, 1) from a seed.
-fn unit(seed: u64) -> f64 {
-    (splitmix(seed) >> 11) as f64 / (1u64 << 53) as f64
-}
-
 /// Builds the executor once, to find grounding problems before any trial runs.
 pub fn template(plan: &Plan) -> Result<Executor, Vec<Diagnostic>> {
-    let world = crate::world::file::parse(plan.world_file, plan.world_text, plan.sets)?;
+    let mut sets = plan.sets.to_vec();
+    sets.push(format!("{}={}", plan.key, plan.edges[0]));
+    let world = crate::world::file::parse(plan.world_file, plan.world_text, &sets)?;
     crate::exec::build(plan.program, plan.root, &world)
 }
 
 /// One trial: the world with the drawn value, a run, its outcome.
-fn trial(plan: &Plan, value: f64) -> Result<Outcome, String> {
+fn trial(plan: &Plan, value: f64, seed: u64) -> Result<sim::Report, String> {
     let mut sets = plan.sets.to_vec();
     sets.push(format!("{}={value}", plan.key));
-    let world = crate::world::file::parse(plan.world_file, plan.world_text, &sets)
+    let world = crate::world::file::parse_seeded(plan.world_file, plan.world_text, &sets, seed)
         .map_err(|d| d[0].message.clone())?;
     // Each trial expands its own executor: it is cheap, and executors stay single-threaded.
     let mut exec =
@@ -82,7 +75,13 @@ fn trial(plan: &Plan, value: f64) -> Result<Outcome, String> {
         RuntimeKind::Rapier => Box::new(crate::runtime::rapier::Rapier::new(&world)?),
     };
     let max_time = plan.max_time.unwrap_or(world.robot.max_time);
-    Ok(sim::run(&mut exec, &world, runtime.as_mut(), max_time, &mut |_| {}).outcome)
+    Ok(sim::run(
+        &mut exec,
+        &world,
+        runtime.as_mut(),
+        max_time,
+        &mut |_| {},
+    ))
 }
 
 /// Runs every trial on `jobs` threads; `progress` is called once per finished trial.
@@ -95,13 +94,15 @@ pub fn run(plan: &Plan, jobs: usize, progress: &(dyn Fn() + Sync)) -> Result<Vec
         .num_threads(jobs.max(1))
         .build()
         .map_err(|e| e.to_string())?;
-    let outcomes: Vec<Result<Outcome, String>> = pool.install(|| {
+    let outcomes: Vec<Result<sim::Report, String>> = pool.install(|| {
         cells
             .par_iter()
             .map(|&(b, t)| {
                 let (lo, hi) = (plan.edges[b], plan.edges[b + 1]);
-                let value = lo + (hi - lo) * unit(trial_seed(plan.seed, b, t));
-                let r = trial(plan, value);
+                let seed = trial_seed(plan.seed, b, t);
+                let value = lo + (hi - lo) * unit(seed);
+                // The world's own random values draw from a seed of their own.
+                let r = trial(plan, value, splitmix(seed));
                 progress();
                 r
             })
@@ -116,13 +117,25 @@ pub fn run(plan: &Plan, jobs: usize, progress: &(dyn Fn() + Sync)) -> Result<Vec
             trials: 0,
             successes: 0,
             timeouts: 0,
+            contacts: Vec::new(),
         })
         .collect();
-    for (&(b, _), o) in cells.iter().zip(outcomes) {
-        let o = o?;
-        bins[b].trials += 1;
-        bins[b].successes += usize::from(o == Outcome::Success);
-        bins[b].timeouts += usize::from(o == Outcome::Timeout);
+    for (&(b, _), r) in cells.iter().zip(outcomes) {
+        let r = r?;
+        let bin = &mut bins[b];
+        let ok = r.outcome == Outcome::Success;
+        bin.trials += 1;
+        bin.successes += usize::from(ok);
+        bin.timeouts += usize::from(r.outcome == Outcome::Timeout);
+        for (k, (name, when)) in r.contacts.iter().enumerate() {
+            if bin.contacts.len() <= k {
+                bin.contacts.push((name.clone(), 0, 0));
+            }
+            if when.is_some() {
+                bin.contacts[k].1 += 1;
+                bin.contacts[k].2 += usize::from(ok);
+            }
+        }
     }
     Ok(bins)
 }

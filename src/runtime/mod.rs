@@ -2,8 +2,8 @@
 //!
 //! The executor knows nothing of physics; a runtime integrates one controller
 //! step at a time and reports what the robot senses. `free` integrates the MG
-//! in free space with the world file's scripted disturbances; the contact
-//! runtime (rapier) is the next one.
+//! in free space with the world file's scripted disturbances; `rapier` simulates
+//! contacts, joints and the true poses of the scene.
 
 pub mod convert;
 pub mod free;
@@ -28,4 +28,8 @@ pub trait Runtime {
     /// Advances one controller step of `dt` seconds under `cmd`, with the scripted
     /// disturbance wrench `(f_d, t_d)` acting on the end effector.
     fn step(&mut self, cmd: &Command, f_d: &Vector3<f64>, t_d: &Vector3<f64>, dt: f64) -> Sensing;
+    /// When each of the world's contact monitors first touched (none without contacts).
+    fn touched(&self) -> &[Option<f64>] {
+        &[]
+    }
 }

@@ -16,7 +16,8 @@ use super::{Runtime, Sensing};
 use crate::motion::mg::{Command, EeState};
 use crate::world::{BodyKind, Robot, Shape as WShape, World};
 
-/// Wedges of a bore's ring: the chord of each leaves the hole `r (1 - cos(pi/N))` narrower.
+/// Wedges of a bore's ring: polygon chords tangent to the hole's circle, so the
+/// hole is `r (1/cos(pi/N) - 1)` wider at the corners (0.5 % of r).
 const BORE_WEDGES: usize = 32;
 /// Steps the sensed force is averaged over (at 1 kHz: 50 ms).
 const FORCE_WINDOW: usize = 50;
@@ -31,6 +32,15 @@ pub struct Rapier {
     w_prev: Vector3<f64>,
     window: Vec<(Vector3<f64>, Vector3<f64>)>,
     next: usize,
+    /// The robot's payload compensation: the weight of what swings on the end effector's
+    /// joints, carried like the grasped parts' (a tared force sensor does not see it).
+    payload: Vector3<f64>,
+    /// Each object's collider, for the world's contact monitors.
+    colliders: Vec<Option<ColliderHandle>>,
+    /// The first time each monitored pair touched.
+    touched: Vec<Option<f64>>,
+    monitors: Vec<(usize, usize)>,
+    t: f64,
 }
 
 fn shape_of(
@@ -49,8 +59,20 @@ fn shape_of(
             SharedShape::cuboid(half.x, half.y, half.z),
         )],
         WShape::Sphere => vec![(Isometry3::identity(), SharedShape::ball(radius))],
-        // Rapier's cylinders and capsules stand on y; ours on z.
-        WShape::Cylinder => vec![(upright, SharedShape::cylinder(height / 2.0, radius))],
+        // Rapier's cylinders and capsules stand on y; ours on z. A rounded edge
+        // keeps the outer radius and height: the inner cylinder shrinks by it.
+        WShape::Cylinder => match body.edge_radius.filter(|e| *e > 0.0) {
+            Some(e) if e < radius && 2.0 * e < height => vec![(
+                upright,
+                SharedShape::round_cylinder(height / 2.0 - e, radius - e, e),
+            )],
+            Some(e) => {
+                return Err(format!(
+                    "`{name}`'s edge radius {e} m does not fit its radius {radius} m and height {height} m"
+                ));
+            }
+            None => vec![(upright, SharedShape::cylinder(height / 2.0, radius))],
+        },
         WShape::Capsule => vec![(
             Isometry3::identity(),
             SharedShape::capsule_z((height / 2.0 - radius).max(0.0), radius),
@@ -91,10 +113,13 @@ fn bore(
         for a in [a0, a1] {
             let t = a * std::f64::consts::TAU / BORE_WEDGES as f64;
             let (c, s) = (t.cos(), t.sin());
+            // The inner corners lie on the circle that the chords' midpoints touch
+            // at `radius`: the hole is nowhere narrower than written.
+            let inner = radius / (std::f64::consts::PI / BORE_WEDGES as f64).cos();
             for (r, z) in [
-                (radius, z0),
-                (radius, z1 - chamfer),
-                (radius + chamfer, z1),
+                (inner, z0),
+                (inner, z1 - chamfer),
+                (inner + chamfer, z1),
                 (outer, z0),
                 (outer, z1),
             ] {
@@ -167,41 +192,61 @@ impl Rapier {
                     Vector::splat(robot.inertia),
                 )),
         );
-        // Grasped: the end effector's subtree, but for parts that hang on a joint.
+        // Each body rides on a carrier: the end effector for what it holds (massless
+        // there, the MG's apparent mass stands for the arm and the grasp), a parent
+        // body of the same kind for a rigid part of it (a rod's big end), else its own.
+        // A joint's child always gets a body of its own.
         let jointed: Vec<usize> = world.joints.iter().map(|j| j.child).collect();
-        let moving = |o: usize| {
-            let mut at = Some(o);
-            while let Some(a) = at {
-                if jointed.contains(&a) {
-                    return false;
-                }
-                if a == ee_obj {
-                    return true;
-                }
-                at = world.objects[a].parent;
+        let n = world.objects.len();
+        let mut handles: Vec<Option<(RigidBodyHandle, Isometry3<f64>)>> = vec![None; n];
+        // The carrier each object passes to its children: (body, its kind, its pose; None for the EE).
+        let mut carrier: Vec<Option<(RigidBodyHandle, Option<BodyKind>, Isometry3<f64>)>> =
+            vec![None; n];
+        let mut colliders = vec![None; n];
+        for &i in world.order() {
+            let o = &world.objects[i];
+            let inherited = o
+                .parent
+                .and_then(|p| carrier[p])
+                .filter(|_| !jointed.contains(&i));
+            if i == ee_obj {
+                carrier[i] = Some((ee, None, ee_pose));
             }
-            false
-        };
-        let mut handles: Vec<Option<(RigidBodyHandle, Isometry3<f64>)>> =
-            vec![None; world.objects.len()];
-        for (i, o) in world.objects.iter().enumerate() {
-            let Some(body) = &o.body else { continue };
+            let Some(body) = &o.body else {
+                if carrier[i].is_none() {
+                    carrier[i] = inherited;
+                }
+                continue;
+            };
             let parts = shape_of(&o.name, body.shape, &o.size, body)?;
-            if moving(i) {
-                // Grasped: rigidly on the end effector, its mass part of the MG's apparent mass.
-                let local = ee_pose.inverse() * truth[i];
-                let c = collider(parts, &local).friction(body.friction).density(0.0);
-                pw.insert_collider(c, Some(ee));
-                handles[i] = Some((ee, local));
-            } else {
-                let c = collider(parts, &Isometry3::identity()).friction(body.friction);
-                let b = match body.kind {
-                    BodyKind::Fixed => RigidBodyBuilder::fixed(),
-                    BodyKind::Dynamic => RigidBodyBuilder::dynamic().can_sleep(false),
-                };
-                let h = pw.insert_body(b.pose(convert::pose(&truth[i])));
-                pw.insert_collider(c.mass(body.mass), Some(h));
-                handles[i] = Some((h, Isometry3::identity()));
+            match inherited {
+                Some((h, kind, at)) if i != ee_obj && kind.is_none_or(|k| k == body.kind) => {
+                    let local = at.inverse() * truth[i];
+                    let c = collider(parts, &local)
+                        .friction(body.friction)
+                        .friction_combine_rule(CoefficientCombineRule::Min);
+                    let c = if kind.is_none() {
+                        c.density(0.0)
+                    } else {
+                        c.mass(body.mass)
+                    };
+                    colliders[i] = Some(pw.insert_collider(c, Some(h)));
+                    handles[i] = Some((h, local));
+                    carrier[i] = Some((h, kind, at));
+                }
+                _ => {
+                    let c = collider(parts, &Isometry3::identity())
+                        .friction(body.friction)
+                        .friction_combine_rule(CoefficientCombineRule::Min);
+                    let b = match body.kind {
+                        BodyKind::Fixed => RigidBodyBuilder::fixed(),
+                        BodyKind::Dynamic => RigidBodyBuilder::dynamic().can_sleep(false),
+                    };
+                    let h = pw.insert_body(b.pose(convert::pose(&truth[i])));
+                    colliders[i] = Some(pw.insert_collider(c.mass(body.mass), Some(h)));
+                    handles[i] = Some((h, Isometry3::identity()));
+                    carrier[i] = Some((h, Some(body.kind), truth[i]));
+                }
             }
         }
         for j in &world.joints {
@@ -226,7 +271,9 @@ impl Rapier {
                         .contacts_enabled(false);
                     if j.friction > 0.0 {
                         // Pin friction: a motor holding zero speed with this factor.
-                        b = b.motor_velocity(0.0, j.friction);
+                        b = b
+                            .motor_model(MotorModel::ForceBased)
+                            .motor_velocity(0.0, j.friction);
                     }
                     let mut g: GenericJoint = b.build().into();
                     g.set_local_axis2(convert::vec(&axis2));
@@ -240,6 +287,23 @@ impl Rapier {
                     .into(),
             };
             pw.insert_impulse_joint(b1, b2, joint);
+            if j.swing != 0.0 {
+                start_swing(&mut pw, b2, &pivot.coords, &axis_world, j.swing, j.phase);
+            }
+        }
+        // Whatever hangs on joints from the end effector, transitively, is payload.
+        let mut held = vec![ee];
+        let mut payload = 0.0;
+        for _ in 0..world.joints.len() {
+            for j in &world.joints {
+                if let (Some((p, _)), Some((c, _))) = (handles[j.parent], handles[j.child])
+                    && held.contains(&p)
+                    && !held.contains(&c)
+                {
+                    held.push(c);
+                    payload += pw.bodies[c].mass();
+                }
+            }
         }
         let bodies = handles
             .iter()
@@ -254,8 +318,47 @@ impl Rapier {
             w_prev: Vector3::zeros(),
             window: vec![(Vector3::zeros(), Vector3::zeros()); FORCE_WINDOW],
             next: 0,
+            payload: Vector3::new(0.0, 0.0, payload * 9.81),
+            colliders,
+            touched: vec![None; world.monitors.len()],
+            monitors: world.monitors.iter().map(|m| (m.a, m.b)).collect(),
+            t: 0.0,
         })
     }
+}
+
+/// Sets a jointed body swinging as `swing cos(w t + phase)` about the pivot, `w` the
+/// natural frequency of the physical pendulum its mass properties make.
+fn start_swing(
+    pw: &mut PhysicsWorld,
+    body: RigidBodyHandle,
+    pivot: &Vector3<f64>,
+    axis: &Vector3<f64>,
+    swing: f64,
+    phase: f64,
+) {
+    let b = &mut pw.bodies[body];
+    let mp = b.mass_properties().local_mprops;
+    let pose0: Isometry3<f64> = (*b.position()).into();
+    let com = pose0 * nalgebra::Point3::from(convert::na_vec(mp.local_com));
+    let r = com.coords - pivot;
+    let perp = r - axis * axis.dot(&r);
+    let i_com: nalgebra::Matrix3<f64> = mp.reconstruct_inertia_matrix().into();
+    let a_local = pose0.rotation.inverse() * axis;
+    let i_pivot = a_local.dot(&(i_com * a_local)) + mp.mass() * perp.norm_squared();
+    // Gravity's lever is the pivot-to-centre offset across the axis, in the horizontal.
+    let g = Vector3::new(0.0, 0.0, -9.81);
+    let lever = (perp.cross(&g)).norm() / 9.81;
+    let w = (mp.mass() * 9.81 * lever / i_pivot.max(1e-12)).sqrt();
+    let (theta, omega) = (swing * phase.cos(), -swing * w * phase.sin());
+    let turn = nalgebra::UnitQuaternion::from_axis_angle(&nalgebra::Unit::new_normalize(*axis), theta);
+    let about = nalgebra::Translation3::from(*pivot);
+    let pose = about * Isometry3::from_parts(nalgebra::Translation3::identity(), turn) * about.inverse() * pose0;
+    let com1 = pose * nalgebra::Point3::from(convert::na_vec(mp.local_com));
+    let wv = axis * omega;
+    b.set_position(convert::pose(&pose), true);
+    b.set_angvel(convert::vec(&wv), true);
+    b.set_linvel(convert::vec(&wv.cross(&(com1.coords - pivot))), true);
 }
 
 impl Rapier {
@@ -271,6 +374,10 @@ impl Rapier {
 }
 
 impl Runtime for Rapier {
+    fn touched(&self) -> &[Option<f64>] {
+        &self.touched
+    }
+
     fn start(&self) -> EeState {
         let b = &self.world.bodies[self.ee];
         EeState {
@@ -289,7 +396,7 @@ impl Runtime for Rapier {
             let b = &mut self.world.bodies[self.ee];
             b.reset_forces(true);
             b.reset_torques(true);
-            b.add_force(convert::vec(&applied), true);
+            b.add_force(convert::vec(&(applied + self.payload)), true);
             b.add_torque(convert::vec(&torque), true);
             // Rapier's damping is implicit, v /= 1 + dt c: with c = b/m it is the MG's b v.
             b.set_linear_damping(cmd.damping / m);
@@ -297,6 +404,18 @@ impl Runtime for Rapier {
         }
         self.world.integration_parameters.dt = dt;
         self.world.step();
+        self.t += dt;
+        for (k, &(a, b)) in self.monitors.iter().enumerate() {
+            if self.touched[k].is_none()
+                && let (Some(ca), Some(cb)) = (self.colliders[a], self.colliders[b])
+                && self
+                    .world
+                    .contact_pair(ca, cb)
+                    .is_some_and(|p| p.has_any_active_contact())
+            {
+                self.touched[k] = Some(self.t);
+            }
+        }
         let b = &self.world.bodies[self.ee];
         let v = convert::na_vec(b.linvel());
         let w = convert::na_vec(b.angvel());

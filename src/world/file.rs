@@ -44,8 +44,30 @@ struct WorldFile {
     /// Named values the physics reads (e.g. `misalignment`), overridable with `--set`.
     #[serde(default)]
     values: IndexMap<String, Num>,
+    /// Values drawn from the run's seed: `name: { uniform: [lo, hi] }`.
+    #[serde(default)]
+    random: IndexMap<String, Spanned<RandomDef>>,
     #[serde(default)]
     joints: Vec<Spanned<JointDef>>,
+    /// What success means physically: the end effector's true pose at a target's.
+    goal: Option<Spanned<GoalDef>>,
+    /// Named pairs of bodies whose contact a run records (`rod_strike: [rod, block]`).
+    #[serde(default)]
+    contacts: IndexMap<String, Spanned<Vec<Spanned<String>>>>,
+}
+
+#[derive(Deserialize, Debug)]
+#[serde(deny_unknown_fields)]
+struct RandomDef {
+    uniform: Vec3,
+}
+
+#[derive(Deserialize, Debug)]
+#[serde(deny_unknown_fields)]
+struct GoalDef {
+    target: Spanned<String>,
+    depth: Option<Num>,
+    radial: Option<Num>,
 }
 
 #[derive(Deserialize, Debug)]
@@ -57,6 +79,8 @@ struct JointDef {
     anchor: Option<Vec3>,
     axis: Option<Vec3>,
     friction: Option<Num>,
+    swing: Option<Num>,
+    phase: Option<Num>,
 }
 
 #[derive(Deserialize, Debug, Default)]
@@ -101,6 +125,9 @@ struct ObjectDef {
 struct ErrorDef {
     position: Option<Vec3>,
     orientation: Option<Vec3>,
+    /// An x-y offset in polar form, added to `position`.
+    distance: Option<Num>,
+    direction: Option<Num>,
 }
 
 #[derive(Deserialize, Debug)]
@@ -113,6 +140,7 @@ struct BodyDef {
     radius: Option<Num>,
     height: Option<Num>,
     chamfer: Option<Num>,
+    edge_radius: Option<Num>,
 }
 
 #[derive(Deserialize, Debug, Clone)]
@@ -136,10 +164,12 @@ struct EventDef {
     value: Option<Num>,
 }
 
-/// Loads, overrides and validates a world file; errors carry the file's positions.
+/// Loads, overrides and validates a world file, drawing its random values from
+/// `seed`; errors carry the file's positions.
 pub fn load(
     path: &std::path::Path,
     sets: &[String],
+    seed: u64,
     sources: &mut SourceMap,
 ) -> Result<World, Vec<Diagnostic>> {
     let name = path.display().to_string();
@@ -162,11 +192,21 @@ pub fn load(
         }
     };
     let file = sources.add(name, text.clone().into());
-    parse(file, &text, sets)
+    parse_seeded(file, &text, sets, seed)
 }
 
-/// Parses world text registered as `file`.
+/// Parses world text registered as `file`, with seed 0.
 pub fn parse(file: FileId, text: &str, sets: &[String]) -> Result<World, Vec<Diagnostic>> {
+    parse_seeded(file, text, sets, 0)
+}
+
+/// Parses world text registered as `file`, drawing its random values from `seed`.
+pub fn parse_seeded(
+    file: FileId,
+    text: &str,
+    sets: &[String],
+    seed: u64,
+) -> Result<World, Vec<Diagnostic>> {
     let mut raw: WorldFile = if text.trim().is_empty() {
         WorldFile::default()
     } else {
@@ -185,6 +225,8 @@ pub fn parse(file: FileId, text: &str, sets: &[String]) -> Result<World, Vec<Dia
         file,
         text,
         diags: Vec::new(),
+        values: Vec::new(),
+        seed,
     };
     let world = v.world(raw);
     if v.diags.is_empty() {
@@ -300,8 +342,17 @@ fn apply_set(raw: &mut WorldFile, set: &str) -> Result<(), Diagnostic> {
     };
     let result: Result<(), String> = match parts.as_slice() {
         ["values", name] | [name] if !raw.objects.contains_key(*name) && *name != "robot" => {
-            raw.values.insert(name.to_string(), num(&value));
-            Ok(())
+            // A random value set from the command line is drawn no more.
+            if raw.values.contains_key(*name) || raw.random.shift_remove(*name).is_some() {
+                raw.values.insert(name.to_string(), num(&value));
+                Ok(())
+            } else {
+                let names = raw.values.keys().chain(raw.random.keys()).map(|k| k.as_str());
+                Err(match crate::check::suggest::did_you_mean(name, names) {
+                    Some(near) => format!("the world has no value `{name}`; {near}"),
+                    None => format!("the world has no value or object `{name}`"),
+                })
+            }
         }
         ["robot", field, rest @ ..] => {
             let r = &mut raw.robot;
@@ -359,6 +410,8 @@ fn apply_set(raw: &mut WorldFile, set: &str) -> Result<(), Diagnostic> {
                         let e = o.error.get_or_insert(ErrorDef {
                             position: None,
                             orientation: None,
+                            distance: None,
+                            direction: None,
                         });
                         match *what {
                             "position" => set_vec(&mut e.position, r2.first().copied()),
@@ -378,6 +431,7 @@ fn apply_set(raw: &mut WorldFile, set: &str) -> Result<(), Diagnostic> {
                                 "radius" => &mut b.radius,
                                 "height" => &mut b.height,
                                 "chamfer" => &mut b.chamfer,
+                                "edge_radius" => &mut b.edge_radius,
                                 _ => {
                                     return Err(bad(format!(
                                         "a body has no numeric field `{what}`"
@@ -404,6 +458,9 @@ struct Validator<'t> {
     file: FileId,
     text: &'t str,
     diags: Vec<Diagnostic>,
+    /// Named values, resolved first: any number may be written as a value's name.
+    values: Vec<(String, f64, Option<Dim>)>,
+    seed: u64,
 }
 
 impl Validator<'_> {
@@ -422,9 +479,14 @@ impl Validator<'_> {
 
     /// A number of the given dimension; a bare number is SI.
     fn num(&mut self, n: &Num, dim: Dim, what: &str) -> f64 {
-        let (value, given) = match &n.value {
-            RawNum::Num(v) => (*v, None),
-            RawNum::Text(t) => match parse_quantity(t) {
+        let named = match &n.value {
+            RawNum::Text(t) => self.values.iter().find(|(k, ..)| k == t.trim()),
+            RawNum::Num(_) => None,
+        };
+        let (value, given) = match (&n.value, named) {
+            (_, Some((_, v, d))) => (*v, *d),
+            (RawNum::Num(v), None) => (*v, None),
+            (RawNum::Text(t), None) => match parse_quantity(t) {
                 Ok(q) => q,
                 Err(why) => {
                     self.err(
@@ -498,6 +560,7 @@ impl Validator<'_> {
     }
 
     fn world(&mut self, raw: WorldFile) -> World {
+        self.resolve_values(&raw);
         let r = &raw.robot;
         let defaults = Robot::default();
         let mut robot = Robot {
@@ -700,7 +763,7 @@ impl Validator<'_> {
                 &format!("{name}.orientation"),
                 Vector3::zeros(),
             );
-            let (err_p, err_r) = match &o.error {
+            let (mut err_p, err_r) = match &o.error {
                 None => (Vector3::zeros(), Vector3::zeros()),
                 Some(e) => (
                     self.vec3(
@@ -717,6 +780,15 @@ impl Validator<'_> {
                     ),
                 ),
             };
+            if let Some(e) = &o.error
+                && let Some(d) = &e.distance
+            {
+                let d = self.num(d, Dim::LENGTH, &format!("{name}.error.distance"));
+                let a = e.direction.as_ref().map_or(0.0, |a| {
+                    self.num(a, Dim::ANGLE, &format!("{name}.error.direction"))
+                });
+                err_p += Vector3::new(d * a.cos(), d * a.sin(), 0.0);
+            }
             let body = o.body.as_ref().map(|b| self.body(name, &b.value));
             let properties = o
                 .properties
@@ -847,46 +919,179 @@ impl Validator<'_> {
                 what,
             });
         }
-        let values = raw
-            .values
-            .iter()
-            .map(|(k, v)| {
-                let x = match &v.value {
-                    RawNum::Num(x) if x.is_finite() => *x,
-                    RawNum::Num(_) => {
-                        self.err(
-                            &v.referenced,
-                            "not-finite",
-                            format!("value `{k}` is not finite"),
-                            "NaN and infinity are not physical values",
-                        );
-                        0.0
-                    }
-                    RawNum::Text(t) => match parse_quantity(t) {
-                        Ok((x, _)) if x.is_finite() => x,
-                        _ => {
-                            self.err(
-                                &v.referenced,
-                                "world-value",
-                                format!("value `{k}`: `{t}` is not a number"),
-                                "write a number, or a string with a unit",
-                            );
-                            0.0
-                        }
-                    },
-                };
-                (k.clone(), x)
-            })
-            .collect();
         let mut joints = Vec::new();
         for j in &raw.joints {
             if let Some(joint) = self.joint(&j.value, &index, &objects) {
                 joints.push(joint);
             }
         }
+        let goal = raw.goal.as_ref().and_then(|g| self.goal(&g.value, &index));
+        let mut monitors = Vec::new();
+        for (name, pair) in &raw.contacts {
+            if let Some(m) = self.monitor(name, pair, &index, &objects) {
+                monitors.push(m);
+            }
+        }
+        let values = self.values.iter().map(|(k, v, _)| (k.clone(), *v)).collect();
         let mut world = World::new(objects, robot, ee, script, values);
         world.joints = joints;
+        world.goal = goal;
+        world.monitors = monitors;
         world
+    }
+
+    /// The file's `values`, then its `random` ones drawn from the seed.
+    fn resolve_values(&mut self, raw: &WorldFile) {
+        for (k, v) in &raw.values {
+            let (x, dim) = match &v.value {
+                RawNum::Num(x) => (*x, None),
+                RawNum::Text(t) => parse_quantity(t).unwrap_or_else(|_| {
+                    self.err(
+                        &v.referenced,
+                        "world-value",
+                        format!("value `{k}`: `{t}` is not a number"),
+                        "write a number, or a string with a unit",
+                    );
+                    (0.0, None)
+                }),
+            };
+            if !x.is_finite() {
+                self.err(
+                    &v.referenced,
+                    "not-finite",
+                    format!("value `{k}` is not finite"),
+                    "NaN and infinity are not physical values",
+                );
+            }
+            self.values.push((k.clone(), x, dim));
+        }
+        for (k, r) in &raw.random {
+            let at = &r.value.uniform.referenced;
+            if raw.values.contains_key(k) {
+                self.err(
+                    &r.referenced,
+                    "duplicate-value",
+                    format!("`{k}` is both a value and a random value"),
+                    "keep one of the two",
+                );
+                continue;
+            }
+            let ends: Vec<Result<(f64, Option<Dim>), String>> = r
+                .value
+                .uniform
+                .value
+                .iter()
+                .map(|n| match n {
+                    RawNum::Num(x) => Ok((*x, None)),
+                    RawNum::Text(t) => parse_quantity(t),
+                })
+                .collect();
+            let (lo, hi, dim) = match ends.as_slice() {
+                [Ok((lo, d1)), Ok((hi, d2))]
+                    if lo.is_finite() && hi.is_finite() && lo <= hi && (d1 == d2 || d1.is_none() || d2.is_none()) =>
+                {
+                    (*lo, *hi, d1.or(*d2))
+                }
+                _ => {
+                    self.err(
+                        at,
+                        "bad-random",
+                        format!("random value `{k}` needs `uniform: [low, high]` with finite low <= high of one dimension"),
+                        "e.g. `direction: { uniform: [0 deg, 360 deg] }`",
+                    );
+                    continue;
+                }
+            };
+            let x = lo + (hi - lo) * crate::random::unit(crate::random::named(self.seed, k));
+            self.values.push((k.clone(), x, dim));
+        }
+    }
+
+    fn object_index(
+        &mut self,
+        n: &Spanned<String>,
+        index: &IndexMap<&str, usize>,
+        what: &str,
+    ) -> Option<usize> {
+        let found = index.get(n.value.as_str()).copied();
+        if found.is_none() {
+            let near = crate::check::suggest::did_you_mean(&n.value, index.keys().copied());
+            self.err(
+                &n.referenced,
+                "missing-object",
+                format!("{what} names `{}`, which is not an object", n.value),
+                near.as_deref().unwrap_or("name an object of this world"),
+            );
+        }
+        found
+    }
+
+    fn goal(&mut self, g: &GoalDef, index: &IndexMap<&str, usize>) -> Option<Goal> {
+        let target = self.object_index(&g.target, index, "the goal")?;
+        let mm = 0.001;
+        let depth = g
+            .depth
+            .as_ref()
+            .map_or(mm, |d| self.num(d, Dim::LENGTH, "goal.depth"));
+        let radial = g
+            .radial
+            .as_ref()
+            .map_or(mm, |d| self.num(d, Dim::LENGTH, "goal.radial"));
+        for (v, n) in [(depth, &g.depth), (radial, &g.radial)] {
+            if v <= 0.0
+                && let Some(n) = n
+            {
+                self.err(
+                    &n.referenced,
+                    "not-positive",
+                    "a goal's tolerance must be greater than zero".into(),
+                    "e.g. `depth: 1 mm`",
+                );
+            }
+        }
+        Some(Goal {
+            target,
+            depth,
+            radial,
+        })
+    }
+
+    fn monitor(
+        &mut self,
+        name: &str,
+        pair: &Spanned<Vec<Spanned<String>>>,
+        index: &IndexMap<&str, usize>,
+        objects: &[Object],
+    ) -> Option<Monitor> {
+        let [a, b] = pair.value.as_slice() else {
+            self.err(
+                &pair.referenced,
+                "bad-contact",
+                format!("contact `{name}` names two objects, not {}", pair.value.len()),
+                "e.g. `rod_strike: [rod, block]`",
+            );
+            return None;
+        };
+        let what = format!("contact `{name}`");
+        let (a, b) = (
+            self.object_index(a, index, &what),
+            self.object_index(b, index, &what),
+        );
+        let (a, b) = (a?, b?);
+        if objects[a].body.is_none() || objects[b].body.is_none() || a == b {
+            self.err(
+                &pair.referenced,
+                "bad-contact",
+                format!("contact `{name}` needs two different objects with bodies"),
+                "regions have no body to touch",
+            );
+            return None;
+        }
+        Some(Monitor {
+            name: name.to_string(),
+            a,
+            b,
+        })
     }
 
     /// A joint between two objects with bodies; the child swings, so it must be dynamic.
@@ -967,6 +1172,14 @@ impl Validator<'_> {
             .friction
             .as_ref()
             .map_or(0.0, |f| self.num(f, Dim([2, 1, -1, -1]), "joint.friction"));
+        let swing = j
+            .swing
+            .as_ref()
+            .map_or(0.0, |a| self.num(a, Dim::ANGLE, "joint.swing"));
+        let phase = j
+            .phase
+            .as_ref()
+            .map_or(0.0, |a| self.num(a, Dim::ANGLE, "joint.phase"));
         Some(Joint {
             kind,
             parent,
@@ -974,6 +1187,8 @@ impl Validator<'_> {
             anchor,
             axis: axis.normalize(),
             friction,
+            swing,
+            phase,
         })
     }
 
@@ -1042,6 +1257,10 @@ impl Validator<'_> {
                 .chamfer
                 .as_ref()
                 .map(|h| self.num(h, Dim::LENGTH, "chamfer")),
+            edge_radius: b
+                .edge_radius
+                .as_ref()
+                .map(|h| self.num(h, Dim::LENGTH, "edge_radius")),
         }
     }
 }

@@ -69,6 +69,8 @@ pub struct Body {
     pub height: Option<f64>,
     /// A bore's 45-degree chamfer at its rim (m).
     pub chamfer: Option<f64>,
+    /// A cylinder's rounded edge (m): its border radius, within `radius`.
+    pub edge_radius: Option<f64>,
 }
 
 #[derive(Clone, Debug)]
@@ -183,6 +185,52 @@ pub struct Joint {
     pub axis: Vector3<f64>,
     /// Pin friction, as a velocity-target motor's factor (N m s/rad).
     pub friction: f64,
+    /// Initial swing: the child oscillates as `swing cos(w t + phase)` about the
+    /// pivot, `w` its natural frequency (rad).
+    pub swing: f64,
+    pub phase: f64,
+}
+
+/// Success in physical terms: the end effector's true pose at the target's true
+/// pose, within `depth` along the target's z and `radial` across it (m).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Goal {
+    pub target: usize,
+    pub depth: f64,
+    pub radial: f64,
+}
+
+/// The referee's reading of a goal: how far the end effector truly is from it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Verdict {
+    /// Along the target's z, positive above it (m).
+    pub depth: f64,
+    /// Across the target's z axis (m).
+    pub radial: f64,
+    pub met: bool,
+}
+
+impl Goal {
+    /// Judges the end effector's true pose against the target's true pose. This is
+    /// the experiment's referee, outside the tree: no skill or condition reads it.
+    pub fn judge(&self, world: &World, ee: &Isometry3<f64>) -> Verdict {
+        let target = world.true_poses()[self.target];
+        let rel = target.inverse_transform_point(&ee.translation.vector.into()).coords;
+        let radial = rel.x.hypot(rel.y);
+        Verdict {
+            depth: rel.z,
+            radial,
+            met: rel.z.abs() <= self.depth && radial <= self.radial,
+        }
+    }
+}
+
+/// A pair of bodies whose first contact a run records.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Monitor {
+    pub name: String,
+    pub a: usize,
+    pub b: usize,
 }
 
 /// A loaded, valid world.
@@ -196,6 +244,8 @@ pub struct World {
     /// Named values for the physics (`misalignment`, ...).
     pub values: Vec<(String, f64)>,
     pub joints: Vec<Joint>,
+    pub goal: Option<Goal>,
+    pub monitors: Vec<Monitor>,
     /// Objects ordered parents first.
     order: Vec<usize>,
 }
@@ -226,6 +276,8 @@ impl World {
             script,
             values,
             joints: Vec::new(),
+            goal: None,
+            monitors: Vec::new(),
             order,
         }
     }
