@@ -185,6 +185,7 @@ fn fig6() {
                 t: t as f64 * 0.05,
                 tick_period: 0.05,
                 settle_speed: 0.001,
+                settle_time: 0.0,
             };
             ex.tick(&ctx);
             ex.merge(&base, &ctx, cfg);
@@ -265,6 +266,7 @@ fn sized(branches: usize) {
                 t: t as f64 * 0.05,
                 tick_period: 0.05,
                 settle_speed: 0.001,
+                settle_time: 0.0,
             };
             ex.tick(&ctx);
             ex.merge(&base, &ctx, &mut cfg);

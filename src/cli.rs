@@ -813,7 +813,12 @@ fn cmd_sweep(a: &SweepArgs) -> i32 {
                             (n.clone(), serde_json::json!({"trials": touched, "successes": ok}))
                         })
                         .collect();
-                    serde_json::json!({"from": b.from, "to": b.to, "trials": b.trials, "successes": b.successes, "timeouts": b.timeouts, "contacts": contacts})
+                    let failures: Vec<serde_json::Value> = b
+                        .failures
+                        .iter()
+                        .map(|f| serde_json::json!({"value": f.value, "seed": f.seed, "outcome": f.outcome.name(), "reason": f.reason}))
+                        .collect();
+                    serde_json::json!({"from": b.from, "to": b.to, "trials": b.trials, "successes": b.successes, "timeouts": b.timeouts, "contacts": contacts, "failures": failures})
                 })
                 .collect();
             println!(

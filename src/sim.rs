@@ -98,6 +98,7 @@ pub fn run(
             t,
             tick_period,
             settle_speed: robot.settle_speed,
+            settle_time: robot.settle_time,
         };
         let status = exec.tick(&ctx);
         exec.merge(&base, &ctx, &mut cfg);

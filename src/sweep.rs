@@ -46,6 +46,18 @@ pub struct Bin {
     /// Per contact monitor of the world: its name, the trials in which its pair
     /// touched, and how many of those succeeded.
     pub contacts: Vec<(String, usize, usize)>,
+    /// The trials that did not succeed, to rerun one with
+    /// `ebt run --seed SEED --set KEY=VALUE`.
+    pub failures: Vec<Failed>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Failed {
+    pub value: f64,
+    /// The seed the trial's world drew its random values from.
+    pub seed: u64,
+    pub outcome: Outcome,
+    pub reason: String,
 }
 
 /// The seed of trial `t` of bin `b`.
@@ -94,7 +106,7 @@ pub fn run(plan: &Plan, jobs: usize, progress: &(dyn Fn() + Sync)) -> Result<Vec
         .num_threads(jobs.max(1))
         .build()
         .map_err(|e| e.to_string())?;
-    let outcomes: Vec<Result<sim::Report, String>> = pool.install(|| {
+    let outcomes: Vec<Result<(f64, u64, sim::Report), String>> = pool.install(|| {
         cells
             .par_iter()
             .map(|&(b, t)| {
@@ -102,7 +114,8 @@ pub fn run(plan: &Plan, jobs: usize, progress: &(dyn Fn() + Sync)) -> Result<Vec
                 let seed = trial_seed(plan.seed, b, t);
                 let value = lo + (hi - lo) * unit(seed);
                 // The world's own random values draw from a seed of their own.
-                let r = trial(plan, value, splitmix(seed));
+                let world_seed = splitmix(seed);
+                let r = trial(plan, value, world_seed).map(|r| (value, world_seed, r));
                 progress();
                 r
             })
@@ -118,15 +131,24 @@ pub fn run(plan: &Plan, jobs: usize, progress: &(dyn Fn() + Sync)) -> Result<Vec
             successes: 0,
             timeouts: 0,
             contacts: Vec::new(),
+            failures: Vec::new(),
         })
         .collect();
     for (&(b, _), r) in cells.iter().zip(outcomes) {
-        let r = r?;
+        let (value, seed, r) = r?;
         let bin = &mut bins[b];
         let ok = r.outcome == Outcome::Success;
         bin.trials += 1;
         bin.successes += usize::from(ok);
         bin.timeouts += usize::from(r.outcome == Outcome::Timeout);
+        if !ok {
+            bin.failures.push(Failed {
+                value,
+                seed,
+                outcome: r.outcome,
+                reason: r.reason.clone(),
+            });
+        }
         for (k, (name, when)) in r.contacts.iter().enumerate() {
             if bin.contacts.len() <= k {
                 bin.contacts.push((name.clone(), 0, 0));

@@ -560,6 +560,7 @@ pub fn describe(
         t: 0.0,
         tick_period: 1.0 / world.robot.tick_rate,
         settle_speed: world.robot.settle_speed,
+        settle_time: world.robot.settle_time,
     };
     let base = Config::defaults(&world.robot, ee.x, ee.q);
     let mut cfg = base.clone();

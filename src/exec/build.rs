@@ -185,7 +185,7 @@ pub fn build(program: &Program, root: SkillId, world: &World) -> Result<Executor
             index: vec![0; n],
             done: vec![false; n],
             tries: vec![0; n],
-            started: vec![0.0; n],
+            started: vec![f64::NAN; n],
             alive: vec![0; n],
         },
         active: Vec::with_capacity(

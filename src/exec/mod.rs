@@ -121,7 +121,7 @@ pub struct Mem {
     /// Children of a `ParallelFf` that already succeeded.
     pub done: Vec<bool>,
     pub tries: Vec<u32>,
-    /// When each `Wait` started.
+    /// When each `Wait` started; when `MotionCtrl` settled (NaN: not settled).
     pub started: Vec<f64>,
     /// The last tick each `ConfigMotion` contributed in.
     pub alive: Vec<u64>,
@@ -157,6 +157,8 @@ pub struct Ctx<'a> {
     pub t: f64,
     pub tick_period: f64,
     pub settle_speed: f64,
+    /// How long the end effector must stay below `settle_speed` to have settled (s).
+    pub settle_time: f64,
 }
 
 impl Executor {

@@ -80,11 +80,20 @@ pub fn node(ex: &mut Executor, n: u32, ctx: &Ctx) -> Status {
             Status::Success
         }
         Kind::MotionCtrl => {
-            // Runs while the MG runs; succeeds once a contribution asked it to stop and the EE settled.
-            if ex.stopping && ctx.ee.v.norm() < ctx.settle_speed {
-                Status::Success
-            } else {
+            // Runs while the MG runs; succeeds once a contribution asked it to stop and the EE
+            // has stayed settled for `settle_time`: a turning point is not a rest.
+            if !(ex.stopping && ctx.ee.v.norm() < ctx.settle_speed) {
+                ex.mem.started[i] = f64::NAN;
                 Status::Running
+            } else {
+                if ex.mem.started[i].is_nan() {
+                    ex.mem.started[i] = ctx.t;
+                }
+                if ctx.t - ex.mem.started[i] >= ctx.settle_time - 1e-9 {
+                    Status::Success
+                } else {
+                    Status::Running
+                }
             }
         }
         Kind::Wait(d) => {

@@ -98,6 +98,7 @@ struct RobotDef {
     tick_rate: Option<Num>,
     controller_rate: Option<Num>,
     settle_speed: Option<Num>,
+    settle_time: Option<Num>,
     max_time: Option<Num>,
     tolerance: Option<Num>,
 }
@@ -366,6 +367,7 @@ fn apply_set(raw: &mut WorldFile, set: &str) -> Result<(), Diagnostic> {
                 "tick_rate" => Some(&mut r.tick_rate),
                 "controller_rate" => Some(&mut r.controller_rate),
                 "settle_speed" => Some(&mut r.settle_speed),
+                "settle_time" => Some(&mut r.settle_time),
                 "max_time" => Some(&mut r.max_time),
                 "tolerance" => Some(&mut r.tolerance),
                 _ => None,
@@ -615,6 +617,10 @@ impl Validator<'_> {
                 "robot.settle_speed",
                 defaults.settle_speed,
             ),
+            settle_time: match &r.settle_time {
+                Some(n) => self.num(n, Dim::TIME, "robot.settle_time").max(0.0),
+                None => defaults.settle_time,
+            },
             max_time: self.positive(&r.max_time, Dim::TIME, "robot.max_time", defaults.max_time),
             tolerance: self.positive(
                 &r.tolerance,

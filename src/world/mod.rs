@@ -113,8 +113,10 @@ pub struct Robot {
     pub tick_rate: f64,
     /// Steps of the motion controller per second (a whole multiple of the tick rate).
     pub controller_rate: f64,
-    /// Below this speed the end effector has settled.
+    /// Below this speed the end effector has settled...
     pub settle_speed: f64,
+    /// ...once it has stayed below it this long (s).
+    pub settle_time: f64,
     /// Simulated seconds after which a run times out.
     pub max_time: f64,
     /// Allen endpoints closer than this are equal (m).
@@ -136,6 +138,7 @@ impl Default for Robot {
             tick_rate: 20.0,
             controller_rate: 1000.0,
             settle_speed: 0.005,
+            settle_time: 0.2,
             max_time: 60.0,
             tolerance: 0.001,
         }

@@ -75,6 +75,7 @@ impl Tree {
             t: self.t,
             tick_period: 0.05,
             settle_speed: 0.001,
+            settle_time: 0.0,
         };
         let s = self.ex.tick(&ctx);
         self.t += 0.05;
@@ -332,6 +333,7 @@ fn contributions_merge_in_tick_order() {
         t: 0.0,
         tick_period: 0.05,
         settle_speed: 0.001,
+        settle_time: 0.0,
     };
     t.ex.merge(&base, &ctx, &mut cfg);
     assert_eq!(cfg.k.z, 0.0, "the same parameter twice: the later wins");
