@@ -88,6 +88,10 @@ struct RunArgs {
     /// Write one row per tick to OUT.csv, or OUT.jsonl for JSON lines.
     #[arg(long, value_name = "OUT")]
     trace: Option<PathBuf>,
+    /// Draw the run as an SVG in the manner of the paper's Fig. 8: the x, y, z error to
+    /// the goal's target and the force norm over time, the active primitives as bars.
+    #[arg(long, value_name = "OUT.svg")]
+    plot: Option<PathBuf>,
     #[arg(long, value_enum, default_value_t = Format::Human)]
     format: Format,
 }
@@ -438,13 +442,36 @@ fn cmd_run(a: &RunArgs) -> i32 {
         }
     };
     let mut write_error = None;
+    // The plot measures the error from the goal's target as the robot believes it.
+    let reference = world.goal.as_ref().map_or(nalgebra::Vector3::zeros(), |g| {
+        let mut poses = Vec::new();
+        world.poses(None, &mut poses);
+        poses[g.target].translation.vector
+    });
+    let mut recording = a.plot.as_ref().map(|_| report::plot::Recording::default());
     let report = crate::sim::run(&mut exec, &world, runtime.as_mut(), max_time, &mut |row| {
         if let Some(t) = &mut trace
             && let Err(e) = t.row(row)
         {
             write_error.get_or_insert(e);
         }
+        if let Some(r) = &mut recording {
+            r.push(row, &reference);
+        }
     });
+    if let (Some(path), Some(r)) = (&a.plot, &recording) {
+        let title = format!(
+            "{} on {}: {} after {:.2} s",
+            a.file.display(),
+            a.world.display(),
+            report.outcome.name(),
+            report.sim_time
+        );
+        if let Err(e) = r.svg(path, &title) {
+            eprintln!("error: cannot write the plot `{}`: {e}", path.display());
+            return EXIT_INVALID;
+        }
+    }
     if let Some(t) = trace
         && let Err(e) = t.finish()
     {

@@ -1,4 +1,5 @@
-//! What the tool shows of a program and of a run: tree drawings and traces.
+//! What the tool shows of a program and of a run: tree drawings, traces and plots.
 
+pub mod plot;
 pub mod trace;
 pub mod tree;
