@@ -21,6 +21,11 @@ robot:
   max_time: 60 s
   tolerance: 1 mm        # Allen endpoints closer than this are equal
 
+values:
+  misalignment: 0 mm                    # believed vs true block: `--set misalignment=2mm`
+random:
+  misalignment_direction: { uniform: [0 deg, 360 deg] }   # drawn from --seed
+
 objects:
   table:
     id: 0
@@ -37,6 +42,7 @@ objects:
     size: [0.2, 0.2, 0.1]
     body: { kind: fixed, shape: bore, radius: 10.2 mm, height: 40 mm, chamfer: 3 mm }
     properties: { Material: steel }
+    error: { distance: misalignment, direction: misalignment_direction }   # only the physics sees it
 
   hole:                                 # the target: the tool point's pose when seated
     id: 2
@@ -44,7 +50,6 @@ objects:
     parent: block
     position: [0, 0, 0.07]              # seat 40 mm below the top, plus the peg's 60 mm
     size: [0.04, 0.04, 0.01]            # Push's x-y window: +-15 mm for the 1 cm tool point
-    error: { position: [0, 0, 0] }      # perception error: only the physics sees it
 
   seat:                                 # Done: the tool point within +-5 mm of the target
     id: -1

@@ -200,12 +200,13 @@ pub fn tempdir() -> std::path::PathBuf {
 #[test]
 fn every_shipped_skill_runs_on_the_block_world() {
     let dir = tempdir();
-    // Free space has no contact: guarded motion is given one, a 6 N reaction from t = 2 s.
+    // Free space has no contact: guarded motion is given one from t = 2 s, an 8 N reaction
+    // (over the 5 N that detects it, and equal to the press, as a rigid surface would give).
     let touched = dir.join("touched.yaml");
     let block = std::fs::read_to_string(root().join("worlds/block.yaml")).unwrap();
     std::fs::write(
         &touched,
-        format!("{block}\nscript:\n  - {{ at: 2 s, force: [0, 0, 6] }}\n"),
+        format!("{block}\nscript:\n  - {{ at: 2 s, force: [0, 0, 8] }}\n"),
     )
     .unwrap();
     for f in shipped_skills() {

@@ -82,8 +82,9 @@ fn optional_branches_neither_abort_nor_end_the_task_and_done_ends_it() {
         has(ticks.last().unwrap(), DONE),
         "Done is in force when the task ends"
     );
+    // Settled means below the settle speed for `settle_time` (0.2 s, 4 tick periods).
     assert!(
-        ticks.iter().filter(|t| has(t, DONE)).count() <= 3,
+        ticks.iter().filter(|t| has(t, DONE)).count() <= 7,
         "and it ends the task promptly"
     );
     let seat = 0.12;
