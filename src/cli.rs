@@ -62,6 +62,18 @@ enum Command {
         #[arg(long, value_name = "N", default_value_t = 64)]
         max_depth: usize,
     },
+    /// Draw the success rates of sweeps (`ebt sweep --format json` outputs) as curves in an SVG.
+    Curve {
+        /// Sweep results, one curve each.
+        #[arg(required = true)]
+        sweeps: Vec<PathBuf>,
+        /// The SVG to write.
+        #[arg(long, short, value_name = "OUT.svg")]
+        out: PathBuf,
+        /// The figure's title.
+        #[arg(long, default_value = "success rate")]
+        title: String,
+    },
 }
 
 #[derive(clap::Args, Debug)]
@@ -203,6 +215,68 @@ pub fn main(args: impl IntoIterator<Item = impl Into<OsString> + Clone>) -> i32 
             format,
             max_depth,
         } => cmd_tree(&file, skill, format, max_depth),
+        Command::Curve { sweeps, out, title } => cmd_curve(&sweeps, &out, &title),
+    }
+}
+
+fn cmd_curve(sweeps: &[PathBuf], out: &std::path::Path, title: &str) -> i32 {
+    let mut curves = Vec::new();
+    for path in sweeps {
+        let bad = |why: String| {
+            eprintln!("error: `{}` is not a sweep result: {why}", path.display());
+            EXIT_INVALID
+        };
+        let text = match std::fs::read_to_string(path) {
+            Ok(t) => t,
+            Err(e) => return bad(e.to_string()),
+        };
+        let doc: serde_json::Value = match serde_json::from_str(&text) {
+            Ok(d) => d,
+            Err(e) => return bad(format!("{e} (write it with `ebt sweep --format json`)")),
+        };
+        let num = |v: &serde_json::Value, k: &str| v[k].as_f64().filter(|x| x.is_finite());
+        let mut bins = Vec::new();
+        for b in doc["bins"].as_array().into_iter().flatten() {
+            let (Some(from), Some(to), Some(trials), Some(ok)) = (
+                num(b, "from"),
+                num(b, "to"),
+                num(b, "trials"),
+                num(b, "successes"),
+            ) else {
+                return bad("a bin lacks `from`, `to`, `trials` or `successes`".into());
+            };
+            let trials = trials.max(1.0);
+            let contacts = b["contacts"]
+                .as_object()
+                .into_iter()
+                .flatten()
+                .map(|(k, v)| (k.clone(), num(v, "trials").unwrap_or(0.0) / trials))
+                .collect();
+            bins.push((from, to, ok / trials, contacts));
+        }
+        if bins.is_empty() {
+            return bad("it has no bins".into());
+        }
+        let label = doc["file"].as_str().map_or_else(
+            || path.display().to_string(),
+            |f| {
+                std::path::Path::new(f)
+                    .file_stem()
+                    .map_or(f.to_string(), |s| s.to_string_lossy().into_owned())
+            },
+        );
+        curves.push(report::plot::Curve {
+            label,
+            key: doc["key"].as_str().unwrap_or("value").to_string(),
+            bins,
+        });
+    }
+    match report::plot::curves(out, title, &curves) {
+        Ok(()) => EXIT_OK,
+        Err(e) => {
+            eprintln!("error: cannot write `{}`: {e}", out.display());
+            EXIT_INVALID
+        }
     }
 }
 
@@ -850,7 +924,7 @@ fn cmd_sweep(a: &SweepArgs) -> i32 {
                 .collect();
             println!(
                 "{}",
-                serde_json::json!({"key": key, "bins": bins, "seed": a.seed, "trials": a.trials})
+                serde_json::json!({"key": key, "file": a.file.display().to_string(), "world": a.world.display().to_string(), "bins": bins, "seed": a.seed, "trials": a.trials})
             );
         }
     }

@@ -43,7 +43,10 @@ mod tests {
             hist[(unit(s) * 10.0) as usize] += 1;
         }
         for h in hist {
-            assert!((h as f64 - n as f64 / 10.0).abs() < 0.06 * n as f64 / 10.0, "{hist:?}");
+            assert!(
+                (h as f64 - n as f64 / 10.0).abs() < 0.06 * n as f64 / 10.0,
+                "{hist:?}"
+            );
         }
     }
 }

@@ -8,8 +8,8 @@ use rayon::prelude::*;
 use crate::check::{Program, SkillId};
 use crate::diag::{Diagnostic, FileId};
 use crate::exec::Executor;
-use crate::runtime::Runtime;
 use crate::random::{splitmix, unit};
+use crate::runtime::Runtime;
 use crate::sim::{self, Outcome};
 
 /// Which runtime each trial runs on.

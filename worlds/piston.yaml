@@ -44,7 +44,7 @@ objects:
     type: MotorBlock
     position: [0.5, 0, 0.30]             # on its crankcase, deck at z = 0.36
     size: [0.24, 0.24, 0.12]
-    body: { kind: fixed, shape: bore, radius: 40.1 mm, height: 120 mm, chamfer: 0.6 mm, friction: 0.3 }
+    body: { kind: fixed, shape: bore, radius: 40.1 mm, height: 120 mm, chamfer: 0.55 mm, friction: 0.3 }
     error: { distance: misalignment, direction: misalignment_direction }
 
   crankcase:                 # the walls the block stands on; the rod swings between them

@@ -39,49 +39,67 @@ impl Recording {
             return Err("the run recorded no ticks".into());
         }
         let lanes = self.lanes.len().max(1);
-        let height = 580 + 24 * lanes as u32;
+        let height = 760 + 24 * lanes as u32;
         let root = SVGBackend::new(path, (960, height)).into_drawing_area();
         let err = |e: DrawingAreaErrorKind<std::io::Error>| e.to_string();
         root.fill(&WHITE).map_err(err)?;
         let root = root.titled(title, ("sans-serif", 18)).map_err(err)?;
-        let (top, rest) = root.split_vertically(250);
-        let (middle, bottom) = rest.split_vertically(230);
+        let (z_area, rest) = root.split_vertically(220);
+        let (xy_area, rest) = rest.split_vertically(200);
+        let (middle, bottom) = rest.split_vertically(200);
         let t_end = *self.t.last().expect("non-empty") + 1e-9;
         let mm: Vec<[f64; 3]> = self
             .error
             .iter()
             .map(|e| [e[0] * 1e3, e[1] * 1e3, e[2] * 1e3])
             .collect();
-        let (lo, hi) = mm.iter().flatten().fold((f64::MAX, f64::MIN), |(a, b), v| {
-            (a.min(*v), b.max(*v))
-        });
-        let pad = ((hi - lo) * 0.05).max(0.5);
-        let mut c = ChartBuilder::on(&top)
-            .margin(8)
-            .x_label_area_size(28)
-            .y_label_area_size(60)
-            .build_cartesian_2d(0.0..t_end, (lo - pad)..(hi + pad))
-            .map_err(err)?;
-        c.configure_mesh()
-            .y_desc("error to target (mm)")
-            .label_style(("sans-serif", 12))
-            .x_desc("time (s)")
-            .draw()
-            .map_err(err)?;
-        for (axis, name, colour) in [(0, "x", RED), (1, "y", GREEN), (2, "z", BLUE)] {
-            c.draw_series(LineSeries::new(
-                self.t.iter().zip(&mm).map(|(t, e)| (*t, e[axis])),
-                colour.stroke_width(2),
-            ))
-            .map_err(err)?
-            .label(name)
-            .legend(move |(x, y)| PathElement::new([(x, y), (x + 16, y)], colour.stroke_width(2)));
+        // z spans the approach (centimetres), x and y the fit (millimetres): two panels.
+        for (area, axes, what) in [
+            (
+                &z_area,
+                &[(2usize, "z", BLUE)][..],
+                "z error to target (mm)",
+            ),
+            (
+                &xy_area,
+                &[(0usize, "x", RED), (1, "y", GREEN)][..],
+                "x, y error to target (mm)",
+            ),
+        ] {
+            let (lo, hi) = mm
+                .iter()
+                .flat_map(|e| axes.iter().map(move |(k, ..)| e[*k]))
+                .fold((f64::MAX, f64::MIN), |(a, b), v| (a.min(v), b.max(v)));
+            let pad = ((hi - lo) * 0.05).max(0.5);
+            let mut c = ChartBuilder::on(area)
+                .margin(8)
+                .x_label_area_size(28)
+                .y_label_area_size(60)
+                .build_cartesian_2d(0.0..t_end, (lo - pad)..(hi + pad))
+                .map_err(err)?;
+            c.configure_mesh()
+                .y_desc(what)
+                .label_style(("sans-serif", 12))
+                .x_desc("time (s)")
+                .draw()
+                .map_err(err)?;
+            for &(axis, name, colour) in axes {
+                c.draw_series(LineSeries::new(
+                    self.t.iter().zip(&mm).map(|(t, e)| (*t, e[axis])),
+                    colour.stroke_width(2),
+                ))
+                .map_err(err)?
+                .label(name)
+                .legend(move |(x, y)| {
+                    PathElement::new([(x, y), (x + 16, y)], colour.stroke_width(2))
+                });
+            }
+            c.configure_series_labels()
+                .background_style(WHITE.mix(0.8))
+                .border_style(BLACK)
+                .draw()
+                .map_err(err)?;
         }
-        c.configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()
-            .map_err(err)?;
 
         let f_max = self.force.iter().fold(1.0f64, |a, f| a.max(*f)) * 1.05;
         let mut c = ChartBuilder::on(&middle)
@@ -142,4 +160,81 @@ impl Recording {
         }
         root.present().map_err(err)
     }
+}
+
+/// One sweep to draw: its label, the varied key, and per bin (from, to, rate,
+/// and each contact monitor's rate).
+pub struct Curve {
+    pub label: String,
+    pub key: String,
+    pub bins: Vec<(f64, f64, f64, Vec<(String, f64)>)>,
+}
+
+/// Success rate over the varied value, one step curve per sweep; contact rates dashed.
+pub fn curves(path: &std::path::Path, title: &str, curves: &[Curve]) -> Result<(), String> {
+    let err = |e: DrawingAreaErrorKind<std::io::Error>| e.to_string();
+    let (lo, hi) = curves
+        .iter()
+        .flat_map(|c| c.bins.iter())
+        .fold((f64::MAX, f64::MIN), |(a, b), bin| {
+            (a.min(bin.0), b.max(bin.1))
+        });
+    if lo >= hi {
+        return Err("the sweeps have no bins".into());
+    }
+    let root = SVGBackend::new(path, (960, 480)).into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
+    let root = root.titled(title, ("sans-serif", 18)).map_err(err)?;
+    let mut c = ChartBuilder::on(&root)
+        .margin(12)
+        .x_label_area_size(36)
+        .y_label_area_size(60)
+        .build_cartesian_2d(lo..hi, 0.0..105.0)
+        .map_err(err)?;
+    let key = curves.first().map_or("", |c| c.key.as_str());
+    c.configure_mesh()
+        .x_desc(format!("{key} (SI units)"))
+        .y_desc("rate (%)")
+        .label_style(("sans-serif", 12))
+        .draw()
+        .map_err(err)?;
+    let mut n = 0;
+    for curve in curves {
+        let steps = |rate: &dyn Fn(&(f64, f64, f64, Vec<(String, f64)>)) -> f64| {
+            curve
+                .bins
+                .iter()
+                .flat_map(|b| [(b.0, 100.0 * rate(b)), (b.1, 100.0 * rate(b))])
+                .collect::<Vec<_>>()
+        };
+        let colour = Palette99::pick(n).to_rgba();
+        n += 1;
+        c.draw_series(LineSeries::new(steps(&|b| b.2), colour.stroke_width(3)))
+            .map_err(err)?
+            .label(format!("{}: success", curve.label))
+            .legend(move |(x, y)| PathElement::new([(x, y), (x + 16, y)], colour.stroke_width(3)));
+        let monitors: Vec<String> = curve
+            .bins
+            .first()
+            .map(|b| b.3.iter().map(|m| m.0.clone()).collect())
+            .unwrap_or_default();
+        for (k, name) in monitors.iter().enumerate() {
+            let colour = Palette99::pick(n).to_rgba();
+            n += 1;
+            let pts = steps(&|b| b.3.get(k).map_or(0.0, |m| m.1));
+            c.draw_series(DashedLineSeries::new(pts, 8, 5, colour.stroke_width(2)))
+                .map_err(err)?
+                .label(format!("{}: {name}", curve.label))
+                .legend(move |(x, y)| {
+                    PathElement::new([(x, y), (x + 16, y)], colour.stroke_width(2))
+                });
+        }
+    }
+    c.configure_series_labels()
+        .position(SeriesLabelPosition::MiddleRight)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()
+        .map_err(err)?;
+    root.present().map_err(err)
 }

@@ -22,6 +22,9 @@ const BORE_WEDGES: usize = 32;
 /// Steps the sensed force is averaged over (at 1 kHz: 50 ms).
 const FORCE_WINDOW: usize = 50;
 
+/// A body others ride on: its handle, its kind (none for the end effector), its pose.
+type Carrier = (RigidBodyHandle, Option<BodyKind>, Isometry3<f64>);
+
 pub struct Rapier {
     world: PhysicsWorld,
     /// Each object's body, if it has one of its own (not grasped).
@@ -200,8 +203,7 @@ impl Rapier {
         let n = world.objects.len();
         let mut handles: Vec<Option<(RigidBodyHandle, Isometry3<f64>)>> = vec![None; n];
         // The carrier each object passes to its children: (body, its kind, its pose; None for the EE).
-        let mut carrier: Vec<Option<(RigidBodyHandle, Option<BodyKind>, Isometry3<f64>)>> =
-            vec![None; n];
+        let mut carrier: Vec<Option<Carrier>> = vec![None; n];
         let mut colliders = vec![None; n];
         for &i in world.order() {
             let o = &world.objects[i];
@@ -351,9 +353,13 @@ fn start_swing(
     let lever = (perp.cross(&g)).norm() / 9.81;
     let w = (mp.mass() * 9.81 * lever / i_pivot.max(1e-12)).sqrt();
     let (theta, omega) = (swing * phase.cos(), -swing * w * phase.sin());
-    let turn = nalgebra::UnitQuaternion::from_axis_angle(&nalgebra::Unit::new_normalize(*axis), theta);
+    let turn =
+        nalgebra::UnitQuaternion::from_axis_angle(&nalgebra::Unit::new_normalize(*axis), theta);
     let about = nalgebra::Translation3::from(*pivot);
-    let pose = about * Isometry3::from_parts(nalgebra::Translation3::identity(), turn) * about.inverse() * pose0;
+    let pose = about
+        * Isometry3::from_parts(nalgebra::Translation3::identity(), turn)
+        * about.inverse()
+        * pose0;
     let com1 = pose * nalgebra::Point3::from(convert::na_vec(mp.local_com));
     let wv = axis * omega;
     b.set_position(convert::pose(&pose), true);

@@ -348,7 +348,11 @@ fn apply_set(raw: &mut WorldFile, set: &str) -> Result<(), Diagnostic> {
                 raw.values.insert(name.to_string(), num(&value));
                 Ok(())
             } else {
-                let names = raw.values.keys().chain(raw.random.keys()).map(|k| k.as_str());
+                let names = raw
+                    .values
+                    .keys()
+                    .chain(raw.random.keys())
+                    .map(|k| k.as_str());
                 Err(match crate::check::suggest::did_you_mean(name, names) {
                     Some(near) => format!("the world has no value `{name}`; {near}"),
                     None => format!("the world has no value or object `{name}`"),
@@ -938,7 +942,11 @@ impl Validator<'_> {
                 monitors.push(m);
             }
         }
-        let values = self.values.iter().map(|(k, v, _)| (k.clone(), *v)).collect();
+        let values = self
+            .values
+            .iter()
+            .map(|(k, v, _)| (k.clone(), *v))
+            .collect();
         let mut world = World::new(objects, robot, ee, script, values);
         world.joints = joints;
         world.goal = goal;
@@ -994,7 +1002,10 @@ impl Validator<'_> {
                 .collect();
             let (lo, hi, dim) = match ends.as_slice() {
                 [Ok((lo, d1)), Ok((hi, d2))]
-                    if lo.is_finite() && hi.is_finite() && lo <= hi && (d1 == d2 || d1.is_none() || d2.is_none()) =>
+                    if lo.is_finite()
+                        && hi.is_finite()
+                        && lo <= hi
+                        && (d1 == d2 || d1.is_none() || d2.is_none()) =>
                 {
                     (*lo, *hi, d1.or(*d2))
                 }
@@ -1073,7 +1084,10 @@ impl Validator<'_> {
             self.err(
                 &pair.referenced,
                 "bad-contact",
-                format!("contact `{name}` names two objects, not {}", pair.value.len()),
+                format!(
+                    "contact `{name}` names two objects, not {}",
+                    pair.value.len()
+                ),
                 "e.g. `rod_strike: [rod, block]`",
             );
             return None;

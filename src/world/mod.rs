@@ -218,7 +218,9 @@ impl Goal {
     /// the experiment's referee, outside the tree: no skill or condition reads it.
     pub fn judge(&self, world: &World, ee: &Isometry3<f64>) -> Verdict {
         let target = world.true_poses()[self.target];
-        let rel = target.inverse_transform_point(&ee.translation.vector.into()).coords;
+        let rel = target
+            .inverse_transform_point(&ee.translation.vector.into())
+            .coords;
         let radial = rel.x.hypot(rel.y);
         Verdict {
             depth: rel.z,

@@ -9,6 +9,7 @@ mod enumerate;
 mod fig6;
 mod grammar;
 mod physics;
+mod piston;
 mod properties;
 mod run;
 mod semantics;

@@ -1,0 +1,238 @@
+//! The piston world (docs/reproduction.md): physical facts of single runs, the
+//! pin friction against its analytic decay, and the paper's Table II and the
+//! swing sweep from physics, judged by the issue's thresholds.
+//!
+//! Geometry: the deck is at z = 0.36 m; seated, the gripper (the crown's centre)
+//! is flush with the deck; the piston is 60 mm tall; radial clearance 0.1 mm.
+
+use crate::run::ebt;
+
+fn run(skill: &str, sets: &[&str], seed: &str, max_time: &str) -> (i32, serde_json::Value) {
+    let mut args = vec![
+        "run",
+        skill,
+        "--world",
+        "worlds/piston.yaml",
+        "--format",
+        "json",
+        "--seed",
+        seed,
+        "--max-time",
+        max_time,
+    ];
+    for s in sets {
+        args.extend_from_slice(&["--set", s]);
+    }
+    let r = ebt(&args);
+    assert_ne!(r.code, 2, "{}", r.stderr);
+    (r.code, serde_json::from_str(&r.stdout).unwrap())
+}
+
+fn goal(doc: &serde_json::Value, what: &str) -> f64 {
+    doc["goal"][what].as_f64().unwrap()
+}
+
+#[test]
+fn a_caught_piston_is_seated_inside_the_bore() {
+    let (code, doc) = run(
+        "skills/insert_a.skill",
+        &["misalignment=0.5mm", "swing=0"],
+        "1",
+        "20",
+    );
+    assert_eq!(code, 0, "{doc}");
+    // Within the success criterion's 1 mm of the seat depth...
+    assert!(goal(&doc, "depth").abs() <= 0.001, "{doc}");
+    // ...and inside the bore: the axis can be off by the radial clearance (0.1 mm),
+    // at most 0.29 mm where the 32-sided bore's corners widen it.
+    assert!(goal(&doc, "radial") <= 0.000_3, "{doc}");
+    assert_eq!(doc["contacts"]["rod_strike"], serde_json::Value::Null);
+}
+
+#[test]
+fn beyond_the_catch_range_the_piston_stands_on_the_deck() {
+    // 3 mm off: the crown's rim misses the chamfer (0.55 mm + 0.3 mm edge + 0.1 mm
+    // clearance), so the piston's underside stands on the deck, 60 mm above its seat.
+    let (code, doc) = run(
+        "skills/insert_a.skill",
+        &["misalignment=3mm", "swing=0"],
+        "1",
+        "3",
+    );
+    assert_eq!(code, 1, "{doc}");
+    assert_eq!(doc["outcome"], "timeout");
+    assert!((goal(&doc, "depth") - 0.060).abs() < 0.000_2, "{doc}");
+    // Standing there, the deck carries Push's 80 N.
+    let f = doc["max_force"].as_f64().unwrap();
+    assert!(f > 75.0 && f < 100.0, "max force {f}");
+}
+
+#[test]
+fn shake_finds_the_bore_that_push_alone_misses() {
+    let sets = ["misalignment=1.6mm", "swing=0"];
+    let (a, _) = run("skills/insert_a.skill", &sets, "2", "10");
+    let (b, doc) = run("skills/insert_b.skill", &sets, "2", "20");
+    assert_eq!((a, b), (1, 0), "{doc}");
+    assert!(goal(&doc, "depth").abs() <= 0.001, "{doc}");
+}
+
+#[test]
+fn a_swinging_rod_strikes_the_deck_and_the_retreat_recovers() {
+    // A 0.3 rad swing: the big end (56 mm across, 12 mm from the bore's edge when
+    // hanging) lands on the deck at this phase. B stays stuck; C retreats, waits
+    // for the pin friction to calm the rod, and pushes again.
+    let sets = ["misalignment=1mm", "swing=0.3"];
+    let (b, doc_b) = run("skills/insert_b.skill", &sets, "5", "15");
+    let (c, doc_c) = run("skills/insert_c.skill", &sets, "5", "20");
+    let strike = |d: &serde_json::Value| d["contacts"]["rod_strike"].as_f64();
+    assert!(strike(&doc_b).is_some_and(|t| t < 0.3), "{doc_b}");
+    assert_eq!(
+        strike(&doc_b),
+        strike(&doc_c),
+        "the same physics until the retreat"
+    );
+    assert_eq!(b, 1, "{doc_b}");
+    assert_eq!(c, 0, "{doc_c}");
+    // The retreat holds for 5 s: C cannot be done before that.
+    assert!(doc_c["sim_time"].as_f64().unwrap() > 5.0, "{doc_c}");
+}
+
+/// The rod's swing decays as exp(-c t / (2 I)) under pin friction c (N m s/rad).
+#[test]
+fn pin_friction_damps_the_swing_at_the_analytic_rate() {
+    use ebt::runtime::Runtime;
+    let (m, l, w, c, theta0) = (0.4f64, 0.12f64, 0.02f64, 0.004f64, 0.1f64);
+    let yaml = format!(
+        "robot: {{ ee: hand }}
+objects:
+  hand: {{ id: 0, type: Gripper, position: [2, 0, 1] }}
+  pivot: {{ id: 1, type: Pin, position: [0, 0, 1], size: [0.01, 0.01, 0.01], body: {{ kind: fixed }} }}
+  rod: {{ id: 2, type: Rod, position: [0, 0, {z}], size: [{w}, {w}, {l}], body: {{ kind: dynamic, mass: {m} }} }}
+joints:
+  - {{ kind: revolute, parent: pivot, child: rod, anchor: [0, 0, 0], axis: [0, 1, 0], friction: {c}, swing: {theta0} }}
+",
+        z = 1.0 - l / 2.0
+    );
+    let mut sources = ebt::diag::SourceMap::default();
+    let file = sources.add("damped.yaml".into(), yaml.clone().into());
+    let world =
+        ebt::world::file::parse(file, &yaml, &[]).unwrap_or_else(|d| panic!("{}", d[0].message));
+    let mut rt = ebt::runtime::rapier::Rapier::new(&world).unwrap();
+    let rod = world.find("rod").unwrap();
+    let hold = ebt::motion::mg::Command {
+        force: nalgebra::Vector3::zeros(),
+        torque: nalgebra::Vector3::zeros(),
+        damping: 0.0,
+        angular_damping: 0.0,
+    };
+    let angle = |rt: &ebt::runtime::rapier::Rapier| {
+        let r = rt.pose_of(rod).unwrap().rotation.to_rotation_matrix();
+        r[(0, 2)].atan2(r[(2, 2)])
+    };
+    // The swing starts at its amplitude (phase 0); find the later positive peaks.
+    let dt = 1e-3;
+    let mut a = vec![angle(&rt)];
+    for _ in 0..4000 {
+        rt.step(
+            &hold,
+            &nalgebra::Vector3::zeros(),
+            &nalgebra::Vector3::zeros(),
+            dt,
+        );
+        a.push(angle(&rt));
+    }
+    let peaks: Vec<(f64, f64)> = (1..a.len() - 1)
+        .filter(|&n| a[n] > 0.0 && a[n] >= a[n - 1] && a[n] > a[n + 1])
+        .map(|n| (n as f64 * dt, a[n]))
+        .collect();
+    assert!(peaks.len() >= 5, "{peaks:?}");
+    let i_pivot = m * (w * w + l * l) / 12.0 + m * (l / 2.0) * (l / 2.0);
+    let expected = c / (2.0 * i_pivot);
+    let (first, last) = (peaks[0], peaks[peaks.len() - 1]);
+    let measured = (first.1 / last.1).ln() / (last.0 - first.0);
+    assert!(
+        (measured / expected - 1.0).abs() < 0.05,
+        "decay rate {measured:.4}/s, analytic c/2I = {expected:.4}/s"
+    );
+    assert!(
+        (a[0] - theta0).abs() < 1e-9,
+        "starts at the amplitude: {}",
+        a[0]
+    );
+}
+
+fn sweep(skill: &str, key: &str, bins: &str, trials: &str, seed: &str) -> Vec<serde_json::Value> {
+    let r = ebt(&[
+        "sweep",
+        skill,
+        "--world",
+        "worlds/piston.yaml",
+        "--vary",
+        key,
+        "--bins",
+        bins,
+        "--trials",
+        trials,
+        "--seed",
+        seed,
+        "--format",
+        "json",
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let doc: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+    doc["bins"].as_array().unwrap().clone()
+}
+
+fn rate(b: &serde_json::Value) -> f64 {
+    b["successes"].as_f64().unwrap() / b["trials"].as_f64().unwrap()
+}
+
+/// The paper's Table II, from contact physics, with the issue's judgement:
+/// "yes" is a success rate of at least 90 %, "no" at most 20 %.
+#[test]
+fn table_two_emerges_from_the_physics() {
+    let table = |skill: &str| {
+        let bins = sweep(
+            skill,
+            "misalignment=0..0.005",
+            "0,0.001,0.002,0.005",
+            "20",
+            "2026",
+        );
+        bins.iter().map(rate).collect::<Vec<f64>>()
+    };
+    let a = table("skills/insert_a.skill");
+    assert!(a[0] >= 0.9 && a[1] <= 0.2 && a[2] <= 0.2, "A: {a:?}");
+    let b = table("skills/insert_b.skill");
+    assert!(b[0] >= 0.9 && b[1] >= 0.9, "B: {b:?}");
+    let c = table("skills/insert_c.skill");
+    assert!(c.iter().all(|r| *r >= 0.9), "C: {c:?}");
+}
+
+/// Branch 3's value: where the rod's initial swing makes it strike the deck,
+/// B fails and C recovers.
+#[test]
+fn the_retreat_recovers_from_rod_strikes() {
+    let b = sweep(
+        "skills/insert_b.skill",
+        "swing=0..0.4",
+        "0,0.05,0.2,0.4",
+        "10",
+        "7",
+    );
+    let c = sweep(
+        "skills/insert_c.skill",
+        "swing=0..0.4",
+        "0,0.05,0.2,0.4",
+        "10",
+        "7",
+    );
+    let strikes = |b: &serde_json::Value| b["contacts"]["rod_strike"]["trials"].as_u64().unwrap();
+    // A rod hanging almost still clears the 12 mm between the big end and the bore.
+    assert_eq!(strikes(&b[0]), 0, "{:?}", b[0]);
+    assert!(rate(&b[0]) >= 0.9 && rate(&c[0]) >= 0.9);
+    // A wide swing strikes in most trials; B fails on them, C recovers.
+    assert!(strikes(&b[2]) >= 6, "{:?}", b[2]);
+    assert!(rate(&b[2]) <= 0.5, "{:?}", b[2]);
+    assert!(rate(&c[2]) >= 0.9, "{:?}", c[2]);
+}
