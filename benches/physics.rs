@@ -1,4 +1,4 @@
-//! The contact runtime on the block world: real-time factor, and the cost of the
+//! The contact runtime on the block and piston worlds: real-time factor, and the cost of the
 //! interpreter and motion generator over stepping the same rapier scene bare.
 //! `cargo bench --bench physics`; run from the project root.
 
@@ -24,56 +24,103 @@ impl<R: Runtime> Runtime for Recorder<R> {
     }
 }
 
+/// One measured scenario: a skill on a world, with overrides and a seed.
+struct Scenario {
+    name: &'static str,
+    skill: &'static str,
+    world: &'static str,
+    sets: &'static [&'static str],
+    seed: u64,
+    max_time: f64,
+    outcome: ebt::sim::Outcome,
+}
+
 fn main() {
-    // The peg lands 6 mm off the hole and stays on the block: contact for the whole run.
-    let sets = vec!["block.error.position.x=6mm".to_string()];
-    let text = std::fs::read_to_string("worlds/block.yaml").expect("run from the project root");
+    use ebt::sim::Outcome;
+    let scenarios = [
+        // The peg lands 6 mm off the hole and stays on the block: contact for the whole run.
+        Scenario {
+            name: "block world, peg resting on the block",
+            skill: "skills/insert.skill",
+            world: "worlds/block.yaml",
+            sets: &["block.error.position.x=6mm"],
+            seed: 0,
+            max_time: 30.0,
+            outcome: Outcome::Timeout,
+        },
+        // The rod strikes the deck, C retreats, waits, pushes, shakes and inserts (Fig. 8c).
+        Scenario {
+            name: "piston world, experiment C through a rod strike",
+            skill: "skills/insert_c.skill",
+            world: "worlds/piston.yaml",
+            sets: &["misalignment=1.5mm", "swing=0.3"],
+            seed: 5,
+            max_time: 40.0,
+            outcome: Outcome::Success,
+        },
+        // The piston stands on the deck 3 mm off the bore for the whole run: contact all along.
+        Scenario {
+            name: "piston world, experiment A stuck on the deck",
+            skill: "skills/insert_a.skill",
+            world: "worlds/piston.yaml",
+            sets: &["misalignment=3mm", "swing=0"],
+            seed: 1,
+            max_time: 30.0,
+            outcome: Outcome::Timeout,
+        },
+    ];
+    for s in &scenarios {
+        measure(s);
+    }
+}
+
+fn measure(s: &Scenario) {
+    let sets: Vec<String> = s.sets.iter().map(|x| x.to_string()).collect();
+    let text = std::fs::read_to_string(s.world).expect("run from the project root");
     let mut sources = ebt::diag::SourceMap::default();
-    let file = sources.add("block.yaml".into(), text.clone().into());
-    let world =
-        ebt::world::file::parse(file, &text, &sets).unwrap_or_else(|d| panic!("{}", d[0].message));
-    let checked = ebt::check::check_path(
-        std::path::Path::new("skills/insert.skill"),
-        &Default::default(),
-    );
-    let root = checked.program.root.expect("insert.skill has a root");
-    let sim_time = 30.0;
-    let steps = (sim_time * world.robot.controller_rate) as usize;
+    let file = sources.add(s.world.into(), text.clone().into());
+    let world = ebt::world::file::parse_seeded(file, &text, &sets, s.seed)
+        .unwrap_or_else(|d| panic!("{}", d[0].message));
+    let checked = ebt::check::check_path(std::path::Path::new(s.skill), &Default::default());
+    let root = checked.program.root.expect("the skill has a root");
     let mut full = Vec::new();
     let mut bare = Vec::new();
+    let mut simulated = 0.0;
+    let mut steps = 0;
     for _ in 0..5 {
         let mut ex = ebt::exec::build(&checked.program, root, &world).expect("grounds");
         let mut rt = ebt::runtime::rapier::Rapier::new(&world).expect("simulable");
         let t = Instant::now();
-        let r = ebt::sim::run(&mut ex, &world, &mut rt, sim_time, &mut |_| {});
+        let r = ebt::sim::run(&mut ex, &world, &mut rt, s.max_time, &mut |_| {});
         full.push(t.elapsed().as_secs_f64());
-        assert_eq!(
-            r.outcome,
-            ebt::sim::Outcome::Timeout,
-            "the peg must stay on the block"
-        );
+        assert_eq!(r.outcome, s.outcome, "{}: {}", s.name, r.reason);
         // Record the commands of one run, then replay them on a fresh scene: the same
         // contacts, the same steps, no tree and no motion generator.
         let mut rec = Recorder {
             inner: ebt::runtime::rapier::Rapier::new(&world).expect("simulable"),
-            commands: Vec::with_capacity(steps),
+            commands: Vec::new(),
         };
         let mut ex = ebt::exec::build(&checked.program, root, &world).expect("grounds");
-        ebt::sim::run(&mut ex, &world, &mut rec, sim_time, &mut |_| {});
+        ebt::sim::run(&mut ex, &world, &mut rec, s.max_time, &mut |_| {});
         let mut rt = ebt::runtime::rapier::Rapier::new(&world).expect("simulable");
         let t = Instant::now();
         for (cmd, f, tq, dt) in &rec.commands {
             rt.step(cmd, f, tq, *dt);
         }
         bare.push(t.elapsed().as_secs_f64());
+        steps = rec.commands.len();
+        simulated = rec.commands.iter().map(|c| c.3).sum::<f64>();
     }
     full.sort_by(f64::total_cmp);
     bare.sort_by(f64::total_cmp);
     let (f, b) = (full[2], bare[2]);
-    println!("block world, {sim_time} s simulated, {steps} steps, median of 5:");
+    println!(
+        "{}: {simulated:.2} s simulated, {steps} steps, median of 5:",
+        s.name
+    );
     println!(
         "  ebt run: {f:.3} s wall, real-time factor {:.1}",
-        sim_time / f
+        simulated / f
     );
     println!(
         "  bare rapier stepping: {b:.3} s wall, {:.0} steps/s",

@@ -157,3 +157,83 @@ fn world_reference_examples_apply() {
     ]);
     assert_ne!(r.code, 2, "{}", r.stderr);
 }
+
+/// Splits a command line into words, keeping "double-quoted" words whole.
+fn words(line: &str) -> Vec<String> {
+    let (mut out, mut cur, mut quoted) = (Vec::new(), String::new(), false);
+    for ch in line.chars() {
+        match ch {
+            '"' => quoted = !quoted,
+            c if c.is_whitespace() && !quoted => {
+                if !cur.is_empty() {
+                    out.push(std::mem::take(&mut cur));
+                }
+            }
+            c => cur.push(c),
+        }
+    }
+    if !cur.is_empty() {
+        out.push(cur);
+    }
+    out
+}
+
+/// docs/reproduction.md's commands (```sh blocks) are run: each `run --plot` must
+/// redraw its checked-in SVG byte for byte; sweeps run with one trial per bin (the
+/// full ones take minutes) to prove the pipeline into `ebt curve` end to end.
+#[test]
+fn reproduction_commands_regenerate_the_plots() {
+    let dir = tempdir();
+    let (mut plots, mut curves) = (0, 0);
+    for b in blocks()
+        .iter()
+        .filter(|b| b.doc == "reproduction.md" && b.info == "sh")
+    {
+        for line in b.body.lines().filter(|l| l.starts_with("ebt ")) {
+            let mut args = words(&line["ebt ".len()..]);
+            let mut redirect = None;
+            if let Some(i) = args.iter().position(|a| a == ">") {
+                redirect = Some(dir.join(&args[i + 1]));
+                args.truncate(i);
+            }
+            let mut compare = None;
+            for k in 0..args.len() {
+                if args[k].ends_with(".json") && args[0] == "curve" {
+                    args[k] = dir.join(&args[k]).display().to_string();
+                }
+                if let Some(name) = args[k].strip_prefix("docs/plots/") {
+                    compare = Some(root().join(&args[k]));
+                    args[k] = dir.join(name).display().to_string();
+                }
+                if k > 0 && args[k - 1] == "--trials" {
+                    args[k] = "1".into();
+                }
+            }
+            let refs: Vec<&str> = args.iter().map(String::as_str).collect();
+            let run = ebt(&refs);
+            assert!(
+                run.code == 0 || (args[0] == "run" && run.code == 1),
+                "reproduction.md:{}: {line}\n{}",
+                b.line,
+                run.stderr
+            );
+            if let Some(path) = redirect {
+                std::fs::write(path, &run.stdout).unwrap();
+            }
+            match (args[0].as_str(), compare) {
+                ("run", Some(checked_in)) => {
+                    plots += 1;
+                    let drawn = std::fs::read(dir.join(checked_in.file_name().unwrap())).unwrap();
+                    assert!(
+                        drawn == std::fs::read(&checked_in).unwrap(),
+                        "{} is not what `{line}` draws: regenerate it",
+                        checked_in.display()
+                    );
+                }
+                ("curve", Some(_)) => curves += 1,
+                _ => {}
+            }
+        }
+    }
+    assert!(plots >= 3 && curves >= 2, "{plots} plots, {curves} curves");
+}
