@@ -14,3 +14,4 @@ mod properties;
 mod run;
 mod semantics;
 mod sweep;
+mod world;

@@ -1,0 +1,156 @@
+//! World files: values, seeded random values, the polar perception error, the
+//! goal and contact monitors, as the loader builds them.
+
+use crate::run::ebt;
+
+fn world(yaml: &str, sets: &[&str], seed: u64) -> Result<ebt::world::World, String> {
+    let mut sources = ebt::diag::SourceMap::default();
+    let file = sources.add("w.yaml".into(), yaml.to_string().into());
+    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+    ebt::world::file::parse_seeded(file, yaml, &sets, seed).map_err(|d| d[0].message.clone())
+}
+
+const W: &str = "
+values: { misalignment: 2 mm }
+random:
+  direction: { uniform: [0 deg, 360 deg] }
+  swing: { uniform: [0.1, 0.3] }
+objects:
+  block: { id: 0, type: Block, position: [0.5, 0, 0.3], error: { distance: misalignment, direction: direction } }
+  hole: { id: 1, type: Cylinder, parent: block, position: [0, 0, 0.06] }
+goal: { target: hole }
+";
+
+#[test]
+fn random_values_are_drawn_from_the_seed_within_their_range() {
+    let mut directions = Vec::new();
+    for seed in 0..200 {
+        let w = world(W, &[], seed).unwrap();
+        let (d, s) = (w.value("direction").unwrap(), w.value("swing").unwrap());
+        assert!((0.0..std::f64::consts::TAU).contains(&d), "{d}");
+        assert!((0.1..0.3).contains(&s), "{s}");
+        // The same seed, the same world.
+        assert_eq!(world(W, &[], seed).unwrap().value("direction"), Some(d));
+        directions.push(d);
+    }
+    // Spread over the circle: every quadrant is drawn.
+    for q in 0..4 {
+        let lo = q as f64 * std::f64::consts::FRAC_PI_2;
+        assert!(
+            directions
+                .iter()
+                .any(|d| (lo..lo + std::f64::consts::FRAC_PI_2).contains(d))
+        );
+    }
+}
+
+#[test]
+fn the_polar_error_moves_the_block_and_what_it_contains() {
+    let w = world(W, &["direction=90deg"], 3).unwrap();
+    let truth = w.true_poses();
+    let (block, hole) = (w.find("block").unwrap(), w.find("hole").unwrap());
+    let off = truth[hole].translation.vector - nalgebra::Vector3::new(0.5, 0.0, 0.36);
+    // 2 mm along +y: the believed poses do not move, the true ones do.
+    assert!(
+        (off - nalgebra::Vector3::new(0.0, 0.002, 0.0)).norm() < 1e-12,
+        "{off}"
+    );
+    assert!((truth[block].translation.y - 0.002).abs() < 1e-12);
+    let mut believed = Vec::new();
+    w.poses(None, &mut believed);
+    assert_eq!(believed[hole].translation.vector.y, 0.0);
+    // The referee measures from the true target.
+    let g = w.goal.as_ref().unwrap();
+    let at = nalgebra::Isometry3::translation(0.5, 0.002, 0.3605);
+    let v = g.judge(&w, &at);
+    assert!(
+        v.met && (v.depth - 0.0005).abs() < 1e-12 && v.radial < 1e-12,
+        "{v:?}"
+    );
+    let v = g.judge(&w, &nalgebra::Isometry3::translation(0.5, 0.0, 0.36));
+    assert!(!v.met && (v.radial - 0.002).abs() < 1e-12, "{v:?}");
+}
+
+#[test]
+fn set_fixes_a_random_value_and_refuses_unknown_names() {
+    let a = world(W, &["swing=0.25"], 1).unwrap();
+    let b = world(W, &["swing=0.25"], 2).unwrap();
+    assert_eq!(a.value("swing"), Some(0.25));
+    assert_eq!(b.value("swing"), Some(0.25));
+    assert_ne!(a.value("direction"), b.value("direction"));
+    let e = world(W, &["swimg=0.2"], 1).unwrap_err();
+    assert!(e.contains("did you mean `swing`?"), "{e}");
+}
+
+#[test]
+fn a_sweep_can_vary_a_random_value_and_counts_contacts() {
+    let r = ebt(&[
+        "sweep",
+        "skills/insert_c.skill",
+        "--world",
+        "worlds/piston.yaml",
+        "--vary",
+        "swing=0.3..0.4",
+        "--bins",
+        "0.3,0.4",
+        "--trials",
+        "2",
+        "--seed",
+        "5",
+        "--max-time",
+        "0.5",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let doc: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+    assert_eq!(doc["file"], "skills/insert_c.skill");
+    let bin = &doc["bins"][0];
+    // Half a second is too short to insert: every trial is listed, replayable.
+    assert_eq!(bin["failures"].as_array().unwrap().len(), 2, "{bin}");
+    let f = &bin["failures"][0];
+    let replay = ebt(&[
+        "run",
+        "skills/insert_c.skill",
+        "--world",
+        "worlds/piston.yaml",
+        "--seed",
+        &f["seed"].as_u64().unwrap().to_string(),
+        "--set",
+        &format!("swing={}", f["value"].as_f64().unwrap()),
+        "--max-time",
+        "0.5",
+        "--format",
+        "json",
+    ]);
+    let run: serde_json::Value = serde_json::from_str(&replay.stdout).unwrap();
+    assert_eq!(run["outcome"], f["outcome"]);
+    assert_eq!(run["reason"], f["reason"]);
+    let touched = bin["contacts"]["rod_strike"]["trials"].as_u64().unwrap();
+    assert!(touched <= 2);
+}
+
+#[test]
+fn curve_draws_sweeps_and_refuses_other_files() {
+    let dir = crate::cli::tempdir();
+    let json = dir.join("s.json");
+    std::fs::write(
+        &json,
+        r#"{"key": "swing", "file": "skills/insert_b.skill", "bins": [{"from": 0, "to": 0.1, "trials": 4, "successes": 3, "contacts": {"rod_strike": {"trials": 1, "successes": 0}}}]}"#,
+    )
+    .unwrap();
+    let out = dir.join("c.svg");
+    let r = ebt(&["curve", json.to_str().unwrap(), "-o", out.to_str().unwrap()]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let svg = std::fs::read_to_string(&out).unwrap();
+    assert!(
+        svg.starts_with("<svg")
+            && svg.contains("insert_b: success")
+            && svg.contains("insert_b: rod_strike")
+    );
+    let bad = dir.join("bad.json");
+    std::fs::write(&bad, "{\"bins\": [{\"from\": 0}]}").unwrap();
+    let r = ebt(&["curve", bad.to_str().unwrap(), "-o", out.to_str().unwrap()]);
+    assert_eq!(r.code, 2);
+    assert!(r.stderr.contains("is not a sweep result"), "{}", r.stderr);
+}
