@@ -109,6 +109,7 @@ pub fn run(plan: &Plan, jobs: usize, progress: &(dyn Fn() + Sync)) -> Result<Vec
     let outcomes: Vec<Result<(f64, u64, sim::Report), String>> = pool.install(|| {
         cells
             .par_iter()
+            .with_max_len(1)
             .map(|&(b, t)| {
                 let (lo, hi) = (plan.edges[b], plan.edges[b + 1]);
                 let seed = trial_seed(plan.seed, b, t);

@@ -237,3 +237,18 @@ fn reproduction_commands_regenerate_the_plots() {
     }
     assert!(plots >= 3 && curves >= 2, "{plots} plots, {curves} curves");
 }
+
+/// The README's main job: the `cargo run` line a newcomer runs, through the binary.
+#[test]
+fn readme_main_job_succeeds() {
+    let text = std::fs::read_to_string(root().join("README.md")).unwrap();
+    let line = text
+        .lines()
+        .map(str::trim)
+        .find_map(|l| l.strip_prefix("cargo run --release --locked -- "))
+        .expect("the README shows the main job");
+    let args: Vec<&str> = line.split_whitespace().collect();
+    let run = ebt(&args);
+    assert_eq!(run.code, 0, "{line}\n{}{}", run.stdout, run.stderr);
+    assert!(run.stdout.starts_with("success:"), "{}", run.stdout);
+}
