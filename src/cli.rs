@@ -252,7 +252,12 @@ fn cmd_curve(sweeps: &[PathBuf], out: &std::path::Path, title: &str) -> i32 {
                 .flatten()
                 .map(|(k, v)| (k.clone(), num(v, "trials").unwrap_or(0.0) / trials))
                 .collect();
-            bins.push((from, to, ok / trials, contacts));
+            bins.push(report::plot::CurveBin {
+                from,
+                to,
+                rate: ok / trials,
+                contacts,
+            });
         }
         if bins.is_empty() {
             return bad("it has no bins".into());

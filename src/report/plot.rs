@@ -162,12 +162,19 @@ impl Recording {
     }
 }
 
-/// One sweep to draw: its label, the varied key, and per bin (from, to, rate,
-/// and each contact monitor's rate).
+/// One sweep to draw: its label, the varied key, and its bins.
 pub struct Curve {
     pub label: String,
     pub key: String,
-    pub bins: Vec<(f64, f64, f64, Vec<(String, f64)>)>,
+    pub bins: Vec<CurveBin>,
+}
+
+/// A bin of a sweep: its range, its success rate, each contact monitor's rate.
+pub struct CurveBin {
+    pub from: f64,
+    pub to: f64,
+    pub rate: f64,
+    pub contacts: Vec<(String, f64)>,
 }
 
 /// Success rate over the varied value, one step curve per sweep; contact rates dashed.
@@ -177,7 +184,7 @@ pub fn curves(path: &std::path::Path, title: &str, curves: &[Curve]) -> Result<(
         .iter()
         .flat_map(|c| c.bins.iter())
         .fold((f64::MAX, f64::MIN), |(a, b), bin| {
-            (a.min(bin.0), b.max(bin.1))
+            (a.min(bin.from), b.max(bin.to))
         });
     if lo >= hi {
         return Err("the sweeps have no bins".into());
@@ -200,28 +207,28 @@ pub fn curves(path: &std::path::Path, title: &str, curves: &[Curve]) -> Result<(
         .map_err(err)?;
     let mut n = 0;
     for curve in curves {
-        let steps = |rate: &dyn Fn(&(f64, f64, f64, Vec<(String, f64)>)) -> f64| {
+        let steps = |rate: &dyn Fn(&CurveBin) -> f64| {
             curve
                 .bins
                 .iter()
-                .flat_map(|b| [(b.0, 100.0 * rate(b)), (b.1, 100.0 * rate(b))])
+                .flat_map(|b| [(b.from, 100.0 * rate(b)), (b.to, 100.0 * rate(b))])
                 .collect::<Vec<_>>()
         };
         let colour = Palette99::pick(n).to_rgba();
         n += 1;
-        c.draw_series(LineSeries::new(steps(&|b| b.2), colour.stroke_width(3)))
+        c.draw_series(LineSeries::new(steps(&|b| b.rate), colour.stroke_width(3)))
             .map_err(err)?
             .label(format!("{}: success", curve.label))
             .legend(move |(x, y)| PathElement::new([(x, y), (x + 16, y)], colour.stroke_width(3)));
         let monitors: Vec<String> = curve
             .bins
             .first()
-            .map(|b| b.3.iter().map(|m| m.0.clone()).collect())
+            .map(|b| b.contacts.iter().map(|m| m.0.clone()).collect())
             .unwrap_or_default();
         for (k, name) in monitors.iter().enumerate() {
             let colour = Palette99::pick(n).to_rgba();
             n += 1;
-            let pts = steps(&|b| b.3.get(k).map_or(0.0, |m| m.1));
+            let pts = steps(&|b| b.contacts.get(k).map_or(0.0, |m| m.1));
             c.draw_series(DashedLineSeries::new(pts, 8, 5, colour.stroke_width(2)))
                 .map_err(err)?
                 .label(format!("{}: {name}", curve.label))
