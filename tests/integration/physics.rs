@@ -77,10 +77,32 @@ fn the_belief_drives_the_skills_and_the_truth_the_contacts() {
     assert!(z(&doc) > 0.15, "the peg never entered: {}", z(&doc));
 }
 
+/// The contact runtime of a world with a rod on a hinge, and the rod's index.
+pub fn hinged(yaml: &str) -> (ebt::runtime::rapier::Rapier, usize) {
+    let mut sources = ebt::diag::SourceMap::default();
+    let file = sources.add("hinged.yaml".into(), yaml.to_string().into());
+    let world =
+        ebt::world::file::parse(file, yaml, &[]).unwrap_or_else(|d| panic!("{}", d[0].message));
+    let rt = ebt::runtime::rapier::Rapier::new(&world).unwrap();
+    (rt, world.find("rod").unwrap())
+}
+
+/// One 1 ms step with the end effector left alone.
+pub fn idle(rt: &mut ebt::runtime::rapier::Rapier) {
+    use ebt::runtime::Runtime;
+    let hold = ebt::motion::mg::Command {
+        force: nalgebra::Vector3::zeros(),
+        torque: nalgebra::Vector3::zeros(),
+        damping: 0.0,
+        angular_damping: 0.0,
+    };
+    let zero = nalgebra::Vector3::zeros();
+    rt.step(&hold, &zero, &zero, 1e-3);
+}
+
 /// A rod hanging on a revolute joint swings with the period of a physical pendulum.
 #[test]
 fn a_rod_on_a_hinge_swings_with_the_pendulum_period() {
-    use ebt::runtime::Runtime;
     let (l, w, m, theta0) = (0.152f64, 0.02f64, 0.5f64, 0.1f64);
     let (y, z) = ((l / 2.0) * theta0.sin(), 1.0 - (l / 2.0) * theta0.cos());
     let yaml = format!(
@@ -93,18 +115,7 @@ joints:
   - {{ kind: revolute, parent: pivot, child: rod, anchor: [0, 0, 0], axis: [1, 0, 0] }}
 "
     );
-    let mut sources = ebt::diag::SourceMap::default();
-    let file = sources.add("pendulum.yaml".into(), yaml.clone().into());
-    let world =
-        ebt::world::file::parse(file, &yaml, &[]).unwrap_or_else(|d| panic!("{}", d[0].message));
-    let mut rt = ebt::runtime::rapier::Rapier::new(&world).unwrap();
-    let rod = world.find("rod").unwrap();
-    let hold = ebt::motion::mg::Command {
-        force: nalgebra::Vector3::zeros(),
-        torque: nalgebra::Vector3::zeros(),
-        damping: 0.0,
-        angular_damping: 0.0,
-    };
+    let (mut rt, rod) = hinged(&yaml);
     let dt = 1e-3;
     let angle = |rt: &ebt::runtime::rapier::Rapier| {
         let r = rt.pose_of(rod).unwrap().rotation.to_rotation_matrix();
@@ -112,12 +123,7 @@ joints:
     };
     let (mut crossings, mut prev) = (Vec::new(), angle(&rt));
     for n in 1..=5000 {
-        rt.step(
-            &hold,
-            &nalgebra::Vector3::zeros(),
-            &nalgebra::Vector3::zeros(),
-            dt,
-        );
+        idle(&mut rt);
         let a = angle(&rt);
         if prev < 0.0 && a >= 0.0 {
             crossings.push(n as f64 * dt - dt * a / (a - prev));

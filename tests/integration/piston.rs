@@ -100,7 +100,6 @@ fn a_swinging_rod_strikes_the_deck_and_the_retreat_recovers() {
 /// The rod's swing decays as exp(-c t / (2 I)) under pin friction c (N m s/rad).
 #[test]
 fn pin_friction_damps_the_swing_at_the_analytic_rate() {
-    use ebt::runtime::Runtime;
     let (m, l, w, c, theta0) = (0.4f64, 0.12f64, 0.02f64, 0.004f64, 0.1f64);
     let yaml = format!(
         "robot: {{ ee: hand }}
@@ -113,18 +112,7 @@ joints:
 ",
         z = 1.0 - l / 2.0
     );
-    let mut sources = ebt::diag::SourceMap::default();
-    let file = sources.add("damped.yaml".into(), yaml.clone().into());
-    let world =
-        ebt::world::file::parse(file, &yaml, &[]).unwrap_or_else(|d| panic!("{}", d[0].message));
-    let mut rt = ebt::runtime::rapier::Rapier::new(&world).unwrap();
-    let rod = world.find("rod").unwrap();
-    let hold = ebt::motion::mg::Command {
-        force: nalgebra::Vector3::zeros(),
-        torque: nalgebra::Vector3::zeros(),
-        damping: 0.0,
-        angular_damping: 0.0,
-    };
+    let (mut rt, rod) = crate::physics::hinged(&yaml);
     let angle = |rt: &ebt::runtime::rapier::Rapier| {
         let r = rt.pose_of(rod).unwrap().rotation.to_rotation_matrix();
         r[(0, 2)].atan2(r[(2, 2)])
@@ -133,12 +121,7 @@ joints:
     let dt = 1e-3;
     let mut a = vec![angle(&rt)];
     for _ in 0..4000 {
-        rt.step(
-            &hold,
-            &nalgebra::Vector3::zeros(),
-            &nalgebra::Vector3::zeros(),
-            dt,
-        );
+        crate::physics::idle(&mut rt);
         a.push(angle(&rt));
     }
     let peaks: Vec<(f64, f64)> = (1..a.len() - 1)
