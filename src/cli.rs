@@ -562,17 +562,34 @@ fn cmd_run(a: &RunArgs) -> i32 {
     }
     let p = report.final_position;
     match a.format {
-        Format::Human => println!(
-            "{}: {} after {:.3} s ({} ticks); final position [{:.4}, {:.4}, {:.4}] m; max force {:.2} N",
-            report.outcome.name(),
-            report.reason,
-            report.sim_time,
-            report.ticks,
-            p.x,
-            p.y,
-            p.z,
-            report.max_force
-        ),
+        Format::Human => {
+            println!(
+                "{}: {} after {:.3} s ({} ticks); final position [{:.4}, {:.4}, {:.4}] m; max force {:.2} N",
+                report.outcome.name(),
+                report.reason,
+                report.sim_time,
+                report.ticks,
+                p.x,
+                p.y,
+                p.z,
+                report.max_force
+            );
+            if let Some(v) = report.goal {
+                println!(
+                    "goal {}: {:.2} mm {} the seat depth, {:.2} mm off the axis (true poses)",
+                    if v.met { "met" } else { "not met" },
+                    v.depth.abs() * 1000.0,
+                    if v.depth >= 0.0 { "above" } else { "below" },
+                    v.radial * 1000.0
+                );
+            }
+            for (name, when) in &report.contacts {
+                match when {
+                    Some(t) => println!("contact {name}: first at {t:.3} s"),
+                    None => println!("contact {name}: never"),
+                }
+            }
+        }
         Format::Json => println!(
             "{}",
             serde_json::json!({

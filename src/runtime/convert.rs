@@ -1,7 +1,7 @@
 //! The one place where nalgebra (the project's math) meets glam (rapier's, since 0.32).
 
-use nalgebra::{Isometry3, UnitQuaternion, Vector3};
-use rapier3d_f64::math::{Pose, Rotation, Vector};
+use nalgebra::{Isometry3, Matrix3, UnitQuaternion, Vector3};
+use rapier3d_f64::math::{Matrix, Pose, Rotation, Vector};
 
 pub fn vec(v: &Vector3<f64>) -> Vector {
     Vector::new(v.x, v.y, v.z)
@@ -17,4 +17,12 @@ pub fn pose(p: &Isometry3<f64>) -> Pose {
 
 pub fn na_rot(r: &Rotation) -> UnitQuaternion<f64> {
     (*r).into()
+}
+
+pub fn na_pose(p: &Pose) -> Isometry3<f64> {
+    (*p).into()
+}
+
+pub fn na_mat(m: &Matrix) -> Matrix3<f64> {
+    (*m).into()
 }

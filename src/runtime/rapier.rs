@@ -341,11 +341,11 @@ fn start_swing(
 ) {
     let b = &mut pw.bodies[body];
     let mp = b.mass_properties().local_mprops;
-    let pose0: Isometry3<f64> = (*b.position()).into();
+    let pose0 = convert::na_pose(b.position());
     let com = pose0 * nalgebra::Point3::from(convert::na_vec(mp.local_com));
     let r = com.coords - pivot;
     let perp = r - axis * axis.dot(&r);
-    let i_com: nalgebra::Matrix3<f64> = mp.reconstruct_inertia_matrix().into();
+    let i_com = convert::na_mat(&mp.reconstruct_inertia_matrix());
     let a_local = pose0.rotation.inverse() * axis;
     let i_pivot = a_local.dot(&(i_com * a_local)) + mp.mass() * perp.norm_squared();
     // Gravity's lever is the pivot-to-centre offset across the axis, in the horizontal.

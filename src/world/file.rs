@@ -622,7 +622,18 @@ impl Validator<'_> {
                 defaults.settle_speed,
             ),
             settle_time: match &r.settle_time {
-                Some(n) => self.num(n, Dim::TIME, "robot.settle_time").max(0.0),
+                Some(n) => {
+                    let t = self.num(n, Dim::TIME, "robot.settle_time");
+                    if t < 0.0 {
+                        self.err(
+                            &n.referenced,
+                            "not-positive",
+                            format!("robot.settle_time must not be negative, not {t}"),
+                            "0 s settles at the first slow tick",
+                        );
+                    }
+                    t
+                }
                 None => defaults.settle_time,
             },
             max_time: self.positive(&r.max_time, Dim::TIME, "robot.max_time", defaults.max_time),
