@@ -219,3 +219,90 @@ fn the_retreat_recovers_from_rod_strikes() {
     assert!(rate(&b[2]) <= 0.5, "{:?}", b[2]);
     assert!(rate(&c[2]) >= 0.9, "{:?}", c[2]);
 }
+
+/// Runs an inline skill on the piston world and returns its trace rows (t, x, y, z, force norm).
+fn traced(skill: &str, runtime: &str, sets: &[&str], max_time: &str) -> Vec<[f64; 5]> {
+    let dir = crate::cli::tempdir();
+    let (file, trace) = (dir.join("s.skill"), dir.join("t.csv"));
+    std::fs::write(&file, skill).unwrap();
+    let mut args = vec![
+        "run",
+        file.to_str().unwrap(),
+        "--world",
+        "worlds/piston.yaml",
+        "--runtime",
+        runtime,
+        "--max-time",
+        max_time,
+        "--trace",
+        trace.to_str().unwrap(),
+    ];
+    for s in sets {
+        args.extend_from_slice(&["--set", s]);
+    }
+    let r = ebt(&args);
+    assert_ne!(r.code, 2, "{}", r.stderr);
+    let text = std::fs::read_to_string(&trace).unwrap();
+    text.lines()
+        .skip(1)
+        .map(|l| {
+            let f: Vec<f64> = l.split(',').take(11).map(|x| x.parse().unwrap()).collect();
+            [f[0], f[1], f[2], f[3], f[10]]
+        })
+        .collect()
+}
+
+/// Row B's mechanism: Shake's 10 N circle at 2 Hz moves the gripper on a circle
+/// of radius F / |k - m w^2 + i b w| (k 1000 N/m, m 2 kg, b 166.7 N s/m).
+#[test]
+fn shakes_search_radius_is_the_lateral_impedance_response() {
+    let rows = traced(
+        "skill circle : Circle {
+    params { target: Cylinder }
+    processor: Parallel
+    children { ConfigMotion(x_g: target, A_F.x: 10 N, A_F.y: 10 N, f_F.x: 2 Hz, f_F.y: 2 Hz, phi_F.y: 90 deg), MotionCtrl }
+}
+",
+        "free",
+        &[],
+        "6",
+    );
+    let (k, m, b, w) = (
+        1000.0f64,
+        2.0f64,
+        2.0 * 100.0 / (2.0 * 0.6),
+        std::f64::consts::TAU * 2.0,
+    );
+    let expected = 10.0 / (k - m * w * w).hypot(b * w);
+    // After the transient (time constants under 0.2 s), the believed target at (0.5, 0).
+    for r in rows.iter().filter(|r| r[0] > 3.0) {
+        let radius = (r[1] - 0.5).hypot(r[2]);
+        assert!(
+            (radius / expected - 1.0).abs() < 0.01,
+            "radius {radius:.5} m, analytic {expected:.5} m"
+        );
+    }
+}
+
+/// The robot carries the hanging rod's weight and its force sensor is tared with
+/// it: a still rod neither pulls the gripper down nor reads as a force.
+#[test]
+fn a_still_rod_is_payload_the_robot_carries() {
+    let rows = traced(
+        "skill hold : Hold {
+    params { target: Cylinder }
+    processor: Parallel
+    children { ConfigMotion(x_g: target, k.z: 0 N/m), MotionCtrl }
+}
+",
+        "rapier",
+        &["swing=0"],
+        "2",
+    );
+    for r in &rows {
+        // No vertical stiffness: an uncompensated 4.4 N would sink it at 4.4 / 166.7 m/s,
+        // 5 cm in 2 s.
+        assert!((r[3] - 0.58).abs() < 1e-6, "z {} at {} s", r[3], r[0]);
+        assert!(r[4] < 0.01, "sensed {} N at {} s", r[4], r[0]);
+    }
+}
