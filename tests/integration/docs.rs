@@ -178,9 +178,10 @@ fn words(line: &str) -> Vec<String> {
     out
 }
 
-/// docs/reproduction.md's commands (```sh blocks) are run: each `run --plot` must
-/// redraw its checked-in SVG byte for byte; sweeps run with one trial per bin (the
-/// full ones take minutes) to prove the pipeline into `ebt curve` end to end.
+/// docs/reproduction.md's commands (```sh blocks) are run: each `run --plot` and
+/// each `curve` (from the checked-in sweep data) must redraw its checked-in SVG
+/// byte for byte; sweeps run with one trial per bin (the full ones take minutes)
+/// into a scratch directory, and must still feed `ebt curve`.
 #[test]
 fn reproduction_commands_regenerate_the_plots() {
     let dir = tempdir();
@@ -193,14 +194,12 @@ fn reproduction_commands_regenerate_the_plots() {
             let mut args = words(&line["ebt ".len()..]);
             let mut redirect = None;
             if let Some(i) = args.iter().position(|a| a == ">") {
-                redirect = Some(dir.join(&args[i + 1]));
+                let name = std::path::Path::new(&args[i + 1]).file_name().unwrap();
+                redirect = Some(dir.join(name));
                 args.truncate(i);
             }
             let mut compare = None;
             for k in 0..args.len() {
-                if args[k].ends_with(".json") && args[0] == "curve" {
-                    args[k] = dir.join(&args[k]).display().to_string();
-                }
                 if let Some(name) = args[k].strip_prefix("docs/plots/") {
                     compare = Some(root().join(&args[k]));
                     args[k] = dir.join(name).display().to_string();
@@ -230,7 +229,24 @@ fn reproduction_commands_regenerate_the_plots() {
                         checked_in.display()
                     );
                 }
-                ("curve", Some(_)) => curves += 1,
+                ("curve", Some(checked_in)) => {
+                    curves += 1;
+                    let drawn = std::fs::read(dir.join(checked_in.file_name().unwrap())).unwrap();
+                    assert!(
+                        drawn == std::fs::read(&checked_in).unwrap(),
+                        "{} is not what `{line}` draws: regenerate it",
+                        checked_in.display()
+                    );
+                    // The one-trial sweeps just written feed the same command.
+                    let mut again = args.clone();
+                    for a in again.iter_mut().filter(|a| a.ends_with(".json")) {
+                        let name = std::path::Path::new(a.as_str()).file_name().unwrap();
+                        *a = dir.join(name).display().to_string();
+                    }
+                    let refs: Vec<&str> = again.iter().map(String::as_str).collect();
+                    let run = ebt(&refs);
+                    assert_eq!(run.code, 0, "{line} on one-trial sweeps: {}", run.stderr);
+                }
                 _ => {}
             }
         }
