@@ -219,24 +219,18 @@ fn reproduction_commands_regenerate_the_plots() {
             if let Some(path) = redirect {
                 std::fs::write(path, &run.stdout).unwrap();
             }
+            if let Some(checked_in) = &compare {
+                let drawn = std::fs::read(dir.join(checked_in.file_name().unwrap())).unwrap();
+                assert!(
+                    drawn == std::fs::read(checked_in).unwrap(),
+                    "{} is not what `{line}` draws: regenerate it",
+                    checked_in.display()
+                );
+            }
             match (args[0].as_str(), compare) {
-                ("run", Some(checked_in)) => {
-                    plots += 1;
-                    let drawn = std::fs::read(dir.join(checked_in.file_name().unwrap())).unwrap();
-                    assert!(
-                        drawn == std::fs::read(&checked_in).unwrap(),
-                        "{} is not what `{line}` draws: regenerate it",
-                        checked_in.display()
-                    );
-                }
-                ("curve", Some(checked_in)) => {
+                ("run", Some(_)) => plots += 1,
+                ("curve", Some(_)) => {
                     curves += 1;
-                    let drawn = std::fs::read(dir.join(checked_in.file_name().unwrap())).unwrap();
-                    assert!(
-                        drawn == std::fs::read(&checked_in).unwrap(),
-                        "{} is not what `{line}` draws: regenerate it",
-                        checked_in.display()
-                    );
                     // The one-trial sweeps just written feed the same command.
                     let mut again = args.clone();
                     for a in again.iter_mut().filter(|a| a.ends_with(".json")) {
