@@ -17,7 +17,7 @@ robot:
   angular_stiffness: [2000, 2000, 2000]   # N m/rad: a stiff wrist; bound b_rot^2/4I = 13889 N m/rad
   tick_rate: 20 Hz       # the paper's eBT rate
   controller_rate: 1000 Hz
-  settle_speed: 2 mm/s
+  settle_speed: 0.5 mm/s   # k/b = 1 s: settled within 0.5 mm of where the MG holds it
   max_time: 60 s
   tolerance: 1 mm        # Allen endpoints closer than this are equal
 
@@ -98,4 +98,6 @@ objects:
     parent: gripper
     position: [0, 0, -0.03]
     size: [0.02, 0.02, 0.06]
-    body: { kind: dynamic, shape: cylinder, mass: 0.2 kg, radius: 10 mm, height: 60 mm }
+    # A broken edge (0.5 mm) and a lubricated fit (0.1): Push's 80 N then holds the peg
+    # with 8 N of friction, under Shake's 10 N, so Shake can move it.
+    body: { kind: dynamic, shape: cylinder, mass: 0.2 kg, radius: 10 mm, height: 60 mm, edge_radius: 0.5 mm, friction: 0.1 }
