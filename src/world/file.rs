@@ -810,7 +810,13 @@ impl Validator<'_> {
                 });
                 err_p += Vector3::new(d * a.cos(), d * a.sin(), 0.0);
             }
-            let body = o.body.as_ref().map(|b| self.body(name, &b.value));
+            let body = o.body.as_ref().map(|b| {
+                let body = self.body(name, &b.value);
+                if self.diags.is_empty() {
+                    self.shape_fits(name, &body, &size, &b.referenced);
+                }
+                body
+            });
             let properties = o
                 .properties
                 .iter()
@@ -1211,6 +1217,16 @@ impl Validator<'_> {
             .phase
             .as_ref()
             .map_or(0.0, |a| self.num(a, Dim::ANGLE, "joint.phase"));
+        if swing.abs() > std::f64::consts::PI
+            && let Some(n) = &j.swing
+        {
+            self.err(
+                &n.referenced,
+                "bad-joint",
+                format!("a swing of {swing:.3} rad is more than a half turn"),
+                "a swing's amplitude is at most pi rad (180 deg)",
+            );
+        }
         Some(Joint {
             kind,
             parent,
@@ -1221,6 +1237,101 @@ impl Validator<'_> {
             swing,
             phase,
         })
+    }
+
+    /// A body's dimensions must be physical and fit its object's box: caught here,
+    /// with a position, rather than by the runtime.
+    fn shape_fits(&mut self, name: &str, b: &Body, size: &Vector3<f64>, at: &Location) {
+        let bad = |this: &mut Self, why: String, help: &str| {
+            this.err(at, "bad-shape", format!("`{name}`'s body: {why}"), help);
+        };
+        for (what, v, strict) in [
+            ("radius", b.radius, true),
+            ("height", b.height, true),
+            ("chamfer", b.chamfer, false),
+            ("edge_radius", b.edge_radius, false),
+        ] {
+            if let Some(v) = v
+                && (v < 0.0 || (strict && v == 0.0))
+            {
+                let must = if strict { "positive" } else { "at least 0" };
+                return bad(
+                    self,
+                    format!("{what} is {v} m"),
+                    &format!("a {what} is {must}"),
+                );
+            }
+        }
+        if b.friction < 0.0 {
+            return bad(
+                self,
+                format!("friction is {}", b.friction),
+                "a friction coefficient is at least 0",
+            );
+        }
+        let half = size / 2.0;
+        let radius = b.radius.unwrap_or(half.x.min(half.y));
+        let height = b.height.unwrap_or(size.z);
+        match b.shape {
+            Shape::Bore => {
+                let chamfer = b.chamfer.unwrap_or(0.0);
+                if size.iter().any(|s| *s <= 0.0) {
+                    bad(
+                        self,
+                        "a bore needs its block's `size`".into(),
+                        "e.g. `size: [0.2, 0.2, 0.1]`",
+                    );
+                } else if radius + chamfer >= half.x.min(half.y)
+                    || height > size.z
+                    || height <= chamfer
+                {
+                    bad(
+                        self,
+                        format!(
+                            "the bore (radius {}, chamfer {}, depth {}) does not fit the block ({} x {} x {})",
+                            length(radius),
+                            length(chamfer),
+                            length(height),
+                            length(size.x),
+                            length(size.y),
+                            length(size.z)
+                        ),
+                        "the hole with its chamfer must leave wall around it, and be no deeper than the block",
+                    );
+                }
+            }
+            Shape::Cylinder => {
+                let e = b.edge_radius.unwrap_or(0.0);
+                if e > 0.0 && (e >= radius || 2.0 * e >= height) {
+                    bad(
+                        self,
+                        format!(
+                            "the edge radius {} does not fit the radius {} and height {}",
+                            length(e),
+                            length(radius),
+                            length(height)
+                        ),
+                        "an edge radius is smaller than the radius and half the height",
+                    );
+                }
+            }
+            Shape::Box if size.iter().any(|s| *s <= 0.0) => bad(
+                self,
+                "a box needs a positive `size` on every axis".into(),
+                "e.g. `size: [0.1, 0.1, 0.05]`",
+            ),
+            Shape::Box | Shape::Sphere | Shape::Capsule => {}
+        }
+        if matches!(b.shape, Shape::Sphere | Shape::Cylinder | Shape::Capsule)
+            && (radius <= 0.0 || (b.shape != Shape::Sphere && height <= 0.0))
+        {
+            bad(
+                self,
+                "its radius and height come from `size` when not given, and are not positive"
+                    .into(),
+                "give `radius` and `height`, or the object a `size`",
+            );
+        }
     }
 
     fn body(&mut self, name: &str, b: &BodyDef) -> Body {
@@ -1293,6 +1404,16 @@ impl Validator<'_> {
                 .as_ref()
                 .map(|h| self.num(h, Dim::LENGTH, "edge_radius")),
         }
+    }
+}
+
+/// A length for a message: millimetres at a workpiece's scale, metres in
+/// scientific notation beyond.
+fn length(v: f64) -> String {
+    if v.abs() < 10.0 {
+        format!("{} mm", (v * 1e6).round() / 1e3)
+    } else {
+        format!("{v:.3e} m")
     }
 }
 
