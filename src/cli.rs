@@ -546,7 +546,12 @@ fn cmd_run(a: &RunArgs) -> i32 {
             report.outcome.name(),
             report.sim_time
         );
-        if let Err(e) = r.svg(path, &title) {
+        let of = if world.goal.is_some() {
+            "target"
+        } else {
+            "origin"
+        };
+        if let Err(e) = r.svg(path, &title, of) {
             eprintln!("error: cannot write the plot `{}`: {e}", path.display());
             return EXIT_INVALID;
         }

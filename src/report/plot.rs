@@ -33,8 +33,9 @@ impl Recording {
         }
     }
 
-    /// Draws the three panels into an SVG file.
-    pub fn svg(&self, path: &std::path::Path, title: &str) -> Result<(), String> {
+    /// Draws the panels into an SVG file; `of` names what the error is measured
+    /// from ("target", or "origin" when there is no reference).
+    pub fn svg(&self, path: &std::path::Path, title: &str, of: &str) -> Result<(), String> {
         if self.t.is_empty() {
             return Err("the run recorded no ticks".into());
         }
@@ -58,12 +59,12 @@ impl Recording {
             (
                 &z_area,
                 &[(2usize, "z", BLUE)][..],
-                "z error to target (mm)",
+                format!("z error to {of} (mm)"),
             ),
             (
                 &xy_area,
                 &[(0usize, "x", RED), (1, "y", GREEN)][..],
-                "x, y error to target (mm)",
+                format!("x, y error to {of} (mm)"),
             ),
         ] {
             let (lo, hi) = mm
@@ -78,7 +79,7 @@ impl Recording {
                 .build_cartesian_2d(0.0..t_end, (lo - pad)..(hi + pad))
                 .map_err(err)?;
             c.configure_mesh()
-                .y_desc(what)
+                .y_desc(what.as_str())
                 .label_style(("sans-serif", 12))
                 .x_desc("time (s)")
                 .draw()

@@ -154,3 +154,51 @@ fn curve_draws_sweeps_and_refuses_other_files() {
     assert_eq!(r.code, 2);
     assert!(r.stderr.contains("is not a sweep result"), "{}", r.stderr);
 }
+
+#[test]
+fn plots_measure_from_the_goal_or_say_they_do_not() {
+    let dir = crate::cli::tempdir();
+    for (world, skill, of) in [
+        (
+            "worlds/piston.yaml",
+            "skills/insert_a.skill",
+            "error to target",
+        ),
+        (
+            "worlds/block.yaml",
+            "skills/insert.skill",
+            "error to origin",
+        ),
+    ] {
+        let out = dir.join("p.svg");
+        let r = ebt(&[
+            "run",
+            skill,
+            "--world",
+            world,
+            "--max-time",
+            "0.5",
+            "--plot",
+            out.to_str().unwrap(),
+        ]);
+        assert_eq!(r.code, 1, "{}", r.stderr);
+        let svg = std::fs::read_to_string(&out).unwrap();
+        assert!(
+            svg.contains(of) && svg.contains("force norm (N)"),
+            "{world}"
+        );
+    }
+    // An unwritable plot is a usage error, after the run.
+    let r = ebt(&[
+        "run",
+        "skills/insert.skill",
+        "--world",
+        "worlds/block.yaml",
+        "--max-time",
+        "0.1",
+        "--plot",
+        "/nonexistent/dir/p.svg",
+    ]);
+    assert_eq!(r.code, 2, "{}", r.stderr);
+    assert!(r.stderr.contains("cannot write the plot"), "{}", r.stderr);
+}
