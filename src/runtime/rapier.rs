@@ -16,8 +16,8 @@ use super::{Runtime, Sensing};
 use crate::motion::mg::{Command, EeState};
 use crate::world::{BodyKind, Robot, Shape as WShape, World};
 
-/// Wedges of a bore's ring: polygon chords tangent to the hole's circle, so the
-/// hole is `r (1/cos(pi/N) - 1)` wider at the corners (0.5 % of r).
+/// Wedges of a bore's ring by default: polygon chords tangent to the hole's circle,
+/// so the hole is `r (1/cos(pi/N) - 1)` wider at the corners (0.5 % of r at 32).
 const BORE_WEDGES: usize = 32;
 /// Steps the sensed force is averaged over (at 1 kHz: 50 ms).
 const FORCE_WINDOW: usize = 50;
@@ -80,7 +80,14 @@ fn shape_of(
             Isometry3::identity(),
             SharedShape::capsule_z((height / 2.0 - radius).max(0.0), radius),
         )],
-        WShape::Bore => bore(name, size, radius, height, body.chamfer.unwrap_or(0.0))?,
+        WShape::Bore => bore(
+            name,
+            size,
+            radius,
+            height,
+            body.chamfer.unwrap_or(0.0),
+            body.segments.unwrap_or(BORE_WEDGES),
+        )?,
     })
 }
 
@@ -93,6 +100,7 @@ fn bore(
     radius: f64,
     depth: f64,
     chamfer: f64,
+    wedges: usize,
 ) -> Result<Vec<(Isometry3<f64>, SharedShape)>, String> {
     let half = size / 2.0;
     let outer = half.x.min(half.y);
@@ -110,15 +118,15 @@ fn bore(
         ));
     }
     let (z0, z1) = (half.z - depth, half.z);
-    for i in 0..BORE_WEDGES {
+    for i in 0..wedges {
         let (a0, a1) = (i as f64, (i + 1) as f64);
         let mut pts = Vec::new();
         for a in [a0, a1] {
-            let t = a * std::f64::consts::TAU / BORE_WEDGES as f64;
+            let t = a * std::f64::consts::TAU / wedges as f64;
             let (c, s) = (t.cos(), t.sin());
             // The inner corners lie on the circle that the chords' midpoints touch
             // at `radius`: the hole is nowhere narrower than written.
-            let inner = radius / (std::f64::consts::PI / BORE_WEDGES as f64).cos();
+            let inner = radius / (std::f64::consts::PI / wedges as f64).cos();
             for (r, z) in [
                 (inner, z0),
                 (inner, z1 - chamfer),

@@ -142,6 +142,7 @@ struct BodyDef {
     height: Option<Num>,
     chamfer: Option<Num>,
     edge_radius: Option<Num>,
+    segments: Option<Num>,
 }
 
 #[derive(Deserialize, Debug, Clone)]
@@ -438,6 +439,7 @@ fn apply_set(raw: &mut WorldFile, set: &str) -> Result<(), Diagnostic> {
                                 "height" => &mut b.height,
                                 "chamfer" => &mut b.chamfer,
                                 "edge_radius" => &mut b.edge_radius,
+                                "segments" => &mut b.segments,
                                 _ => {
                                     return Err(bad(format!(
                                         "a body has no numeric field `{what}`"
@@ -1403,6 +1405,20 @@ impl Validator<'_> {
                 .edge_radius
                 .as_ref()
                 .map(|h| self.num(h, Dim::LENGTH, "edge_radius")),
+            segments: b.segments.as_ref().and_then(|n| {
+                let v = self.num(n, Dim::NONE, "segments");
+                if v.fract() == 0.0 && (8.0..=256.0).contains(&v) {
+                    Some(v as usize)
+                } else {
+                    self.err(
+                        &n.referenced,
+                        "bad-shape",
+                        format!("`{name}`'s bore has {v} segments"),
+                        "a bore is a ring of 8 to 256 wedges (32 by default)",
+                    );
+                    None
+                }
+            }),
         }
     }
 }

@@ -71,6 +71,8 @@ pub struct Body {
     pub chamfer: Option<f64>,
     /// A cylinder's rounded edge (m): its border radius, within `radius`.
     pub edge_radius: Option<f64>,
+    /// A bore's wedges around its hole (default 32).
+    pub segments: Option<usize>,
 }
 
 #[derive(Clone, Debug)]
