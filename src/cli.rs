@@ -580,13 +580,8 @@ fn cmd_run(a: &RunArgs) -> i32 {
                 report.max_force
             );
             if let Some(v) = report.goal {
-                println!(
-                    "goal {}: {:.2} mm {} the seat depth, {:.2} mm off the axis (true poses)",
-                    if v.met { "met" } else { "not met" },
-                    v.depth.abs() * 1000.0,
-                    if v.depth >= 0.0 { "above" } else { "below" },
-                    v.radial * 1000.0
-                );
+                let met = if v.met { "met" } else { "not met" };
+                println!("goal {met}: {v} (true poses)");
             }
             for (name, when) in &report.contacts {
                 match when {
@@ -964,22 +959,9 @@ fn cmd_tree(
     format: TreeFormat,
     max_depth: usize,
 ) -> i32 {
-    let checked = check::check_path(file, &check::Options { skill });
-    if !checked.is_valid() {
-        print_diagnostics(&checked);
-        eprintln!(
-            "error: {} is not valid: {}",
-            file.display(),
-            plural(checked.errors(), "error")
-        );
-        return EXIT_INVALID;
-    }
-    let Some(root) = checked.program.root else {
-        eprintln!(
-            "error: {} is a library and has no root; pick a skill to draw with `--skill NAME`",
-            file.display()
-        );
-        return EXIT_INVALID;
+    let (checked, root) = match checked_root(file, &skill) {
+        Ok(x) => x,
+        Err(code) => return code,
     };
     let text = match format {
         TreeFormat::Ascii => {

@@ -109,8 +109,9 @@ pub fn run(
             force: &force,
             active: &paths,
         });
-        let verdict = world.goal.as_ref().map(|g| g.judge(world, &pose(&ee)));
-        let end = |outcome, reason: String| Report {
+        // The referee reads the true poses: only once the run ends.
+        let judge = || world.goal.as_ref().map(|g| g.judge(world, &pose(&ee)));
+        let end = |outcome, reason: String, verdict| Report {
             outcome,
             reason,
             sim_time: t,
@@ -127,24 +128,24 @@ pub fn run(
         };
         match status {
             Status::Success => {
+                let verdict = judge();
                 return match verdict {
                     Some(v) if !v.met => end(
                         Outcome::Failure,
-                        format!(
-                            "the root skill succeeded, but the goal is not met: {:.2} mm {} the goal's depth, {:.2} mm off its axis",
-                            v.depth.abs() * 1000.0,
-                            if v.depth >= 0.0 { "above" } else { "below" },
-                            v.radial * 1000.0
-                        ),
+                        format!("the root skill succeeded, but the goal is not met: {v}"),
+                        verdict,
                     ),
-                    _ => end(Outcome::Success, "the root skill succeeded".into()),
+                    _ => end(Outcome::Success, "the root skill succeeded".into(), verdict),
                 };
             }
-            Status::Failure => return end(Outcome::Failure, "the root skill failed".into()),
+            Status::Failure => {
+                return end(Outcome::Failure, "the root skill failed".into(), judge());
+            }
             Status::Skipped => {
                 return end(
                     Outcome::Failure,
                     "the root skill's pre-conditions do not hold".into(),
+                    judge(),
                 );
             }
             Status::Running => {}
@@ -153,6 +154,7 @@ pub fn run(
             return end(
                 Outcome::Timeout,
                 format!("the time limit of {max_time} s passed"),
+                judge(),
             );
         }
         for _ in 0..steps {

@@ -27,8 +27,9 @@ type Carrier = (RigidBodyHandle, Option<BodyKind>, Isometry3<f64>);
 
 pub struct Rapier {
     world: PhysicsWorld,
-    /// Each object's body, if it has one of its own (not grasped).
-    bodies: Vec<Option<RigidBodyHandle>>,
+    /// Each object's body and its pose in that body's frame (rigid parts ride on
+    /// their carrier's body), for objects with a body.
+    bodies: Vec<Option<(RigidBodyHandle, Isometry3<f64>)>>,
     ee: RigidBodyHandle,
     robot: Robot,
     v_prev: Vector3<f64>,
@@ -155,9 +156,14 @@ fn bore(
     Ok(parts)
 }
 
-/// One collider from the parts of a shape, placed at `at` in its body's frame.
-fn collider(parts: Vec<(Isometry3<f64>, SharedShape)>, at: &Isometry3<f64>) -> ColliderBuilder {
-    if parts.len() == 1 {
+/// One collider from the parts of a shape, placed at `at` in its body's frame. A
+/// pair's friction is the smaller coefficient: an oiled piston slides on a dry deck.
+fn collider(
+    parts: Vec<(Isometry3<f64>, SharedShape)>,
+    at: &Isometry3<f64>,
+    friction: f64,
+) -> ColliderBuilder {
+    let c = if parts.len() == 1 {
         let (p, s) = parts.into_iter().next().expect("one part");
         ColliderBuilder::new(s).position(convert::pose(&(at * p)))
     } else {
@@ -168,7 +174,9 @@ fn collider(parts: Vec<(Isometry3<f64>, SharedShape)>, at: &Isometry3<f64>) -> C
                 .collect(),
         )
         .position(convert::pose(at))
-    }
+    };
+    c.friction(friction)
+        .friction_combine_rule(CoefficientCombineRule::Min)
 }
 
 impl Rapier {
@@ -232,9 +240,7 @@ impl Rapier {
             match inherited {
                 Some((h, kind, at)) if i != ee_obj && kind.is_none_or(|k| k == body.kind) => {
                     let local = at.inverse() * truth[i];
-                    let c = collider(parts, &local)
-                        .friction(body.friction)
-                        .friction_combine_rule(CoefficientCombineRule::Min);
+                    let c = collider(parts, &local, body.friction);
                     let c = if kind.is_none() {
                         c.density(0.0)
                     } else {
@@ -245,9 +251,7 @@ impl Rapier {
                     carrier[i] = Some((h, kind, at));
                 }
                 _ => {
-                    let c = collider(parts, &Isometry3::identity())
-                        .friction(body.friction)
-                        .friction_combine_rule(CoefficientCombineRule::Min);
+                    let c = collider(parts, &Isometry3::identity(), body.friction);
                     let b = match body.kind {
                         BodyKind::Fixed => RigidBodyBuilder::fixed(),
                         BodyKind::Dynamic => RigidBodyBuilder::dynamic().can_sleep(false),
@@ -280,7 +284,7 @@ impl Rapier {
                         .local_anchor2(convert::vec(&a2.coords))
                         .contacts_enabled(false);
                     if j.friction > 0.0 {
-                        // Pin friction: a motor holding zero speed with this factor.
+                        // Pin friction: a force-based motor holding zero speed, a torque -c w.
                         b = b
                             .motor_model(MotorModel::ForceBased)
                             .motor_velocity(0.0, j.friction);
@@ -315,13 +319,9 @@ impl Rapier {
                 }
             }
         }
-        let bodies = handles
-            .iter()
-            .map(|h| h.filter(|(b, _)| *b != ee).map(|(b, _)| b))
-            .collect();
         Ok(Rapier {
             world: pw,
-            bodies,
+            bodies: handles,
             ee,
             robot,
             v_prev: Vector3::zeros(),
@@ -376,14 +376,11 @@ fn start_swing(
 }
 
 impl Rapier {
-    /// The true pose of an object that has a body of its own (for tests and plots).
+    /// The true pose of an object with a body, be it its own, its carrier's or the end
+    /// effector's (for tests and plots).
     pub fn pose_of(&self, object: usize) -> Option<Isometry3<f64>> {
-        let h = (*self.bodies.get(object)?)?;
-        let b = &self.world.bodies[h];
-        Some(Isometry3::from_parts(
-            nalgebra::Translation3::from(convert::na_vec(b.translation())),
-            convert::na_rot(b.rotation()),
-        ))
+        let (h, local) = (*self.bodies.get(object)?)?;
+        Some(convert::na_pose(self.world.bodies[h].position()) * local)
     }
 }
 

@@ -914,29 +914,23 @@ impl Validator<'_> {
                     force: self.vec3(f, Dim::FORCE, "script.force", Vector3::zeros()),
                     torque: self.vec3(t, Dim::TORQUE, "script.torque", Vector3::zeros()),
                 },
-                (None, None, Some(o), Some(p), Some(v)) => match index.get(o.value.as_str()) {
-                    Some(&i) => {
-                        let dim = crate::sensed::dimension(p).unwrap_or(Dim::NONE);
-                        let value = match &v.value {
-                            RawNum::Num(x) => *x,
-                            RawNum::Text(_) => self.num(v, dim, "script.value"),
-                        };
-                        ScriptKind::Sensed {
-                            object: i,
-                            property: p.clone(),
-                            value,
+                (None, None, Some(o), Some(p), Some(v)) => {
+                    match self.object_index(o, &index, "the script", "missing-object") {
+                        Some(i) => {
+                            let dim = crate::sensed::dimension(p).unwrap_or(Dim::NONE);
+                            let value = match &v.value {
+                                RawNum::Num(x) => *x,
+                                RawNum::Text(_) => self.num(v, dim, "script.value"),
+                            };
+                            ScriptKind::Sensed {
+                                object: i,
+                                property: p.clone(),
+                                value,
+                            }
                         }
+                        None => continue,
                     }
-                    None => {
-                        self.err(
-                            &o.referenced,
-                            "missing-object",
-                            format!("the script names `{}`, which is not an object", o.value),
-                            "name an object of this world",
-                        );
-                        continue;
-                    }
-                },
+                }
                 _ => {
                     self.err(&ev.referenced, "bad-event", "a script event is a disturbance (`force`/`torque`) or a sensed value (`object`, `property`, `value`)".into(), "e.g. `{ at: 3 s, for: 0.2 s, force: [0, 0, 15] }`");
                     continue;
@@ -1043,18 +1037,20 @@ impl Validator<'_> {
         }
     }
 
+    /// The object `n` names; else an error under `code`, suggesting a near name.
     fn object_index(
         &mut self,
         n: &Spanned<String>,
         index: &IndexMap<&str, usize>,
         what: &str,
+        code: &'static str,
     ) -> Option<usize> {
         let found = index.get(n.value.as_str()).copied();
         if found.is_none() {
             let near = crate::check::suggest::did_you_mean(&n.value, index.keys().copied());
             self.err(
                 &n.referenced,
-                "missing-object",
+                code,
                 format!("{what} names `{}`, which is not an object", n.value),
                 near.as_deref().unwrap_or("name an object of this world"),
             );
@@ -1063,7 +1059,7 @@ impl Validator<'_> {
     }
 
     fn goal(&mut self, g: &GoalDef, index: &IndexMap<&str, usize>) -> Option<Goal> {
-        let target = self.object_index(&g.target, index, "the goal")?;
+        let target = self.object_index(&g.target, index, "the goal", "missing-object")?;
         let mm = 0.001;
         let depth = g
             .depth
@@ -1113,8 +1109,8 @@ impl Validator<'_> {
         };
         let what = format!("contact `{name}`");
         let (a, b) = (
-            self.object_index(a, index, &what),
-            self.object_index(b, index, &what),
+            self.object_index(a, index, &what, "missing-object"),
+            self.object_index(b, index, &what, "missing-object"),
         );
         let (a, b) = (a?, b?);
         if objects[a].body.is_none() || objects[b].body.is_none() || a == b {
@@ -1154,28 +1150,17 @@ impl Validator<'_> {
             }
         };
         let end = |n: &Spanned<String>, this: &mut Self| -> Option<usize> {
-            match index.get(n.value.as_str()) {
-                Some(&i) if objects[i].body.is_some() => Some(i),
-                Some(_) => {
-                    this.err(
-                        &n.referenced,
-                        "joint-body",
-                        format!("`{}` has no body to join", n.value),
-                        "a joint connects two objects with a `body`",
-                    );
-                    None
-                }
-                None => {
-                    let near = crate::check::suggest::did_you_mean(&n.value, index.keys().copied());
-                    this.err(
-                        &n.referenced,
-                        "joint-body",
-                        format!("the joint names `{}`, which is not an object", n.value),
-                        near.as_deref().unwrap_or("name two objects of this world"),
-                    );
-                    None
-                }
+            let i = this.object_index(n, index, "the joint", "joint-body")?;
+            if objects[i].body.is_none() {
+                this.err(
+                    &n.referenced,
+                    "joint-body",
+                    format!("`{}` has no body to join", n.value),
+                    "a joint connects two objects with a `body`",
+                );
+                return None;
             }
+            Some(i)
         };
         let (parent, child) = (end(&j.parent, self), end(&j.child, self));
         let (parent, child) = (parent?, child?);

@@ -215,6 +215,18 @@ pub struct Verdict {
     pub met: bool,
 }
 
+impl std::fmt::Display for Verdict {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        write!(
+            f,
+            "{:.2} mm {} the seat depth, {:.2} mm off the axis",
+            self.depth.abs() * 1000.0,
+            if self.depth >= 0.0 { "above" } else { "below" },
+            self.radial * 1000.0
+        )
+    }
+}
+
 impl Goal {
     /// Judges the end effector's true pose against the target's true pose. This is
     /// the experiment's referee, outside the tree: no skill or condition reads it.

@@ -5,7 +5,7 @@
 //! Geometry: the deck is at z = 0.36 m; seated, the gripper (the crown's centre)
 //! is flush with the deck; the piston is 60 mm tall; radial clearance 0.1 mm.
 
-use crate::run::ebt;
+use crate::run::{ebt, ebt_json};
 
 fn run(skill: &str, sets: &[&str], seed: &str, max_time: &str) -> (i32, serde_json::Value) {
     let mut args = vec![
@@ -23,9 +23,7 @@ fn run(skill: &str, sets: &[&str], seed: &str, max_time: &str) -> (i32, serde_js
     for s in sets {
         args.extend_from_slice(&["--set", s]);
     }
-    let r = ebt(&args);
-    assert_ne!(r.code, 2, "{}", r.stderr);
-    (r.code, serde_json::from_str(&r.stdout).unwrap())
+    ebt_json(&args)
 }
 
 fn goal(doc: &serde_json::Value, what: &str) -> f64 {
@@ -145,7 +143,7 @@ joints:
 }
 
 fn sweep(skill: &str, key: &str, bins: &str, trials: &str, seed: &str) -> Vec<serde_json::Value> {
-    let r = ebt(&[
+    let (code, doc) = ebt_json(&[
         "sweep",
         skill,
         "--world",
@@ -161,8 +159,7 @@ fn sweep(skill: &str, key: &str, bins: &str, trials: &str, seed: &str) -> Vec<se
         "--format",
         "json",
     ]);
-    assert_eq!(r.code, 0, "{}", r.stderr);
-    let doc: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+    assert_eq!(code, 0, "{doc}");
     doc["bins"].as_array().unwrap().clone()
 }
 

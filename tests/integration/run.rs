@@ -37,3 +37,13 @@ pub fn ebt_in(dir: &Path, args: &[&str]) -> Run {
 pub fn ebt(args: &[&str]) -> Run {
     ebt_in(&root(), args)
 }
+
+/// Runs `ebt ARGS` (a `--format json` command) from the project's root: its exit
+/// code and its JSON document. Invalid input (exit 2) fails the test.
+pub fn ebt_json(args: &[&str]) -> (i32, serde_json::Value) {
+    let r = ebt(args);
+    assert_ne!(r.code, 2, "ebt {}: {}", args.join(" "), r.stderr);
+    let doc = serde_json::from_str(&r.stdout)
+        .unwrap_or_else(|e| panic!("ebt {}: {e}\n{}", args.join(" "), r.stdout));
+    (r.code, doc)
+}

@@ -1,7 +1,7 @@
 //! World files: values, seeded random values, the polar perception error, the
 //! goal and contact monitors, as the loader builds them.
 
-use crate::run::ebt;
+use crate::run::{ebt, ebt_json};
 
 fn world(yaml: &str, sets: &[&str], seed: u64) -> Result<ebt::world::World, String> {
     let mut sources = ebt::diag::SourceMap::default();
@@ -84,7 +84,7 @@ fn set_fixes_a_random_value_and_refuses_unknown_names() {
 
 #[test]
 fn a_sweep_can_vary_a_random_value_and_counts_contacts() {
-    let r = ebt(&[
+    let (code, doc) = ebt_json(&[
         "sweep",
         "skills/insert_c.skill",
         "--world",
@@ -102,14 +102,13 @@ fn a_sweep_can_vary_a_random_value_and_counts_contacts() {
         "--format",
         "json",
     ]);
-    assert_eq!(r.code, 0, "{}", r.stderr);
-    let doc: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+    assert_eq!(code, 0, "{doc}");
     assert_eq!(doc["file"], "skills/insert_c.skill");
     let bin = &doc["bins"][0];
     // Half a second is too short to insert: every trial is listed, replayable.
     assert_eq!(bin["failures"].as_array().unwrap().len(), 2, "{bin}");
     let f = &bin["failures"][0];
-    let replay = ebt(&[
+    let (_, run) = ebt_json(&[
         "run",
         "skills/insert_c.skill",
         "--world",
@@ -123,7 +122,6 @@ fn a_sweep_can_vary_a_random_value_and_counts_contacts() {
         "--format",
         "json",
     ]);
-    let run: serde_json::Value = serde_json::from_str(&replay.stdout).unwrap();
     assert_eq!(run["outcome"], f["outcome"]);
     assert_eq!(run["reason"], f["reason"]);
     let touched = bin["contacts"]["rod_strike"]["trials"].as_u64().unwrap();
