@@ -9,9 +9,9 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Instant;
 
-use ebt::exec::{Ctx, Executor};
-use ebt::motion::mg::{Config, EeState};
-use ebt::world::{State, World};
+use ebt_exec::{Ctx, Executor};
+use ebt_motion::generator::{Config, EeState};
+use ebt_world::{State, World};
 use nalgebra::{Isometry3, UnitQuaternion, Vector3};
 
 /// Counts every allocation, to show that a tick in steady state makes none.
@@ -69,10 +69,10 @@ fn windows(world: &World, state: &mut State) {
 }
 
 fn load(skills: &str, skill: Option<&str>) -> (Executor, World) {
-    let checked = ebt::check::check_bytes(
+    let checked = ebt_lang::check::check_bytes(
         "bench.skill",
         skills.as_bytes(),
-        &ebt::check::Options {
+        &ebt_lang::check::Options {
             skill: skill.map(String::from),
         },
     );
@@ -81,12 +81,12 @@ fn load(skills: &str, skill: Option<&str>) -> (Executor, World) {
         "{:?}",
         checked.diags.iter().map(|d| &d.message).collect::<Vec<_>>()
     );
-    let mut sources = ebt::diag::SourceMap::default();
+    let mut sources = ebt_lang::diag::SourceMap::default();
     let file = sources.add("bench.yaml".into(), WORLD.into());
     let world =
-        ebt::world::file::parse(file, WORLD, &[]).unwrap_or_else(|d| panic!("{}", d[0].message));
+        ebt_world::file::parse(file, WORLD, &[]).unwrap_or_else(|d| panic!("{}", d[0].message));
     let root = checked.program.root.expect("a root");
-    let ex = ebt::exec::build(&checked.program, root, &world)
+    let ex = ebt_exec::build(&checked.program, root, &world)
         .unwrap_or_else(|d| panic!("{}", d[0].message));
     (ex, world)
 }

@@ -1,9 +1,9 @@
 //! Property tests: Allen's algebra over any two intervals, and the motion
 //! generator's limits over random configurations.
 
-use ebt::allen::{ALL, Allen};
-use ebt::motion::mg::{self, Config, EeState, Osc};
-use ebt::world::Robot;
+use ebt_lang::allen::{ALL, Allen};
+use ebt_motion::generator::{self, Config, EeState, Osc};
+use ebt_world::Robot;
 use nalgebra::{UnitQuaternion, Vector3};
 use proptest::prelude::*;
 
@@ -71,8 +71,8 @@ proptest! {
         let dt = 1e-3;
         for n in 0..3000 {
             let before = s.v;
-            let cmd = mg::command(&cfg, &robot, &s, n as f64 * dt);
-            mg::integrate(&mut s, &cmd, &robot, &Vector3::zeros(), &Vector3::zeros(), dt);
+            let cmd = generator::command(&cfg, &robot, &s, n as f64 * dt);
+            generator::integrate(&mut s, &cmd, &robot, &Vector3::zeros(), &Vector3::zeros(), dt);
             prop_assert!(s.v.norm() <= v_max * (1.0 + 1e-9), "speed {} over {}", s.v.norm(), v_max);
             let accel = (s.v - before).norm() / dt;
             prop_assert!(accel <= a_max * (1.0 + 1e-9), "acceleration {} over {}", accel, a_max);

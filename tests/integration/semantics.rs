@@ -1,9 +1,9 @@
 //! docs/semantics.md, row by row: each processor's truth table, memory, pre- and
 //! post-conditions, the blackboard and contributions, ticked through the library.
 
-use ebt::exec::{Ctx, Executor, Slot, Status};
-use ebt::motion::mg::EeState;
-use ebt::world::{State, World};
+use ebt_exec::{Ctx, Executor, Slot, Status};
+use ebt_motion::generator::EeState;
+use ebt_world::{State, World};
 use nalgebra::{UnitQuaternion, Vector3};
 
 const WORLD: &str =
@@ -32,10 +32,10 @@ impl Tree {
 
     fn with_world(skills: &str, world: &str) -> Tree {
         let src = format!("{skills}\n{LEAVES}");
-        let checked = ebt::check::check_bytes(
+        let checked = ebt_lang::check::check_bytes(
             "t.skill",
             src.as_bytes(),
-            &ebt::check::Options {
+            &ebt_lang::check::Options {
                 skill: Some("root".into()),
             },
         );
@@ -46,11 +46,11 @@ impl Tree {
             .map(|d| d.message.clone())
             .collect();
         assert!(errors.is_empty(), "{errors:?}");
-        let mut sources = ebt::diag::SourceMap::default();
+        let mut sources = ebt_lang::diag::SourceMap::default();
         let file = sources.add("w.yaml".into(), world.into());
-        let world = ebt::world::file::parse(file, world, &[])
+        let world = ebt_world::file::parse(file, world, &[])
             .unwrap_or_else(|d| panic!("{:?}", d[0].message));
-        let ex = ebt::exec::build(&checked.program, checked.program.root.unwrap(), &world)
+        let ex = ebt_exec::build(&checked.program, checked.program.root.unwrap(), &world)
             .unwrap_or_else(|d| panic!("{}", d[0].message));
         let state = State::new(&world);
         Tree {
@@ -251,7 +251,7 @@ fn a_reactive_selector_halts_a_running_lower_priority_child() {
     assert!(t.ex.mem.running[wait]);
     t.state
         .forced
-        .push((0, ebt::sensed::Sensed::ForceNorm, 20.0));
+        .push((0, ebt_lang::sensed::Sensed::ForceNorm, 20.0));
     assert_eq!(t.tick(), S);
     assert!(!t.ex.mem.running[wait], "the preempted wait is halted");
 }
@@ -265,7 +265,7 @@ fn pre_conditions_are_checked_only_when_a_skill_starts() {
     assert_eq!(t.tick(), K, "no force: skipped");
     t.state
         .forced
-        .push((0, ebt::sensed::Sensed::ForceNorm, 20.0));
+        .push((0, ebt_lang::sensed::Sensed::ForceNorm, 20.0));
     assert_eq!(t.tick(), R, "force: it starts");
     t.state.forced.clear();
     // The force is gone, yet the running skill goes on and its retreat stays in force.
@@ -311,7 +311,7 @@ fn the_blackboard_rightmost_skill_wins() {
 
 #[test]
 fn contributions_merge_in_tick_order() {
-    use ebt::motion::mg::Config;
+    use ebt_motion::generator::Config;
     let mut t = Tree::new(
         "skill root { processor: Parallel children { a, b } }
          skill a { children { ConfigMotion(k.z: 100 N/m, c_F.z: -80 N, A_F.x: 10 N, f_F.x: 2 Hz) } }

@@ -1,0 +1,361 @@
+//! Safety verdicts on a merged configuration, and their count over a whole family.
+//!
+//! A set's verdict depends on the winners of a few parameters (stiffnesses,
+//! constant wrenches, limits) and on the sums of oscillation amplitudes; those
+//! make a small abstract state, which a dynamic programme over the ZDD carries,
+//! so that 2^40 sets are judged without listing them.
+
+use std::collections::HashMap;
+
+use super::zdd::{EMPTY, Id, UNIT, Zdd};
+use ebt_exec::{Executor, Kind, Slot, Val};
+use ebt_lang::params::MgParam;
+use ebt_world::Robot;
+
+/// Slots of the abstract state: k (0-2), kappa (3-5), c_F (6-8), c_T (9-11),
+/// v_max, a_max, omega_max, alpha_max (12-15).
+const SLOTS: usize = 16;
+const NAMES: [&str; SLOTS] = [
+    "k.x",
+    "k.y",
+    "k.z",
+    "kappa.x",
+    "kappa.y",
+    "kappa.z",
+    "c_F.x",
+    "c_F.y",
+    "c_F.z",
+    "c_T.x",
+    "c_T.y",
+    "c_T.z",
+    "v_max",
+    "a_max",
+    "omega_max",
+    "alpha_max",
+];
+
+/// What one contribution sets of the safety-relevant parameters.
+#[derive(Clone, Debug, Default)]
+pub struct Delta {
+    pub sets: Vec<(usize, f64)>,
+    pub amp_f: [f64; 3],
+    pub amp_t: [f64; 3],
+}
+
+/// The safety-relevant part of a merged configuration (values by their bits, so it hashes).
+#[derive(Clone, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Merged {
+    slots: [Option<u64>; SLOTS],
+    amp_f: [u64; 3],
+    amp_t: [u64; 3],
+}
+
+impl Merged {
+    /// Adds a contribution that comes *before* everything already merged: it sets
+    /// only what later ones did not, and its oscillations add.
+    pub fn add_earlier(&self, d: &Delta) -> Merged {
+        let mut m = self.clone();
+        for &(s, v) in &d.sets {
+            m.slots[s].get_or_insert(v.to_bits());
+        }
+        for a in 0..3 {
+            m.amp_f[a] = (f64::from_bits(m.amp_f[a]) + d.amp_f[a]).to_bits();
+            m.amp_t[a] = (f64::from_bits(m.amp_t[a]) + d.amp_t[a]).to_bits();
+        }
+        m
+    }
+
+    fn get(&self, s: usize, default: f64) -> f64 {
+        self.slots[s].map_or(default, f64::from_bits)
+    }
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum Violation {
+    /// `k >= b^2 / 4m`: the axis oscillates.
+    UnderDamped { what: String, k: f64, bound: f64 },
+    /// Constant plus oscillation amplitudes exceed the saturation limit.
+    Saturation {
+        what: &'static str,
+        peak: f64,
+        limit: f64,
+    },
+    /// Neither stiffness nor force on the axis.
+    FreeDrift { axis: &'static str },
+    /// A limit set above the robot's.
+    AboveRobot {
+        what: &'static str,
+        value: f64,
+        limit: f64,
+    },
+}
+
+impl Violation {
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Violation::UnderDamped { .. } => "under-damped",
+            Violation::Saturation { .. } => "saturation",
+            Violation::FreeDrift { .. } => "free-drift",
+            Violation::AboveRobot { .. } => "above-robot-limit",
+        }
+    }
+
+    pub fn describe(&self) -> String {
+        match self {
+            Violation::UnderDamped { what, k, bound } => {
+                format!("under-damped {what}: {k} >= b^2/4m = {bound:.1}")
+            }
+            Violation::Saturation { what, peak, limit } => {
+                format!("saturation: {what} up to {peak:.1} over the limit {limit:.1}")
+            }
+            Violation::FreeDrift { axis } => {
+                format!("free drift on {axis}: no stiffness, no force")
+            }
+            Violation::AboveRobot { what, value, limit } => {
+                format!("{what} {value} above the robot's {limit}")
+            }
+        }
+    }
+
+    pub fn json(&self) -> serde_json::Value {
+        let mut v = match self {
+            Violation::UnderDamped { what, k, bound } => {
+                serde_json::json!({"parameter": what, "value": k, "bound": bound})
+            }
+            Violation::Saturation { what, peak, limit } => {
+                serde_json::json!({"wrench": what, "peak": peak, "limit": limit})
+            }
+            Violation::FreeDrift { axis } => serde_json::json!({"axis": axis}),
+            Violation::AboveRobot { what, value, limit } => {
+                serde_json::json!({"parameter": what, "value": value, "limit": limit})
+            }
+        };
+        v["kind"] = self.kind().into();
+        v["message"] = self.describe().into();
+        v
+    }
+}
+
+/// The verdicts on one merged configuration.
+pub fn check(m: &Merged, robot: &Robot) -> Vec<Violation> {
+    let mut out = Vec::new();
+    let v_max = m.get(12, robot.v_max);
+    let a_max = m.get(13, robot.a_max);
+    let omega_max = m.get(14, robot.omega_max);
+    let alpha_max = m.get(15, robot.alpha_max);
+    let b = robot.mass * a_max / (2.0 * v_max);
+    let b_rot = robot.inertia * alpha_max / (2.0 * omega_max);
+    let (bound, bound_rot) = (
+        b * b / (4.0 * robot.mass),
+        b_rot * b_rot / (4.0 * robot.inertia),
+    );
+    let axes = ["x", "y", "z"];
+    for (a, axis) in axes.iter().enumerate() {
+        let k = m.get(a, robot.stiffness[a]);
+        if k >= bound {
+            out.push(Violation::UnderDamped {
+                what: format!("k.{axis}"),
+                k,
+                bound,
+            });
+        }
+        let kappa = m.get(3 + a, robot.angular_stiffness[a]);
+        if kappa >= bound_rot {
+            out.push(Violation::UnderDamped {
+                what: format!("kappa.{axis}"),
+                k: kappa,
+                bound: bound_rot,
+            });
+        }
+        let (c, amp) = (m.get(6 + a, 0.0), f64::from_bits(m.amp_f[a]));
+        if k == 0.0 && c == 0.0 && amp == 0.0 {
+            out.push(Violation::FreeDrift { axis });
+        }
+    }
+    let peak = |base: usize, amps: &[u64; 3]| -> f64 {
+        (0..3)
+            .map(|a| (m.get(base + a, 0.0).abs() + f64::from_bits(amps[a])).powi(2))
+            .sum::<f64>()
+            .sqrt()
+    };
+    let (f_peak, f_max) = (peak(6, &m.amp_f), robot.mass * a_max / 2.0);
+    if f_peak > f_max {
+        out.push(Violation::Saturation {
+            what: "force",
+            peak: f_peak,
+            limit: f_max,
+        });
+    }
+    let (t_peak, t_max) = (peak(9, &m.amp_t), robot.inertia * alpha_max / 2.0);
+    if t_peak > t_max {
+        out.push(Violation::Saturation {
+            what: "torque",
+            peak: t_peak,
+            limit: t_max,
+        });
+    }
+    for (s, what, limit) in [
+        (12, "v_max", robot.v_max),
+        (13, "a_max", robot.a_max),
+        (14, "omega_max", robot.omega_max),
+        (15, "alpha_max", robot.alpha_max),
+    ] {
+        let v = m.get(s, limit);
+        if v > limit {
+            out.push(Violation::AboveRobot {
+                what,
+                value: v,
+                limit,
+            });
+        }
+    }
+    out
+}
+
+fn value(v: Val, bb: &[Slot]) -> Option<[f64; 3]> {
+    let from = |s: Slot| match s {
+        Slot::Num(x) => Some([x; 3]),
+        Slot::Vec3(x) => Some(x),
+        Slot::Bool(b) => Some([if b { 1.0 } else { 0.0 }; 3]),
+        _ => None,
+    };
+    match v {
+        Val::Num(x) => Some([x; 3]),
+        Val::Vec3(x) => Some(x),
+        Val::Bool(b) => from(Slot::Bool(b)),
+        Val::Slot(s) => from(bb[s as usize]),
+    }
+}
+
+/// What each `ConfigMotion` instance sets, with blackboard values as they start.
+pub fn deltas(ex: &Executor) -> HashMap<u32, Delta> {
+    let mut out = HashMap::new();
+    for (i, n) in ex.nodes.iter().enumerate() {
+        let Kind::Config(settings) = &n.kind else {
+            continue;
+        };
+        let mut d = Delta::default();
+        for s in settings {
+            let Some(v) = value(s.value, &ex.blackboard) else {
+                continue;
+            };
+            let axes: Vec<usize> = match s.axis {
+                Some(a) => vec![a as usize],
+                None => vec![0, 1, 2],
+            };
+            let base = match s.param {
+                MgParam::Stiffness => Some(0),
+                MgParam::AngularStiffness => Some(3),
+                MgParam::ForceConstant => Some(6),
+                MgParam::TorqueConstant => Some(9),
+                _ => None,
+            };
+            match (base, s.param) {
+                (Some(b), _) => axes.iter().for_each(|&a| d.sets.push((b + a, v[a]))),
+                (None, MgParam::MaxVelocity) => d.sets.push((12, v[0])),
+                (None, MgParam::MaxAcceleration) => d.sets.push((13, v[0])),
+                (None, MgParam::MaxAngularVelocity) => d.sets.push((14, v[0])),
+                (None, MgParam::MaxAngularAcceleration) => d.sets.push((15, v[0])),
+                (None, MgParam::ForceAmplitude) => {
+                    axes.iter().for_each(|&a| d.amp_f[a] = v[a].abs())
+                }
+                (None, MgParam::TorqueAmplitude) => {
+                    axes.iter().for_each(|&a| d.amp_t[a] = v[a].abs())
+                }
+                _ => {}
+            }
+        }
+        out.insert(i as u32, d);
+    }
+    out
+}
+
+/// The merged state of one set (its members in tick order).
+pub fn merge(set: &[u32], deltas: &HashMap<u32, Delta>) -> Merged {
+    set.iter()
+        .rev()
+        .fold(Merged::default(), |m, v| m.add_earlier(&deltas[v]))
+}
+
+/// Counts over a whole family: how many sets are unsafe, by kind of violation.
+#[derive(Clone, Debug, Default)]
+pub struct Summary {
+    pub unsafe_sets: u128,
+    pub by_kind: Vec<(&'static str, u128)>,
+    /// Distinct abstract states the count needed.
+    pub states: usize,
+}
+
+/// Judges every set of `f` without listing them; `None` when more than `budget`
+/// abstract states would be needed.
+pub fn summarise(
+    z: &Zdd,
+    f: Id,
+    deltas: &HashMap<u32, Delta>,
+    robot: &Robot,
+    budget: usize,
+) -> Option<Summary> {
+    let mut memo: HashMap<Id, HashMap<Merged, u128>> = HashMap::new();
+    let mut states = 0usize;
+    // Post-order over the ZDD without recursion: (node, children done).
+    let mut stack = vec![(f, false)];
+    while let Some((id, ready)) = stack.pop() {
+        if memo.contains_key(&id) {
+            continue;
+        }
+        let Some((v, lo, hi)) = z.parts(id) else {
+            let mut m = HashMap::new();
+            if id == UNIT {
+                m.insert(Merged::default(), 1);
+            }
+            debug_assert!(id == UNIT || id == EMPTY);
+            memo.insert(id, m);
+            continue;
+        };
+        if !ready {
+            stack.push((id, true));
+            stack.push((lo, false));
+            stack.push((hi, false));
+            continue;
+        }
+        let mut here = memo[&lo].clone();
+        let d = &deltas[&v];
+        for (m, c) in &memo[&hi] {
+            let e = here.entry(m.add_earlier(d)).or_insert(0);
+            *e = e.saturating_add(*c);
+        }
+        states += here.len();
+        if states > budget {
+            return None;
+        }
+        memo.insert(id, here);
+    }
+    let mut s = Summary {
+        states,
+        ..Default::default()
+    };
+    let mut kinds: Vec<(&'static str, u128)> = Vec::new();
+    for (m, c) in &memo[&f] {
+        let v = check(m, robot);
+        if v.is_empty() {
+            continue;
+        }
+        s.unsafe_sets = s.unsafe_sets.saturating_add(*c);
+        let mut seen: Vec<&'static str> = v.iter().map(Violation::kind).collect();
+        seen.sort_unstable();
+        seen.dedup();
+        for k in seen {
+            match kinds.iter_mut().find(|(n, _)| *n == k) {
+                Some((_, n)) => *n = n.saturating_add(*c),
+                None => kinds.push((k, *c)),
+            }
+        }
+    }
+    kinds.sort();
+    s.by_kind = kinds;
+    Some(s)
+}
+
+pub fn slot_name(s: usize) -> &'static str {
+    NAMES[s]
+}

@@ -1,0 +1,478 @@
+//! Expanding a checked program into an instance tree grounded in a world.
+//!
+//! The checked skills form a DAG; every use of a skill becomes an instance,
+//! numbered in preorder so that each subtree is a contiguous range. Parameters
+//! map to blackboard slots (through bindings), and object slots ground in the
+//! world's objects by type, label and, among several candidates, name.
+
+use std::collections::HashMap;
+
+use crate::*;
+use ebt_lang::check::{
+    self, Binding, Body, BuiltinKind, Child, CondKind, Literal, Operand, ParamType, Program,
+    SkillId,
+};
+use ebt_lang::diag::{Diagnostic, Span};
+use ebt_world::{Edge, PropValue};
+
+/// More instances than this are refused: a DAG of shared skills can expand exponentially.
+pub const MAX_INSTANCES: usize = 1_000_000;
+
+/// A condition that only depends on the grounding; decided once objects are known.
+#[derive(Clone, Debug)]
+enum Fact {
+    IsType(u32, String),
+    IsGrounded(u32),
+    HasProperty(u32, String),
+    Property(u32, String, Cmp, Literal),
+    Scene(u32, Edge, u32),
+}
+
+struct KeyInfo {
+    /// Object type and label when the key holds an object.
+    object: Option<(String, Option<String>)>,
+    span: Span,
+}
+
+struct Builder<'a> {
+    world: &'a World,
+    nodes: Vec<Node>,
+    children: Vec<u32>,
+    procs: Vec<Processor>,
+    keys: HashMap<String, u32>,
+    key_names: Vec<String>,
+    key_info: Vec<KeyInfo>,
+    blackboard: Vec<Slot>,
+    strings: Vec<String>,
+    facts: Vec<Fact>,
+    diags: Vec<Diagnostic>,
+}
+
+/// A job still to expand: what, its path, and its parent node with the child's position.
+type Pending<'a> = (Job<'a>, String, Option<(u32, usize)>);
+
+enum Job<'a> {
+    Skill {
+        id: SkillId,
+        bindings: &'a [Binding],
+        parent_slots: Vec<u32>,
+    },
+    Builtin {
+        b: &'a check::Builtin,
+        slots: Vec<u32>,
+    },
+}
+
+/// Expands `root`'s tree and grounds it in `world`.
+pub fn build(program: &Program, root: SkillId, world: &World) -> Result<Executor, Vec<Diagnostic>> {
+    let mut b = Builder {
+        world,
+        nodes: Vec::new(),
+        children: Vec::new(),
+        procs: Vec::new(),
+        keys: HashMap::new(),
+        key_names: Vec::new(),
+        key_info: Vec::new(),
+        blackboard: Vec::new(),
+        strings: Vec::new(),
+        facts: Vec::new(),
+        diags: Vec::new(),
+    };
+    // (job, path, parent node and the child's position there)
+    let mut stack: Vec<Pending> = vec![(
+        Job::Skill {
+            id: root,
+            bindings: &[],
+            parent_slots: Vec::new(),
+        },
+        program.skill(root).name.clone(),
+        None,
+    )];
+    while let Some((job, path, parent)) = stack.pop() {
+        if b.nodes.len() >= MAX_INSTANCES {
+            return Err(vec![Diagnostic::error(
+                "too-large",
+                format!("the tree expands to more than {MAX_INSTANCES} instances"),
+            )
+            .label(program.skill(root).span, "the root of the tree")
+            .help("skills shared by many parents are expanded once per use; share fewer, or split the task")]);
+        }
+        let id = b.nodes.len() as u32;
+        if let Some((p, k)) = parent {
+            let at = b.nodes[p as usize].children.start as usize + k;
+            b.children[at] = id;
+        }
+        match job {
+            Job::Builtin { b: builtin, slots } => {
+                let kind = b.builtin(&builtin.kind, &slots);
+                b.push_node(kind, path, 0, Vec::new(), Vec::new(), Vec::new());
+            }
+            Job::Skill {
+                id: sid,
+                bindings,
+                parent_slots,
+            } => {
+                let skill = program.skill(sid);
+                let (slots, assign) = b.slots(skill, bindings, &parent_slots);
+                let pre = skill.pre.iter().map(|c| b.cond(c, &slots)).collect();
+                let post = skill.post.iter().map(|c| b.cond(c, &slots)).collect();
+                match &skill.body {
+                    Body::Primitive(builtin) => {
+                        let kind = b.builtin(&builtin.kind, &slots);
+                        b.push_node(kind, path, 0, pre, post, assign);
+                    }
+                    Body::Compound {
+                        processor,
+                        children,
+                    } => {
+                        b.procs.push(processor.clone());
+                        let kind = Kind::Compound(b.procs.len() as u32 - 1);
+                        b.push_node(kind, path.clone(), children.len(), pre, post, assign);
+                        let names: Vec<&str> = children
+                            .iter()
+                            .map(|c| match c {
+                                Child::Skill { id, .. } => program.skill(*id).name.as_str(),
+                                Child::Builtin(bi) => bi.kind.name(),
+                            })
+                            .collect();
+                        for (k, c) in children.iter().enumerate().rev() {
+                            let name = names[k];
+                            let twins = names.iter().filter(|n| **n == name).count();
+                            let child_path = if twins > 1 {
+                                format!(
+                                    "{path}/{name}.{}",
+                                    names[..=k].iter().filter(|n| **n == name).count()
+                                )
+                            } else {
+                                format!("{path}/{name}")
+                            };
+                            let job = match c {
+                                Child::Skill { id, bindings, .. } => Job::Skill {
+                                    id: *id,
+                                    bindings,
+                                    parent_slots: slots.clone(),
+                                },
+                                Child::Builtin(bi) => Job::Builtin {
+                                    b: bi,
+                                    slots: slots.clone(),
+                                },
+                            };
+                            stack.push((job, child_path, Some((id, k))));
+                        }
+                    }
+                }
+            }
+        }
+    }
+    // Subtree ends, from the leaves up: nodes are in preorder.
+    let n = b.nodes.len();
+    let mut size = vec![1u32; n];
+    for i in (0..n).rev() {
+        let r = b.nodes[i].children.clone();
+        for k in r {
+            size[i] += size[b.children[k as usize] as usize];
+        }
+        b.nodes[i].end = i as u32 + size[i];
+    }
+    b.ground();
+    if !b.diags.is_empty() {
+        return Err(b.diags);
+    }
+    b.decide_facts();
+    Ok(Executor {
+        mem: Mem {
+            running: vec![false; n],
+            index: vec![0; n],
+            done: vec![false; n],
+            tries: vec![0; n],
+            started: vec![f64::NAN; n],
+            alive: vec![0; n],
+        },
+        active: Vec::with_capacity(
+            b.nodes
+                .iter()
+                .filter(|x| matches!(x.kind, Kind::Config(_)))
+                .count(),
+        ),
+        counts: vec![0; n],
+        nodes: b.nodes,
+        procs: b.procs.into(),
+        children: b.children,
+        blackboard: b.blackboard,
+        keys: b.key_names,
+        strings: b.strings,
+        tick_count: 0,
+        stopping: false,
+        tolerance: world.robot.tolerance,
+    })
+}
+
+impl Builder<'_> {
+    fn push_node(
+        &mut self,
+        kind: Kind,
+        path: String,
+        kids: usize,
+        pre: Vec<CondInst>,
+        post: Vec<CondInst>,
+        assign: Vec<(u32, Slot)>,
+    ) {
+        let start = self.children.len() as u32;
+        self.children.extend(std::iter::repeat_n(u32::MAX, kids));
+        self.nodes.push(Node {
+            kind,
+            path,
+            children: start..start + kids as u32,
+            pre,
+            post,
+            assign,
+            end: 0,
+        });
+    }
+
+    fn slot_value(&mut self, lit: &Literal) -> Slot {
+        match lit {
+            Literal::Number { value, .. } => Slot::Num(*value),
+            Literal::Vector { value, .. } => Slot::Vec3(*value),
+            Literal::Bool(b) => Slot::Bool(*b),
+            Literal::Str(s) => {
+                self.strings.push(s.clone());
+                Slot::Str(self.strings.len() as u32 - 1)
+            }
+        }
+    }
+
+    /// The slot of blackboard key `name`, created on first use.
+    fn key(&mut self, name: &str, kind: &ParamType, span: Span) -> u32 {
+        if let Some(&s) = self.keys.get(name) {
+            if let (Slot::Unset, ParamType::Value(lit)) = (self.blackboard[s as usize], kind) {
+                self.blackboard[s as usize] = self.slot_value(lit);
+            }
+            return s;
+        }
+        let s = self.blackboard.len() as u32;
+        self.keys.insert(name.to_string(), s);
+        self.key_names.push(name.to_string());
+        let (object, initial) = match kind {
+            ParamType::Object { ty, label } => (Some((ty.clone(), label.clone())), Slot::Unset),
+            ParamType::Value(lit) => (None, self.slot_value(lit)),
+        };
+        self.key_info.push(KeyInfo { object, span });
+        self.blackboard.push(initial);
+        s
+    }
+
+    /// Each parameter's slot, and the assignments literal bindings make.
+    fn slots(
+        &mut self,
+        skill: &check::Skill,
+        bindings: &[Binding],
+        parent_slots: &[u32],
+    ) -> (Vec<u32>, Vec<(u32, Slot)>) {
+        let mut slots = Vec::with_capacity(skill.params.len());
+        let mut assign = Vec::new();
+        for (j, p) in skill.params.iter().enumerate() {
+            match bindings.iter().find(|b| b.param == j).map(|b| &b.value) {
+                Some(Operand::Param(k)) => slots.push(parent_slots[*k]),
+                Some(Operand::Literal(lit)) => {
+                    let s = self.key(&p.name, &p.kind, p.span);
+                    let v = self.slot_value(lit);
+                    assign.push((s, v));
+                    slots.push(s);
+                }
+                None => slots.push(self.key(&p.name, &p.kind, p.span)),
+            }
+        }
+        (slots, assign)
+    }
+
+    fn val(&mut self, op: &Operand, slots: &[u32]) -> Val {
+        match op {
+            Operand::Param(k) => Val::Slot(slots[*k]),
+            Operand::Literal(Literal::Number { value, .. }) => Val::Num(*value),
+            Operand::Literal(Literal::Vector { value, .. }) => Val::Vec3(*value),
+            Operand::Literal(Literal::Bool(b)) => Val::Bool(*b),
+            Operand::Literal(Literal::Str(_)) => Val::Num(0.0),
+        }
+    }
+
+    fn builtin(&mut self, kind: &BuiltinKind, slots: &[u32]) -> Kind {
+        match kind {
+            BuiltinKind::ConfigMotion(settings) => Kind::Config(
+                settings
+                    .iter()
+                    .map(|s| SettingInst {
+                        param: s.param,
+                        axis: s.axis,
+                        value: self.val(&s.value, slots),
+                    })
+                    .collect(),
+            ),
+            BuiltinKind::MotionCtrl => Kind::MotionCtrl,
+            BuiltinKind::Wait(d) => Kind::Wait(self.val(d, slots)),
+        }
+    }
+
+    fn cond(&mut self, c: &check::Condition, slots: &[u32]) -> CondInst {
+        let cond = match &c.kind {
+            CondKind::IsType { x, ty } => self.placeholder(Fact::IsType(slots[*x], ty.clone())),
+            CondKind::IsGrounded { x } => self.placeholder(Fact::IsGrounded(slots[*x])),
+            CondKind::HasProperty { x, property } => {
+                self.placeholder(Fact::HasProperty(slots[*x], property.clone()))
+            }
+            CondKind::Property {
+                op,
+                x,
+                property,
+                value,
+            } => match (ebt_lang::sensed::parse(property), value) {
+                (Some(what), Literal::Number { value, .. }) => Cond::Sensed {
+                    slot: slots[*x],
+                    what,
+                    op: *op,
+                    value: *value,
+                },
+                _ => self.placeholder(Fact::Property(
+                    slots[*x],
+                    property.clone(),
+                    *op,
+                    value.clone(),
+                )),
+            },
+            CondKind::Relation { dst, relation, src } => match relation {
+                check::Relation::Allen(rel, axis) => Cond::Allen {
+                    dst: slots[*dst],
+                    rel: *rel,
+                    axis: *axis,
+                    src: slots[*src],
+                },
+                check::Relation::Contain => {
+                    self.placeholder(Fact::Scene(slots[*dst], Edge::Contain, slots[*src]))
+                }
+                check::Relation::HasA => {
+                    self.placeholder(Fact::Scene(slots[*dst], Edge::HasA, slots[*src]))
+                }
+            },
+        };
+        CondInst {
+            cond,
+            negated: c.negated,
+        }
+    }
+
+    /// A fact to decide once the objects are grounded.
+    fn placeholder(&mut self, f: Fact) -> Cond {
+        self.facts.push(f);
+        Cond::Pending(self.facts.len() as u32 - 1)
+    }
+
+    fn ground(&mut self) {
+        for s in 0..self.key_info.len() {
+            let Some((ty, label)) = self.key_info[s].object.clone() else {
+                continue;
+            };
+            let name = self.key_names[s].clone();
+            let found: Vec<usize> = self.world.candidates(&ty, label.as_deref()).collect();
+            let pick = match found.as_slice() {
+                [one] => Some(*one),
+                [] => None,
+                many => many.iter().copied().find(|&o| {
+                    self.world.objects[o].name == name || self.world.objects[o].label == name
+                }),
+            };
+            match pick {
+                Some(o) => self.blackboard[s] = Slot::Object(o),
+                None => {
+                    let what = match &label {
+                        Some(l) => format!("type {ty} and label `{l}`"),
+                        None => format!("type {ty}"),
+                    };
+                    let help = if found.is_empty() {
+                        let mut types: Vec<&str> =
+                            self.world.objects.iter().map(|o| o.ty.as_str()).collect();
+                        types.sort_unstable();
+                        types.dedup();
+                        format!("the world's object types are: {}", types.join(", "))
+                    } else {
+                        format!(
+                            "several objects fit ({}); name the parameter after one, or give a label: `{name}: {ty}(\"{}\")`",
+                            found
+                                .iter()
+                                .map(|&o| self.world.objects[o].name.as_str())
+                                .collect::<Vec<_>>()
+                                .join(", "),
+                            self.world.objects[found[0]].label
+                        )
+                    };
+                    let msg = if found.is_empty() {
+                        format!(
+                            "parameter `{name}` grounds in no object: the world has none of {what}"
+                        )
+                    } else {
+                        format!(
+                            "parameter `{name}` could ground in {} objects of {what}",
+                            found.len()
+                        )
+                    };
+                    self.diags.push(
+                        Diagnostic::error("grounding", msg)
+                            .label(self.key_info[s].span, "declared here")
+                            .help(help),
+                    );
+                }
+            }
+        }
+    }
+
+    fn object(&self, slot: u32) -> Option<usize> {
+        match self.blackboard.get(slot as usize) {
+            Some(Slot::Object(o)) => Some(*o),
+            _ => None,
+        }
+    }
+
+    fn decide(&self, f: &Fact) -> bool {
+        let w = self.world;
+        match f {
+            Fact::IsType(s, ty) => self.object(*s).is_some_and(|o| w.objects[o].ty == *ty),
+            Fact::IsGrounded(s) => self.object(*s).is_some_and(|o| w.objects[o].id >= 0),
+            Fact::HasProperty(s, p) => self.object(*s).is_some_and(|o| {
+                w.objects[o].properties.iter().any(|(k, _)| k == p)
+                    || (ebt_lang::sensed::parse(p).is_some() && (w.ee.is_some_and(|ee| ee == o || w.related(ee, Edge::Contain, o))
+                        || w.script.iter().any(|e| matches!(&e.what, ebt_world::ScriptKind::Sensed { object, property, .. } if *object == o && property == p))))
+            }),
+            Fact::Property(s, p, op, lit) => self.object(*s).is_some_and(|o| {
+                let Some((_, v)) = w.objects[o].properties.iter().find(|(k, _)| k == p) else { return false };
+                let ord = match (v, lit) {
+                    (PropValue::Num(a), Literal::Number { value, .. }) => a.partial_cmp(value),
+                    (PropValue::Bool(a), Literal::Bool(b)) => Some(a.cmp(b)),
+                    (PropValue::Text(a), Literal::Str(b)) => Some(a.as_str().cmp(b.as_str())),
+                    _ => None,
+                };
+                ord.is_some_and(|ord| match op {
+                    Cmp::Eq => ord.is_eq(),
+                    Cmp::Ne => ord.is_ne(),
+                    Cmp::Lt => ord.is_lt(),
+                    Cmp::Le => ord.is_le(),
+                    Cmp::Gt => ord.is_gt(),
+                    Cmp::Ge => ord.is_ge(),
+                })
+            }),
+            Fact::Scene(d, edge, s) => match (self.object(*d), self.object(*s)) {
+                (Some(d), Some(s)) => w.related(d, *edge, s),
+                _ => false,
+            },
+        }
+    }
+
+    fn decide_facts(&mut self) {
+        let decided: Vec<bool> = self.facts.iter().map(|f| self.decide(f)).collect();
+        for node in &mut self.nodes {
+            for c in node.pre.iter_mut().chain(node.post.iter_mut()) {
+                if let Cond::Pending(i) = c.cond {
+                    c.cond = Cond::Fixed(decided[i as usize]);
+                }
+            }
+        }
+    }
+}

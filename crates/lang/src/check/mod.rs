@@ -1,0 +1,415 @@
+//! Validation: from parsed files to a checked [`Program`], with every error found in one run.
+//!
+//! Names are collected first, each declaration is then resolved on its own
+//! (`decl`), and the skill graph is checked last: cycles, the root, skills
+//! never reached, and parameters that one blackboard key would carry with two types.
+
+mod decl;
+pub mod program;
+
+use std::collections::HashMap;
+
+pub use program::*;
+
+use crate::diag::{Diagnostic, FileId};
+use crate::syntax::Loaded;
+
+#[derive(Debug, Default, Clone)]
+pub struct Options {
+    /// The root skill to use; otherwise the entry file's only unused skill.
+    pub skill: Option<String>,
+}
+
+/// Checks loaded files. The program is complete only when no diagnostic is an error.
+pub fn check(loaded: Loaded, opts: &Options) -> Checked {
+    let Loaded {
+        sources,
+        files: parsed,
+        mut diags,
+    } = loaded;
+    // After a syntax error some skills are missing: root and reachability would only mislead.
+    let parsed_whole = !diags.iter().any(Diagnostic::is_error);
+    let entry = parsed.first().map(|(id, _)| *id);
+    let library = parsed.first().is_some_and(|(_, f)| f.library.is_some());
+
+    // Names and signatures first, so that each declaration can then be resolved
+    // and dropped: a 10 MB file never has its AST and its program in memory whole.
+    let count = parsed.iter().map(|(_, f)| f.decls.len()).sum();
+    let mut ids: HashMap<String, SkillId> = HashMap::with_capacity(count);
+    let mut sigs: Vec<decl::Signature> = Vec::with_capacity(count);
+    let mut keep: Vec<bool> = Vec::with_capacity(count);
+    for d in parsed.iter().flat_map(|(_, f)| &f.decls) {
+        let name = d.name.text.as_str();
+        let problem = if decl::BUILTINS.contains(&name) {
+            Some(
+                Diagnostic::error("builtin-name", format!("`{name}` is a built-in primitive"))
+                    .label(d.name.span, "this name is taken")
+                    .help(format!(
+                        "name it after what it does, e.g. `my_{}`",
+                        name.to_lowercase()
+                    )),
+            )
+        } else {
+            ids.get(name).map(|first| {
+                Diagnostic::error("duplicate-skill", format!("`{name}` is declared twice"))
+                    .label(d.name.span, "declared again here")
+                    .label(sigs[first.0 as usize].name_span, "first declared here")
+                    .help("names are unique across a file and the files it uses; rename one")
+            })
+        };
+        keep.push(problem.is_none());
+        match problem {
+            Some(p) => diags.push(p),
+            None => {
+                ids.insert(name.to_string(), SkillId(sigs.len() as u32));
+                sigs.push(decl::signature(d));
+            }
+        }
+    }
+    let scope = decl::Scope {
+        ids: &ids,
+        sigs: &sigs,
+    };
+    let mut skills = Vec::with_capacity(sigs.len());
+    let mut files = Vec::with_capacity(sigs.len());
+    let mut keep = keep.into_iter();
+    for (file, f) in parsed {
+        for d in f.decls {
+            if keep.next() == Some(true) {
+                skills.push(decl::resolve(&d, &scope, &mut diags));
+                files.push(file);
+            }
+        }
+    }
+    let mut program = Program {
+        skills,
+        root: None,
+        library,
+    };
+
+    cycles(&program, &mut diags);
+    let mut graph_diags = Vec::new();
+    program.root = root(&program, &files, entry, opts, &mut graph_diags);
+    // Roots are only worth discussing in a file without errors: an unknown child or
+    // a syntax error leaves skills unused that the author did mean to use.
+    let clean = parsed_whole && !diags.iter().any(Diagnostic::is_error);
+    if clean || opts.skill.is_some() {
+        diags.append(&mut graph_diags);
+    }
+    let reached = match program.root {
+        Some(root) => reach(&program, root),
+        None => vec![true; program.skills.len()],
+    };
+    if program.root.is_some() && opts.skill.is_none() && clean {
+        for (i, s) in program.skills.iter().enumerate() {
+            if !reached[i] && Some(files[i]) == entry {
+                diags.push(
+                    Diagnostic::warning(
+                        "unreachable",
+                        format!("skill `{}` is never reached from the root", s.name),
+                    )
+                    .label(s.span, "never ticked")
+                    .help("use it as a child, or remove it"),
+                );
+            }
+        }
+    }
+    blackboard_types(&program, &reached, &mut diags);
+    if let Some(root) = program.root {
+        motion_without_ctrl(&program, root, &reached, &mut diags);
+    }
+    crate::diag::finish(&mut diags);
+    Checked {
+        sources,
+        program,
+        diags,
+    }
+}
+
+fn child_skills(s: &Skill) -> impl Iterator<Item = (SkillId, &Child)> {
+    let children: &[Child] = match &s.body {
+        Body::Compound { children, .. } => children,
+        Body::Primitive(_) => &[],
+    };
+    children.iter().filter_map(|c| match c {
+        Child::Skill { id, .. } => Some((*id, c)),
+        Child::Builtin(_) => None,
+    })
+}
+
+/// Reports each cycle of the skill graph once, at the child reference that closes it.
+/// Iterative, so that a chain of 20,000 skills does not exhaust the stack.
+fn cycles(p: &Program, diags: &mut Vec<Diagnostic>) {
+    #[derive(Clone, Copy, PartialEq)]
+    enum Mark {
+        New,
+        Open,
+        Done,
+    }
+    let n = p.skills.len();
+    let mut mark = vec![Mark::New; n];
+    for start in 0..n {
+        if mark[start] != Mark::New {
+            continue;
+        }
+        // (skill, index of the next child to visit)
+        let mut stack: Vec<(usize, usize)> = vec![(start, 0)];
+        mark[start] = Mark::Open;
+        while let Some(&mut (u, ref mut next)) = stack.last_mut() {
+            let child = child_skills(&p.skills[u]).nth(*next);
+            *next += 1;
+            match child {
+                None => {
+                    mark[u] = Mark::Done;
+                    stack.pop();
+                }
+                Some((v, c)) => {
+                    let v = v.0 as usize;
+                    match mark[v] {
+                        Mark::New => {
+                            mark[v] = Mark::Open;
+                            stack.push((v, 0));
+                        }
+                        Mark::Open => {
+                            let from = stack.iter().position(|&(s, _)| s == v).unwrap_or(0);
+                            let mut path: Vec<&str> = stack[from..]
+                                .iter()
+                                .map(|&(s, _)| p.skills[s].name.as_str())
+                                .collect();
+                            path.push(&p.skills[v].name);
+                            let shown = if path.len() > 12 {
+                                format!(
+                                    "{} → … ({} skills) → {}",
+                                    path[..5].join(" → "),
+                                    path.len() - 1,
+                                    path[path.len() - 1]
+                                )
+                            } else {
+                                path.join(" → ")
+                            };
+                            diags.push(
+                                Diagnostic::error("cycle", format!("skill `{}` contains itself: {shown}", p.skills[v].name))
+                                    .label(c.span(), "this child closes the cycle")
+                                    .label(p.skills[v].span, "the cycle starts here")
+                                    .help("children must form a directed acyclic graph; to repeat, use `RetryOnFail` or a loop in the processor"),
+                            );
+                        }
+                        Mark::Done => {}
+                    }
+                }
+            }
+        }
+    }
+}
+
+fn root(
+    p: &Program,
+    files: &[FileId],
+    entry: Option<FileId>,
+    opts: &Options,
+    diags: &mut Vec<Diagnostic>,
+) -> Option<SkillId> {
+    if let Some(name) = &opts.skill {
+        let found = p.find(name);
+        if found.is_none() {
+            diags.push(
+                Diagnostic::error(
+                    "unknown-root",
+                    format!("there is no skill `{name}` to start from"),
+                )
+                .help(
+                    crate::suggest::did_you_mean(name, p.skills.iter().map(|s| s.name.as_str()))
+                        .unwrap_or_else(|| {
+                            format!(
+                                "the skills are: {}",
+                                p.skills
+                                    .iter()
+                                    .take(20)
+                                    .map(|s| s.name.as_str())
+                                    .collect::<Vec<_>>()
+                                    .join(", ")
+                            )
+                        }),
+                ),
+            );
+        }
+        return found;
+    }
+    if p.library {
+        return None;
+    }
+    let mut used = vec![false; p.skills.len()];
+    for s in &p.skills {
+        for (c, _) in child_skills(s) {
+            used[c.0 as usize] = true;
+        }
+    }
+    let candidates: Vec<usize> = (0..p.skills.len())
+        .filter(|&i| !used[i] && Some(files[i]) == entry)
+        .collect();
+    match candidates.as_slice() {
+        [one] => Some(SkillId(*one as u32)),
+        [] => {
+            let any = (0..p.skills.len()).any(|i| Some(files[i]) == entry);
+            let mut d = if any {
+                Diagnostic::error(
+                    "no-root",
+                    "no root: every skill of this file is some other skill's child",
+                )
+                .help("a tree needs one skill that nothing else uses; is there a cycle?")
+            } else {
+                Diagnostic::error("no-root", "this file declares no skill")
+                    .help("declare one: `skill insert : Insert { processor: Parallel  children { ... } }`")
+            };
+            if let Some(s) = (0..p.skills.len()).find(|&i| Some(files[i]) == entry) {
+                d = d.label(p.skills[s].span, "used as a child elsewhere");
+            }
+            diags.push(d);
+            None
+        }
+        many => {
+            let names: Vec<&str> = many.iter().map(|&i| p.skills[i].name.as_str()).collect();
+            let mut d = Diagnostic::error("several-roots", format!("{} skills could be the root", many.len())).help(
+                format!(
+                    "pick one with `--skill {}`, or write `library` at the top if this file only defines skills for other files to use",
+                    names[0]
+                ),
+            );
+            for &i in many.iter().take(6) {
+                d = d.label(p.skills[i].span, "used by no other skill");
+            }
+            diags.push(d);
+            None
+        }
+    }
+}
+
+/// Which skills the root reaches.
+fn reach(p: &Program, root: SkillId) -> Vec<bool> {
+    let mut seen = vec![false; p.skills.len()];
+    let mut stack = vec![root];
+    seen[root.0 as usize] = true;
+    while let Some(u) = stack.pop() {
+        for (c, _) in child_skills(p.skill(u)) {
+            if !std::mem::replace(&mut seen[c.0 as usize], true) {
+                stack.push(c);
+            }
+        }
+    }
+    seen
+}
+
+/// One blackboard key, one type: a parameter name must mean the same in every skill.
+fn blackboard_types(p: &Program, reached: &[bool], diags: &mut Vec<Diagnostic>) {
+    let mut first: HashMap<&str, (&Param, String)> = HashMap::new();
+    for (i, s) in p.skills.iter().enumerate() {
+        if !reached[i] {
+            continue;
+        }
+        for param in &s.params {
+            let ty = key_type(&param.kind);
+            match first.get(param.name.as_str()) {
+                None => {
+                    first.insert(&param.name, (param, ty));
+                }
+                Some((other, other_ty)) if *other_ty != ty => {
+                    diags.push(
+                        Diagnostic::error(
+                            "blackboard-type",
+                            format!("blackboard key `{}` is {ty} here and {other_ty} elsewhere", param.name),
+                        )
+                        .label(param.span, ty.clone())
+                        .label(other.span, other_ty.clone())
+                        .help("skills share parameters by name through the blackboard; rename one, or bind it: `child(param: other_key)`"),
+                    );
+                }
+                Some(_) => {}
+            }
+        }
+    }
+}
+
+/// The type a blackboard key carries: the object type, or the value's kind and dimension.
+fn key_type(kind: &ParamType) -> String {
+    match kind {
+        ParamType::Object { ty, .. } => format!("an object of type {ty}"),
+        ParamType::Value(Literal::Number { dim, .. }) => {
+            dim.map(|d| d.describe()).unwrap_or("a number".into())
+        }
+        ParamType::Value(Literal::Vector { dim, .. }) => {
+            format!(
+                "a vector of {}",
+                dim.map(|d| d.describe()).unwrap_or("numbers".into())
+            )
+        }
+        ParamType::Value(Literal::Str(_)) => "a string".into(),
+        ParamType::Value(Literal::Bool(_)) => "a boolean".into(),
+    }
+}
+
+/// ConfigMotion contributions do nothing unless a MotionCtrl runs the motion generator.
+fn motion_without_ctrl(p: &Program, root: SkillId, reached: &[bool], diags: &mut Vec<Diagnostic>) {
+    let mut config = None;
+    let mut ctrl = false;
+    for (i, s) in p.skills.iter().enumerate() {
+        if !reached[i] {
+            continue;
+        }
+        let builtins: Vec<&Builtin> = match &s.body {
+            Body::Primitive(b) => vec![b],
+            Body::Compound { children, .. } => children
+                .iter()
+                .filter_map(|c| match c {
+                    Child::Builtin(b) => Some(b),
+                    Child::Skill { .. } => None,
+                })
+                .collect(),
+        };
+        for b in builtins {
+            match b.kind {
+                BuiltinKind::ConfigMotion(_) => {
+                    config.get_or_insert(b.span);
+                }
+                BuiltinKind::MotionCtrl => ctrl = true,
+                BuiltinKind::Wait(_) => {}
+            }
+        }
+    }
+    if let (Some(at), false) = (config, ctrl) {
+        diags.push(
+            Diagnostic::warning("no-motion-ctrl", format!("the tree of `{}` configures motion but never runs it", p.skill(root).name))
+                .label(at, "this contribution reaches no MotionCtrl")
+                .help("add `MotionCtrl` beside the configuring branches under a `Parallel`, as in the paper's Fig. 6"),
+        );
+    }
+}
+
+/// A checked file: its sources (for rendering diagnostics), the program and the diagnostics.
+#[derive(Debug)]
+pub struct Checked {
+    pub sources: crate::diag::SourceMap,
+    pub program: Program,
+    pub diags: Vec<Diagnostic>,
+}
+
+impl Checked {
+    pub fn is_valid(&self) -> bool {
+        !self.diags.iter().any(Diagnostic::is_error)
+    }
+    pub fn errors(&self) -> usize {
+        self.diags.iter().filter(|d| d.is_error()).count()
+    }
+    pub fn warnings(&self) -> usize {
+        self.diags.len() - self.errors()
+    }
+}
+
+/// Loads a skill file with the files it uses, and checks it.
+pub fn check_path(path: &std::path::Path, opts: &Options) -> Checked {
+    check(crate::syntax::load(path), opts)
+}
+
+/// Checks text that is not in a file; `use` is not followed.
+pub fn check_bytes(name: &str, bytes: &[u8], opts: &Options) -> Checked {
+    check(crate::syntax::load_str(name, bytes), opts)
+}

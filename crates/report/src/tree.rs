@@ -1,0 +1,204 @@
+//! Drawing a checked tree: indented text with box-drawing guides, or Graphviz DOT.
+//!
+//! Conditions and primitive arguments are shown as the user wrote them.
+
+use std::collections::HashSet;
+use std::fmt::Write;
+
+use ebt_lang::check::{Body, Builtin, Child, Program, Skill, SkillId};
+use ebt_lang::diag::{SourceMap, Span};
+
+/// Deeper levels than this are summarised, so that the output stays linear in the tree's size.
+pub const MAX_DEPTH_LIMIT: usize = 512;
+
+/// The source text of a span on one line, blanks collapsed.
+fn text(sources: &SourceMap, span: Span) -> String {
+    sources
+        .slice(span)
+        .split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+fn conditions(sources: &SourceMap, s: &Skill) -> String {
+    let mut out = String::new();
+    for (word, conds) in [("pre", &s.pre), ("post", &s.post)] {
+        if !conds.is_empty() {
+            let list: Vec<String> = conds.iter().map(|c| text(sources, c.span)).collect();
+            let _ = write!(out, "  {word} {{ {} }}", list.join(", "));
+        }
+    }
+    out
+}
+
+fn heading(s: &Skill) -> String {
+    match &s.ty {
+        Some(t) => format!("{} : {t}", s.name),
+        None => s.name.clone(),
+    }
+}
+
+/// Draws the tree under `root` as indented text. A skill used twice is drawn once;
+/// later uses say so. Levels deeper than `max_depth` are summarised.
+pub fn ascii(p: &Program, sources: &SourceMap, root: SkillId, max_depth: usize) -> String {
+    let mut out = String::new();
+    let mut drawn = HashSet::new();
+    let max_depth = max_depth.min(MAX_DEPTH_LIMIT);
+    let _ = writeln!(out, "{}", line(p, sources, root));
+    draw_children(p, sources, root, "", 1, max_depth, &mut drawn, &mut out);
+    out
+}
+
+fn line(p: &Program, sources: &SourceMap, id: SkillId) -> String {
+    let s = p.skill(id);
+    let kind = match &s.body {
+        Body::Compound { processor, .. } => format!("[{}]", processor.name()),
+        Body::Primitive(b) => format!("primitive {}", text(sources, b.span)),
+    };
+    format!("{}  {kind}{}", heading(s), conditions(sources, s))
+}
+
+#[allow(clippy::too_many_arguments)]
+fn draw_children(
+    p: &Program,
+    sources: &SourceMap,
+    id: SkillId,
+    prefix: &str,
+    depth: usize,
+    max_depth: usize,
+    drawn: &mut HashSet<SkillId>,
+    out: &mut String,
+) {
+    drawn.insert(id);
+    let Body::Compound { children, .. } = &p.skill(id).body else {
+        return;
+    };
+    if depth > max_depth && !children.is_empty() {
+        let _ = writeln!(
+            out,
+            "{prefix}└── … deeper levels not drawn (raise --max-depth, at most {MAX_DEPTH_LIMIT})"
+        );
+        return;
+    }
+    for (i, c) in children.iter().enumerate() {
+        let last = i + 1 == children.len();
+        let (branch, more) = if last {
+            ("└── ", "    ")
+        } else {
+            ("├── ", "│   ")
+        };
+        match c {
+            Child::Builtin(b) => {
+                let _ = writeln!(out, "{prefix}{branch}{}", builtin(sources, b));
+            }
+            Child::Skill { id: child, .. } => {
+                if drawn.contains(child) {
+                    let _ = writeln!(
+                        out,
+                        "{prefix}{branch}{}  (drawn above)",
+                        p.skill(*child).name
+                    );
+                } else {
+                    let _ = writeln!(out, "{prefix}{branch}{}", line(p, sources, *child));
+                    let deeper = format!("{prefix}{more}");
+                    draw_children(
+                        p,
+                        sources,
+                        *child,
+                        &deeper,
+                        depth + 1,
+                        max_depth,
+                        drawn,
+                        out,
+                    );
+                }
+            }
+        }
+    }
+}
+
+fn builtin(sources: &SourceMap, b: &Builtin) -> String {
+    text(sources, b.span)
+}
+
+fn dot_escape(s: &str) -> String {
+    s.replace('\\', "\\\\").replace('"', "\\\"")
+}
+
+/// Draws the graph under `root` in Graphviz DOT: one node per skill (shared skills
+/// have several parents), one per use of a built-in, edges in tick order.
+pub fn dot(p: &Program, sources: &SourceMap, root: SkillId) -> String {
+    let mut out = String::new();
+    let _ = writeln!(out, "digraph \"{}\" {{", dot_escape(&p.skill(root).name));
+    let _ = writeln!(out, "  ordering=out;");
+    let _ = writeln!(out, "  node [fontname=\"Helvetica\", fontsize=11];");
+    let mut seen = HashSet::new();
+    let mut stack = vec![root];
+    let mut builtin_count = 0usize;
+    seen.insert(root);
+    while let Some(id) = stack.pop() {
+        let s = p.skill(id);
+        let mut label = heading(s);
+        match &s.body {
+            Body::Compound { processor, .. } => {
+                let _ = write!(label, "\\n{}", processor.name());
+            }
+            Body::Primitive(b) => {
+                let _ = write!(label, "\\n{}", dot_escape(&builtin(sources, b)));
+            }
+        }
+        for (word, conds) in [("pre", &s.pre), ("post", &s.post)] {
+            for c in conds {
+                let _ = write!(label, "\\n{word}: {}", dot_escape(&text(sources, c.span)));
+            }
+        }
+        let shape = if matches!(s.body, Body::Primitive(_)) {
+            "ellipse"
+        } else {
+            "box"
+        };
+        let _ = writeln!(
+            out,
+            "  s{} [shape={shape}, label=\"{}\"];",
+            id.0,
+            dot_escape_label(&label)
+        );
+        if let Body::Compound { children, .. } = &s.body {
+            for c in children {
+                match c {
+                    Child::Builtin(b) => {
+                        builtin_count += 1;
+                        let _ = writeln!(
+                            out,
+                            "  b{builtin_count} [shape=ellipse, style=filled, fillcolor=\"#eeeeee\", label=\"{}\"];",
+                            dot_escape(&builtin(sources, b))
+                        );
+                        let _ = writeln!(out, "  s{} -> b{builtin_count};", id.0);
+                    }
+                    Child::Skill { id: child, .. } => {
+                        let _ = writeln!(out, "  s{} -> s{};", id.0, child.0);
+                        if seen.insert(*child) {
+                            stack.push(*child);
+                        }
+                    }
+                }
+            }
+        }
+    }
+    out.push_str("}\n");
+    out
+}
+
+/// Labels were escaped piecewise; only quotes in names remain to escape.
+fn dot_escape_label(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    let mut prev = '\0';
+    for c in s.chars() {
+        if c == '"' && prev != '\\' {
+            out.push('\\');
+        }
+        out.push(c);
+        prev = c;
+    }
+    out
+}

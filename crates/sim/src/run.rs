@@ -1,0 +1,186 @@
+//! A run: the tree ticked at the tick rate, the superposed configuration driving
+//! the motion generator at the controller rate, a runtime moving the end effector.
+
+use nalgebra::{Isometry3, Translation3, Vector3};
+
+use ebt_exec::{Ctx, Executor, Status};
+use ebt_motion::generator::{self, Config, EeState};
+use crate::runtime::Runtime;
+use ebt_lang::sensed;
+use ebt_world::{ScriptKind, State, Verdict, World};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Outcome {
+    Success,
+    Failure,
+    Timeout,
+}
+
+impl Outcome {
+    pub fn name(self) -> &'static str {
+        match self {
+            Outcome::Success => "success",
+            Outcome::Failure => "failure",
+            Outcome::Timeout => "timeout",
+        }
+    }
+}
+
+/// What a run ended with.
+#[derive(Clone, Debug)]
+pub struct Report {
+    pub outcome: Outcome,
+    /// Why, in words: which status the root returned, or the time limit.
+    pub reason: String,
+    pub sim_time: f64,
+    pub ticks: u64,
+    pub final_position: Vector3<f64>,
+    /// The largest sensed force norm over every controller step (N).
+    pub max_force: f64,
+    /// Where the world has a goal: the referee's verdict at the end.
+    pub goal: Option<Verdict>,
+    /// Each contact monitor of the world, and when its pair first touched.
+    pub contacts: Vec<(String, Option<f64>)>,
+}
+
+/// One row of the trace: the state at a tick, and the contributions in force after it.
+pub struct Row<'a> {
+    pub t: f64,
+    pub ee: &'a EeState,
+    pub force: &'a Vector3<f64>,
+    pub active: &'a str,
+}
+
+/// Runs the tree until it succeeds, fails, or `max_time` passes; `trace` sees every tick.
+pub fn run(
+    exec: &mut Executor,
+    world: &World,
+    runtime: &mut dyn Runtime,
+    max_time: f64,
+    trace: &mut dyn FnMut(&Row),
+) -> Report {
+    let robot = &world.robot;
+    let steps = (robot.controller_rate / robot.tick_rate).round().max(1.0) as u64;
+    let dt = 1.0 / robot.controller_rate;
+    let tick_period = steps as f64 * dt;
+    let mut ee = runtime.start();
+    let mut state = State::new(world);
+    state.move_ee(world, pose(&ee));
+    let base = Config::defaults(robot, ee.x, ee.q);
+    let mut cfg = base.clone();
+    let (mut force, mut torque) = (Vector3::zeros(), Vector3::zeros());
+    let mut max_force: f64 = 0.0;
+    let mut paths = String::new();
+    let mut step: u64 = 0;
+    loop {
+        let t = step as f64 * dt;
+        state.force = force;
+        state.torque = torque;
+        state.velocity = ee.v;
+        state.forced.clear();
+        for e in &world.script {
+            if let ScriptKind::Sensed {
+                object,
+                property,
+                value,
+            } = &e.what
+                && e.at <= t
+                && t < e.until
+                && let Some(what) = sensed::parse(property)
+            {
+                state.forced.push((*object, what, *value));
+            }
+        }
+        let ctx = Ctx {
+            world,
+            state: &state,
+            ee: &ee,
+            t,
+            tick_period,
+            settle_speed: robot.settle_speed,
+            settle_time: robot.settle_time,
+        };
+        let status = exec.tick(&ctx);
+        exec.merge(&base, &ctx, &mut cfg);
+        exec.active_paths(&mut paths);
+        trace(&Row {
+            t,
+            ee: &ee,
+            force: &force,
+            active: &paths,
+        });
+        // The referee reads the true poses: only once the run ends.
+        let judge = || world.goal.as_ref().map(|g| g.judge(world, &pose(&ee)));
+        let end = |outcome, reason: String, verdict| Report {
+            outcome,
+            reason,
+            sim_time: t,
+            ticks: exec.tick_count,
+            final_position: ee.x,
+            max_force,
+            goal: verdict,
+            contacts: world
+                .monitors
+                .iter()
+                .enumerate()
+                .map(|(k, m)| (m.name.clone(), runtime.touched().get(k).copied().flatten()))
+                .collect(),
+        };
+        match status {
+            Status::Success => {
+                let verdict = judge();
+                return match verdict {
+                    Some(v) if !v.met => end(
+                        Outcome::Failure,
+                        format!("the root skill succeeded, but the goal is not met: {v}"),
+                        verdict,
+                    ),
+                    _ => end(Outcome::Success, "the root skill succeeded".into(), verdict),
+                };
+            }
+            Status::Failure => {
+                return end(Outcome::Failure, "the root skill failed".into(), judge());
+            }
+            Status::Skipped => {
+                return end(
+                    Outcome::Failure,
+                    "the root skill's pre-conditions do not hold".into(),
+                    judge(),
+                );
+            }
+            Status::Running => {}
+        }
+        if t >= max_time - 1e-9 {
+            return end(
+                Outcome::Timeout,
+                format!("the time limit of {max_time} s passed"),
+                judge(),
+            );
+        }
+        for _ in 0..steps {
+            let t = step as f64 * dt;
+            let (mut f_d, mut t_d) = (Vector3::zeros(), Vector3::zeros());
+            for e in &world.script {
+                if let ScriptKind::Disturbance { force, torque } = &e.what
+                    && e.at <= t
+                    && t < e.until
+                {
+                    f_d += force;
+                    t_d += torque;
+                }
+            }
+            let cmd = generator::command(&cfg, robot, &ee, t);
+            let s = runtime.step(&cmd, &f_d, &t_d, dt);
+            ee = s.ee;
+            force = s.force;
+            torque = s.torque;
+            max_force = max_force.max(force.norm());
+            step += 1;
+        }
+        state.move_ee(world, pose(&ee));
+    }
+}
+
+fn pose(ee: &EeState) -> Isometry3<f64> {
+    Isometry3::from_parts(Translation3::from(ee.x), ee.q)
+}

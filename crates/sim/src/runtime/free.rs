@@ -1,0 +1,49 @@
+//! The contact-free runtime: the MG's dynamics in free space, plus the world file's
+//! scripted disturbances, so that trees are tested deterministically without physics.
+
+use nalgebra::Vector3;
+
+use super::{Runtime, Sensing};
+use ebt_motion::generator::{self, Command, EeState};
+use ebt_world::{Robot, World};
+
+pub struct Free {
+    robot: Robot,
+    state: EeState,
+}
+
+impl Free {
+    /// Starts with the end effector at its believed pose in `world`, at rest.
+    pub fn new(world: &World) -> Free {
+        let mut poses = Vec::new();
+        world.poses(None, &mut poses);
+        let pose = world
+            .ee
+            .map(|e| poses[e])
+            .unwrap_or_else(nalgebra::Isometry3::identity);
+        Free {
+            robot: world.robot.clone(),
+            state: EeState {
+                x: pose.translation.vector,
+                v: Vector3::zeros(),
+                q: pose.rotation,
+                w: Vector3::zeros(),
+            },
+        }
+    }
+}
+
+impl Runtime for Free {
+    fn start(&self) -> EeState {
+        self.state
+    }
+
+    fn step(&mut self, cmd: &Command, f_d: &Vector3<f64>, t_d: &Vector3<f64>, dt: f64) -> Sensing {
+        generator::integrate(&mut self.state, cmd, &self.robot, f_d, t_d, dt);
+        Sensing {
+            ee: self.state,
+            force: *f_d,
+            torque: *t_d,
+        }
+    }
+}

@@ -1,0 +1,185 @@
+//! Monte-Carlo sweeps: many runs of one tree with a world value drawn per trial,
+//! in parallel, counted per bin. The result depends only on the inputs and the
+//! seed: each trial's random numbers come from its own seed, derived from the
+//! sweep's seed and the trial's place, never from the order threads take them.
+
+use rayon::prelude::*;
+
+use ebt_lang::check::{Program, SkillId};
+use ebt_lang::diag::{Diagnostic, FileId};
+use ebt_exec::Executor;
+use ebt_world::random::{splitmix, unit};
+use crate::runtime::Runtime;
+use crate::run::{self, Outcome};
+
+/// Which runtime each trial runs on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RuntimeKind {
+    Rapier,
+    Free,
+}
+
+pub struct Plan<'a> {
+    pub program: &'a Program,
+    pub root: SkillId,
+    /// The world file's text and its id in the caller's source map.
+    pub world_text: &'a str,
+    pub world_file: FileId,
+    /// Fixed overrides, applied before the varied one.
+    pub sets: &'a [String],
+    pub key: &'a str,
+    /// Bin edges, increasing: bin i is [edges[i], edges[i+1]).
+    pub edges: &'a [f64],
+    pub trials: usize,
+    pub seed: u64,
+    pub runtime: RuntimeKind,
+    pub max_time: Option<f64>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Bin {
+    pub from: f64,
+    pub to: f64,
+    pub trials: usize,
+    pub successes: usize,
+    pub timeouts: usize,
+    /// Per contact monitor of the world: its name, the trials in which its pair
+    /// touched, and how many of those succeeded.
+    pub contacts: Vec<(String, usize, usize)>,
+    /// The trials that did not succeed, to rerun one with
+    /// `ebt run --seed SEED --set KEY=VALUE`.
+    pub failures: Vec<Failed>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Failed {
+    pub value: f64,
+    /// The seed the trial's world drew its random values from.
+    pub seed: u64,
+    pub outcome: Outcome,
+    pub reason: String,
+}
+
+/// The seed of trial `t` of bin `b`.
+pub fn trial_seed(seed: u64, b: usize, t: usize) -> u64 {
+    splitmix(splitmix(seed ^ splitmix(b as u64)) ^ t as u64)
+}
+
+/// Builds the executor once, to find grounding problems before any trial runs.
+pub fn template(plan: &Plan) -> Result<Executor, Vec<Diagnostic>> {
+    let mut sets = plan.sets.to_vec();
+    sets.push(format!("{}={}", plan.key, plan.edges[0]));
+    let world = ebt_world::file::parse(plan.world_file, plan.world_text, &sets)?;
+    ebt_exec::build(plan.program, plan.root, &world)
+}
+
+/// One trial: the world with the drawn value, a run, its outcome.
+fn trial(plan: &Plan, value: f64, seed: u64) -> Result<run::Report, String> {
+    let mut sets = plan.sets.to_vec();
+    sets.push(format!("{}={value}", plan.key));
+    let world = ebt_world::file::parse_seeded(plan.world_file, plan.world_text, &sets, seed)
+        .map_err(|d| d[0].message.clone())?;
+    // Each trial expands its own executor: it is cheap, and executors stay single-threaded.
+    let mut exec =
+        ebt_exec::build(plan.program, plan.root, &world).map_err(|d| d[0].message.clone())?;
+    let mut runtime: Box<dyn Runtime> = match plan.runtime {
+        RuntimeKind::Free => Box::new(crate::runtime::free::Free::new(&world)),
+        RuntimeKind::Rapier => Box::new(crate::runtime::rapier::Rapier::new(&world)?),
+    };
+    let max_time = plan.max_time.unwrap_or(world.robot.max_time);
+    Ok(run::run(
+        &mut exec,
+        &world,
+        runtime.as_mut(),
+        max_time,
+        &mut |_| {},
+    ))
+}
+
+/// Runs every trial on `jobs` threads; `progress` is called once per finished trial.
+pub fn run(plan: &Plan, jobs: usize, progress: &(dyn Fn() + Sync)) -> Result<Vec<Bin>, String> {
+    template(plan).map_err(|d| d[0].message.clone())?;
+    let cells: Vec<(usize, usize)> = (0..plan.edges.len() - 1)
+        .flat_map(|b| (0..plan.trials).map(move |t| (b, t)))
+        .collect();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs.max(1))
+        .build()
+        .map_err(|e| e.to_string())?;
+    let outcomes: Vec<Result<(f64, u64, run::Report), String>> = pool.install(|| {
+        cells
+            .par_iter()
+            .with_max_len(1)
+            .map(|&(b, t)| {
+                let (lo, hi) = (plan.edges[b], plan.edges[b + 1]);
+                let seed = trial_seed(plan.seed, b, t);
+                let value = lo + (hi - lo) * unit(seed);
+                // The world's own random values draw from a seed of their own.
+                let world_seed = splitmix(seed);
+                let r = trial(plan, value, world_seed).map(|r| (value, world_seed, r));
+                progress();
+                r
+            })
+            .collect()
+    });
+    let mut bins: Vec<Bin> = plan
+        .edges
+        .windows(2)
+        .map(|w| Bin {
+            from: w[0],
+            to: w[1],
+            trials: 0,
+            successes: 0,
+            timeouts: 0,
+            contacts: Vec::new(),
+            failures: Vec::new(),
+        })
+        .collect();
+    for (&(b, _), r) in cells.iter().zip(outcomes) {
+        let (value, seed, r) = r?;
+        let bin = &mut bins[b];
+        let ok = r.outcome == Outcome::Success;
+        bin.trials += 1;
+        bin.successes += usize::from(ok);
+        bin.timeouts += usize::from(r.outcome == Outcome::Timeout);
+        if !ok {
+            bin.failures.push(Failed {
+                value,
+                seed,
+                outcome: r.outcome,
+                reason: r.reason.clone(),
+            });
+        }
+        for (k, (name, when)) in r.contacts.iter().enumerate() {
+            if bin.contacts.len() <= k {
+                bin.contacts.push((name.clone(), 0, 0));
+            }
+            if when.is_some() {
+                bin.contacts[k].1 += 1;
+                bin.contacts[k].2 += usize::from(ok);
+            }
+        }
+    }
+    Ok(bins)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn trial_seeds_are_distinct_and_draws_uniform() {
+        let mut seen = std::collections::HashSet::new();
+        let mut sum = 0.0;
+        for b in 0..10 {
+            for t in 0..1000 {
+                let s = trial_seed(7, b, t);
+                assert!(seen.insert(s));
+                let u = unit(s);
+                assert!((0.0..1.0).contains(&u));
+                sum += u;
+            }
+        }
+        assert!((sum / 10_000.0 - 0.5).abs() < 0.01);
+    }
+}
