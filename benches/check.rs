@@ -16,7 +16,7 @@ fn check_sizes(c: &mut Criterion) {
         group.bench_with_input(BenchmarkId::from_parameter(bytes), &text, |b, text| {
             b.iter(|| {
                 let checked =
-                    ebt_lang::check::check_bytes("big.skill", text.as_bytes(), &Default::default());
+                    ebt_lang::check_bytes("big.skill", text.as_bytes(), &Default::default());
                 assert!(checked.is_valid());
                 checked.program.skills.len()
             })

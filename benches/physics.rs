@@ -4,7 +4,7 @@
 
 use std::time::Instant;
 
-use ebt_motion::generator::{Command, EeState};
+use ebt_motion::{Command, EeState};
 use ebt_sim::runtime::{Runtime, Sensing};
 use nalgebra::Vector3;
 
@@ -32,11 +32,11 @@ struct Scenario {
     sets: &'static [&'static str],
     seed: u64,
     max_time: f64,
-    outcome: ebt_sim::run::Outcome,
+    outcome: ebt_sim::Outcome,
 }
 
 fn main() {
-    use ebt_sim::run::Outcome;
+    use ebt_sim::Outcome;
     let scenarios = [
         // The peg lands 6 mm off the hole and stays on the block: contact for the whole run.
         Scenario {
@@ -77,11 +77,11 @@ fn main() {
 fn measure(s: &Scenario) {
     let sets: Vec<String> = s.sets.iter().map(|x| x.to_string()).collect();
     let text = std::fs::read_to_string(s.world).expect("run from the project root");
-    let mut sources = ebt_lang::diag::SourceMap::default();
+    let mut sources = ebt_lang::SourceMap::default();
     let file = sources.add(s.world.into(), text.clone().into());
-    let world = ebt_world::file::parse_seeded(file, &text, &sets, s.seed)
+    let world = ebt_world::parse_seeded(file, &text, &sets, s.seed)
         .unwrap_or_else(|d| panic!("{}", d[0].message));
-    let checked = ebt_lang::check::check_path(std::path::Path::new(s.skill), &Default::default());
+    let checked = ebt_lang::check_path(std::path::Path::new(s.skill), &Default::default());
     let root = checked.program.root.expect("the skill has a root");
     let mut full = Vec::new();
     let mut bare = Vec::new();
@@ -89,20 +89,20 @@ fn measure(s: &Scenario) {
     let mut steps = 0;
     for _ in 0..5 {
         let mut ex = ebt_exec::build(&checked.program, root, &world).expect("grounds");
-        let mut rt = ebt_sim::runtime::rapier::Rapier::new(&world).expect("simulable");
+        let mut rt = ebt_sim::Rapier::new(&world).expect("simulable");
         let t = Instant::now();
-        let r = ebt_sim::run::run(&mut ex, &world, &mut rt, s.max_time, &mut |_| {});
+        let r = ebt_sim::run(&mut ex, &world, &mut rt, s.max_time, &mut |_| {});
         full.push(t.elapsed().as_secs_f64());
         assert_eq!(r.outcome, s.outcome, "{}: {}", s.name, r.reason);
         // Record the commands of one run, then replay them on a fresh scene: the same
         // contacts, the same steps, no tree and no motion generator.
         let mut rec = Recorder {
-            inner: ebt_sim::runtime::rapier::Rapier::new(&world).expect("simulable"),
+            inner: ebt_sim::Rapier::new(&world).expect("simulable"),
             commands: Vec::new(),
         };
         let mut ex = ebt_exec::build(&checked.program, root, &world).expect("grounds");
-        ebt_sim::run::run(&mut ex, &world, &mut rec, s.max_time, &mut |_| {});
-        let mut rt = ebt_sim::runtime::rapier::Rapier::new(&world).expect("simulable");
+        ebt_sim::run(&mut ex, &world, &mut rec, s.max_time, &mut |_| {});
+        let mut rt = ebt_sim::Rapier::new(&world).expect("simulable");
         let t = Instant::now();
         for (cmd, f, tq, dt) in &rec.commands {
             rt.step(cmd, f, tq, *dt);

@@ -9,8 +9,8 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Instant;
 
-use ebt_exec::{Ctx, Executor};
-use ebt_motion::generator::{Config, EeState};
+use ebt_exec::{TickInput, Executor};
+use ebt_motion::{Config, EeState};
 use ebt_world::{State, World};
 use nalgebra::{Isometry3, UnitQuaternion, Vector3};
 
@@ -69,10 +69,10 @@ fn windows(world: &World, state: &mut State) {
 }
 
 fn load(skills: &str, skill: Option<&str>) -> (Executor, World) {
-    let checked = ebt_lang::check::check_bytes(
+    let checked = ebt_lang::check_bytes(
         "bench.skill",
         skills.as_bytes(),
-        &ebt_lang::check::Options {
+        &ebt_lang::Options {
             skill: skill.map(String::from),
         },
     );
@@ -81,10 +81,10 @@ fn load(skills: &str, skill: Option<&str>) -> (Executor, World) {
         "{:?}",
         checked.diags.iter().map(|d| &d.message).collect::<Vec<_>>()
     );
-    let mut sources = ebt_lang::diag::SourceMap::default();
+    let mut sources = ebt_lang::SourceMap::default();
     let file = sources.add("bench.yaml".into(), WORLD.into());
     let world =
-        ebt_world::file::parse(file, WORLD, &[]).unwrap_or_else(|d| panic!("{}", d[0].message));
+        ebt_world::parse(file, WORLD, &[]).unwrap_or_else(|d| panic!("{}", d[0].message));
     let root = checked.program.root.expect("a root");
     let ex = ebt_exec::build(&checked.program, root, &world)
         .unwrap_or_else(|d| panic!("{}", d[0].message));
@@ -178,7 +178,7 @@ fn fig6() {
             state.move_ee(&world, Isometry3::translation(p.x, p.y, p.z));
             state.force = Vector3::new(0.0, 0.0, f);
             let before = ex.counts[align];
-            let ctx = Ctx {
+            let ctx = TickInput {
                 world: &world,
                 state,
                 ee: &ee,
@@ -259,7 +259,7 @@ fn sized(branches: usize) {
             let (p, f) = signal.at(t);
             state.move_ee(&world, Isometry3::translation(p.x, p.y, p.z));
             state.force = Vector3::new(0.0, 0.0, f);
-            let ctx = Ctx {
+            let ctx = TickInput {
                 world: &world,
                 state: &state,
                 ee: &ee,

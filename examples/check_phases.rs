@@ -19,10 +19,10 @@ fn main() {
         std::process::exit(2);
     };
     let t = std::time::Instant::now();
-    let loaded = ebt_lang::syntax::load(std::path::Path::new(&path));
+    let loaded = ebt_lang::load(std::path::Path::new(&path));
     let load = t.elapsed();
     let t = std::time::Instant::now();
-    let checked = ebt_lang::check::check(loaded, &Default::default());
+    let checked = ebt_lang::check(loaded, &Default::default());
     let check = t.elapsed();
     println!(
         "load (read + parse + AST) {load:?}, check {check:?}, peak {}, {} skills, {} diagnostics",

@@ -4,13 +4,13 @@
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
-    let checked = ebt_lang::check::check_bytes("fuzz.skill", data, &Default::default());
+    let checked = ebt_lang::check_bytes("fuzz.skill", data, &Default::default());
     for d in &checked.diags {
-        let _ = ebt_lang::diag::render_human(&checked.sources, d, Default::default());
-        let _ = ebt_lang::diag::to_json(&checked.sources, d);
+        let _ = ebt_lang::render_human(&checked.sources, d, Default::default());
+        let _ = ebt_lang::to_json(&checked.sources, d);
     }
     if let (true, Some(root)) = (checked.is_valid(), checked.program.root) {
-        let _ = ebt_report::tree::ascii(&checked.program, &checked.sources, root, 64);
-        let _ = ebt_report::tree::dot(&checked.program, &checked.sources, root);
+        let _ = ebt_report::tree_text(&checked.program, &checked.sources, root, 64);
+        let _ = ebt_report::tree_dot(&checked.program, &checked.sources, root);
     }
 });

@@ -5,19 +5,19 @@ use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else { return };
-    let mut sources = ebt_lang::diag::SourceMap::default();
+    let mut sources = ebt_lang::SourceMap::default();
     let file = sources.add("fuzz.yaml".into(), text.into());
     // The last line, if it looks like one, doubles as a `--set`.
     let sets: Vec<String> = text.lines().last().filter(|l| l.contains('=')).map(|l| l.to_string()).into_iter().collect();
-    match ebt_world::file::parse_seeded(file, text, &sets, data.len() as u64) {
+    match ebt_world::parse_seeded(file, text, &sets, data.len() as u64) {
         Ok(world) => {
-            use ebt_sim::runtime::Runtime;
+            use ebt_sim::Runtime;
             let state = ebt_world::State::new(&world);
             let _ = world.true_poses();
             let _ = state.boxes.len();
             // A valid world builds a scene (or says why not) and steps without a panic.
-            if let Ok(mut rt) = ebt_sim::runtime::rapier::Rapier::new(&world) {
-                let hold = ebt_motion::generator::Command {
+            if let Ok(mut rt) = ebt_sim::Rapier::new(&world) {
+                let hold = ebt_motion::Command {
                     force: nalgebra::Vector3::new(0.0, 0.0, -10.0),
                     torque: nalgebra::Vector3::zeros(),
                     damping: 10.0,
@@ -32,7 +32,7 @@ fuzz_target!(|data: &[u8]| {
         }
         Err(diags) => {
             for d in &diags {
-                let _ = ebt_lang::diag::render_human(&sources, d, Default::default());
+                let _ = ebt_lang::render_human(&sources, d, Default::default());
             }
         }
     }

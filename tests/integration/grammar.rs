@@ -1,10 +1,10 @@
 //! The grammar through the library: what each construct parses into.
 
-use ebt_lang::syntax::ast::*;
+use ebt_lang::ast::*;
 use ebt_lang::units::Dim;
 
 fn parse(src: &str) -> File {
-    let loaded = ebt_lang::syntax::load_str("t.skill", src.as_bytes());
+    let loaded = ebt_lang::load_str("t.skill", src.as_bytes());
     let errors: Vec<_> = loaded
         .diags
         .iter()
@@ -16,7 +16,7 @@ fn parse(src: &str) -> File {
 }
 
 fn errors(src: &str) -> Vec<String> {
-    let loaded = ebt_lang::syntax::load_str("t.skill", src.as_bytes());
+    let loaded = ebt_lang::load_str("t.skill", src.as_bytes());
     loaded
         .diags
         .iter()
@@ -204,7 +204,7 @@ fn syntax_errors_resume_at_the_next_item() {
         "skill a { children { ) } }\nskill b { oops }\nskill c { children { MotionCtrl } }\n",
     );
     assert_eq!(e.len(), 2, "{e:?}");
-    let loaded = ebt_lang::syntax::load_str(
+    let loaded = ebt_lang::load_str(
         "t.skill",
         b"skill a { oops }\nskill c { children { MotionCtrl } }\n",
     );

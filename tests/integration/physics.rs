@@ -76,19 +76,19 @@ fn the_belief_drives_the_skills_and_the_truth_the_contacts() {
 }
 
 /// The contact runtime of a world with a rod on a hinge, and the rod's index.
-pub fn hinged(yaml: &str) -> (ebt_sim::runtime::rapier::Rapier, usize) {
-    let mut sources = ebt_lang::diag::SourceMap::default();
+pub fn hinged(yaml: &str) -> (ebt_sim::Rapier, usize) {
+    let mut sources = ebt_lang::SourceMap::default();
     let file = sources.add("hinged.yaml".into(), yaml.to_string().into());
     let world =
-        ebt_world::file::parse(file, yaml, &[]).unwrap_or_else(|d| panic!("{}", d[0].message));
-    let rt = ebt_sim::runtime::rapier::Rapier::new(&world).unwrap();
+        ebt_world::parse(file, yaml, &[]).unwrap_or_else(|d| panic!("{}", d[0].message));
+    let rt = ebt_sim::Rapier::new(&world).unwrap();
     (rt, world.find("rod").unwrap())
 }
 
 /// One 1 ms step with the end effector left alone.
-pub fn idle(rt: &mut ebt_sim::runtime::rapier::Rapier) {
-    use ebt_sim::runtime::Runtime;
-    let hold = ebt_motion::generator::Command {
+pub fn idle(rt: &mut ebt_sim::Rapier) {
+    use ebt_sim::Runtime;
+    let hold = ebt_motion::Command {
         force: nalgebra::Vector3::zeros(),
         torque: nalgebra::Vector3::zeros(),
         damping: 0.0,
@@ -115,7 +115,7 @@ joints:
     );
     let (mut rt, rod) = hinged(&yaml);
     let dt = 1e-3;
-    let angle = |rt: &ebt_sim::runtime::rapier::Rapier| {
+    let angle = |rt: &ebt_sim::Rapier| {
         let r = rt.pose_of(rod).unwrap().rotation.to_rotation_matrix();
         r[(2, 1)].atan2(r[(1, 1)])
     };
@@ -146,9 +146,9 @@ joints:
 #[test]
 fn joints_between_missing_bodies_are_refused() {
     let yaml = "robot: { ee: hand }\nobjects:\n  hand: { id: 0, type: Gripper }\n  rod: { id: 1, type: Rod, body: { kind: dynamic } }\njoints:\n  - { kind: revolute, parent: hand, child: rdo }\n";
-    let mut sources = ebt_lang::diag::SourceMap::default();
+    let mut sources = ebt_lang::SourceMap::default();
     let file = sources.add("j.yaml".into(), yaml.into());
-    let errs = ebt_world::file::parse(file, yaml, &[]).unwrap_err();
+    let errs = ebt_world::parse(file, yaml, &[]).unwrap_err();
     let msgs: Vec<&str> = errs.iter().map(|d| d.message.as_str()).collect();
     assert!(
         msgs.iter().any(|m| m.contains("`hand` has no body")),

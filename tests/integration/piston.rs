@@ -111,7 +111,7 @@ joints:
         z = 1.0 - l / 2.0
     );
     let (mut rt, rod) = crate::physics::hinged(&yaml);
-    let angle = |rt: &ebt_sim::runtime::rapier::Rapier| {
+    let angle = |rt: &ebt_sim::Rapier| {
         let r = rt.pose_of(rod).unwrap().rotation.to_rotation_matrix();
         r[(0, 2)].atan2(r[(2, 2)])
     };

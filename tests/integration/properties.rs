@@ -2,7 +2,7 @@
 //! generator's limits over random configurations.
 
 use ebt_lang::allen::{ALL, Allen};
-use ebt_motion::generator::{self, Config, EeState, Osc};
+use ebt_motion::{self, Config, EeState, Oscillation};
 use ebt_world::Robot;
 use nalgebra::{UnitQuaternion, Vector3};
 use proptest::prelude::*;
@@ -63,16 +63,16 @@ proptest! {
         cfg.k = Vector3::from(k);
         cfg.x_g = Vector3::from(goal);
         cfg.c_f = Vector3::new(c, -c / 2.0, c / 3.0);
-        cfg.force_osc.push(Osc { axis: 0, amplitude: amp, frequency: freq, phase: 0.0 });
-        cfg.force_osc.push(Osc { axis: 1, amplitude: amp, frequency: freq, phase: std::f64::consts::FRAC_PI_2 });
+        cfg.force_osc.push(Oscillation { axis: 0, amplitude: amp, frequency: freq, phase: 0.0 });
+        cfg.force_osc.push(Oscillation { axis: 1, amplitude: amp, frequency: freq, phase: std::f64::consts::FRAC_PI_2 });
         cfg.v_max = v_max;
         cfg.a_max = a_max;
         let mut s = EeState { x: Vector3::zeros(), v: Vector3::zeros(), q: UnitQuaternion::identity(), w: Vector3::zeros() };
         let dt = 1e-3;
         for n in 0..3000 {
             let before = s.v;
-            let cmd = generator::command(&cfg, &robot, &s, n as f64 * dt);
-            generator::integrate(&mut s, &cmd, &robot, &Vector3::zeros(), &Vector3::zeros(), dt);
+            let cmd = ebt_motion::command(&cfg, &robot, &s, n as f64 * dt);
+            ebt_motion::integrate(&mut s, &cmd, &robot, &Vector3::zeros(), &Vector3::zeros(), dt);
             prop_assert!(s.v.norm() <= v_max * (1.0 + 1e-9), "speed {} over {}", s.v.norm(), v_max);
             let accel = (s.v - before).norm() / dt;
             prop_assert!(accel <= a_max * (1.0 + 1e-9), "acceleration {} over {}", accel, a_max);

@@ -1,8 +1,8 @@
 //! docs/semantics.md, row by row: each processor's truth table, memory, pre- and
 //! post-conditions, the blackboard and contributions, ticked through the library.
 
-use ebt_exec::{Ctx, Executor, Slot, Status};
-use ebt_motion::generator::EeState;
+use ebt_exec::{TickInput, Executor, BlackboardValue, Status};
+use ebt_motion::EeState;
 use ebt_world::{State, World};
 use nalgebra::{UnitQuaternion, Vector3};
 
@@ -32,10 +32,10 @@ impl Tree {
 
     fn with_world(skills: &str, world: &str) -> Tree {
         let src = format!("{skills}\n{LEAVES}");
-        let checked = ebt_lang::check::check_bytes(
+        let checked = ebt_lang::check_bytes(
             "t.skill",
             src.as_bytes(),
-            &ebt_lang::check::Options {
+            &ebt_lang::Options {
                 skill: Some("root".into()),
             },
         );
@@ -46,9 +46,9 @@ impl Tree {
             .map(|d| d.message.clone())
             .collect();
         assert!(errors.is_empty(), "{errors:?}");
-        let mut sources = ebt_lang::diag::SourceMap::default();
+        let mut sources = ebt_lang::SourceMap::default();
         let file = sources.add("w.yaml".into(), world.into());
-        let world = ebt_world::file::parse(file, world, &[])
+        let world = ebt_world::parse(file, world, &[])
             .unwrap_or_else(|d| panic!("{:?}", d[0].message));
         let ex = ebt_exec::build(&checked.program, checked.program.root.unwrap(), &world)
             .unwrap_or_else(|d| panic!("{}", d[0].message));
@@ -68,7 +68,7 @@ impl Tree {
             q: UnitQuaternion::identity(),
             w: Vector3::zeros(),
         };
-        let ctx = Ctx {
+        let ctx = TickInput {
             world: &self.world,
             state: &self.state,
             ee: &ee,
@@ -304,14 +304,14 @@ fn the_blackboard_rightmost_skill_wins() {
     let slot = t.ex.keys.iter().position(|k| k == "force").unwrap();
     assert_eq!(
         t.ex.blackboard[slot],
-        Slot::Num(40.0),
+        BlackboardValue::Num(40.0),
         "the later push wins"
     );
 }
 
 #[test]
 fn contributions_merge_in_tick_order() {
-    use ebt_motion::generator::Config;
+    use ebt_motion::Config;
     let mut t = Tree::new(
         "skill root { processor: Parallel children { a, b } }
          skill a { children { ConfigMotion(k.z: 100 N/m, c_F.z: -80 N, A_F.x: 10 N, f_F.x: 2 Hz) } }
@@ -326,7 +326,7 @@ fn contributions_merge_in_tick_order() {
         q: UnitQuaternion::identity(),
         w: Vector3::zeros(),
     };
-    let ctx = Ctx {
+    let ctx = TickInput {
         world: &t.world,
         state: &t.state,
         ee: &ee,

@@ -7,8 +7,10 @@
 
 use std::collections::HashMap;
 
+use serde::Serialize;
+
 use super::zdd::{EMPTY, Id, UNIT, Zdd};
-use ebt_exec::{Executor, Kind, Slot, Val};
+use ebt_exec::{Executor, NodeKind, BlackboardValue, Input};
 use ebt_lang::params::MgParam;
 use ebt_world::Robot;
 
@@ -117,23 +119,79 @@ impl Violation {
         }
     }
 
-    pub fn json(&self) -> serde_json::Value {
-        let mut v = match self {
-            Violation::UnderDamped { what, k, bound } => {
-                serde_json::json!({"parameter": what, "value": k, "bound": bound})
-            }
-            Violation::Saturation { what, peak, limit } => {
-                serde_json::json!({"wrench": what, "peak": peak, "limit": limit})
-            }
-            Violation::FreeDrift { axis } => serde_json::json!({"axis": axis}),
-            Violation::AboveRobot { what, value, limit } => {
-                serde_json::json!({"parameter": what, "value": value, "limit": limit})
-            }
+    /// The verdict as tools read it (`--format json`).
+    pub fn report(&self) -> ViolationReport {
+        let detail = match self {
+            Violation::UnderDamped { what, k, bound } => ViolationDetail::UnderDamped {
+                parameter: what.clone(),
+                value: *k,
+                bound: *bound,
+            },
+            Violation::Saturation { what, peak, limit } => ViolationDetail::Saturation {
+                wrench: what,
+                peak: *peak,
+                limit: *limit,
+            },
+            Violation::FreeDrift { axis } => ViolationDetail::FreeDrift { axis },
+            Violation::AboveRobot { what, value, limit } => ViolationDetail::AboveRobotLimit {
+                parameter: what.to_string(),
+                value: *value,
+                limit: *limit,
+            },
         };
-        v["kind"] = self.kind().into();
-        v["message"] = self.describe().into();
-        v
+        ViolationReport {
+            detail,
+            message: self.describe(),
+        }
     }
+}
+
+/// A [`Violation`] as tools read it: its kind and numbers, and the sentence.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ViolationReport {
+    /// The kind and the numbers compared.
+    #[serde(flatten)]
+    pub detail: ViolationDetail,
+    /// What [`Violation::describe`] says.
+    pub message: String,
+}
+
+/// The numbers behind a violation, tagged by `kind`.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "kebab-case")]
+pub enum ViolationDetail {
+    /// `k >= b^2 / 4m` on one axis.
+    UnderDamped {
+        /// The stiffness, `k.x` ...
+        parameter: String,
+        /// Its value.
+        value: f64,
+        /// The critical stiffness.
+        bound: f64,
+    },
+    /// A wrench that exceeds the saturation limit.
+    Saturation {
+        /// The wrench component.
+        wrench: &'static str,
+        /// Its peak.
+        peak: f64,
+        /// The limit.
+        limit: f64,
+    },
+    /// No stiffness and no force on an axis.
+    FreeDrift {
+        /// The axis.
+        axis: &'static str,
+    },
+    /// A limit above the robot's.
+    AboveRobotLimit {
+        /// The limit parameter.
+        parameter: String,
+        /// Its value.
+        value: f64,
+        /// The robot's.
+        limit: f64,
+    },
 }
 
 /// The verdicts on one merged configuration.
@@ -212,18 +270,18 @@ pub fn check(m: &Merged, robot: &Robot) -> Vec<Violation> {
     out
 }
 
-fn value(v: Val, bb: &[Slot]) -> Option<[f64; 3]> {
-    let from = |s: Slot| match s {
-        Slot::Num(x) => Some([x; 3]),
-        Slot::Vec3(x) => Some(x),
-        Slot::Bool(b) => Some([if b { 1.0 } else { 0.0 }; 3]),
+fn value(v: Input, bb: &[BlackboardValue]) -> Option<[f64; 3]> {
+    let from = |s: BlackboardValue| match s {
+        BlackboardValue::Num(x) => Some([x; 3]),
+        BlackboardValue::Vec3(x) => Some(x),
+        BlackboardValue::Bool(b) => Some([if b { 1.0 } else { 0.0 }; 3]),
         _ => None,
     };
     match v {
-        Val::Num(x) => Some([x; 3]),
-        Val::Vec3(x) => Some(x),
-        Val::Bool(b) => from(Slot::Bool(b)),
-        Val::Slot(s) => from(bb[s as usize]),
+        Input::Num(x) => Some([x; 3]),
+        Input::Vec3(x) => Some(x),
+        Input::Bool(b) => from(BlackboardValue::Bool(b)),
+        Input::Slot(s) => from(bb[s as usize]),
     }
 }
 
@@ -231,7 +289,7 @@ fn value(v: Val, bb: &[Slot]) -> Option<[f64; 3]> {
 pub fn deltas(ex: &Executor) -> HashMap<u32, Delta> {
     let mut out = HashMap::new();
     for (i, n) in ex.nodes.iter().enumerate() {
-        let Kind::Config(settings) = &n.kind else {
+        let NodeKind::Config(settings) = &n.kind else {
             continue;
         };
         let mut d = Delta::default();
@@ -354,8 +412,4 @@ pub fn summarise(
     kinds.sort();
     s.by_kind = kinds;
     Some(s)
-}
-
-pub fn slot_name(s: usize) -> &'static str {
-    NAMES[s]
 }

@@ -7,12 +7,14 @@
 
 use std::collections::HashMap;
 
-use crate::*;
-use ebt_lang::check::{
-    self, Binding, Body, BuiltinKind, Child, CondKind, Literal, Operand, ParamType, Program,
+use crate::executor::*;
+use ebt_lang::{Cmp, Processor};
+use ebt_world::World;
+use ebt_lang::{
+    self, Binding, SkillBody, BuiltinKind, Child, CondKind, Literal, Operand, ParamType, Program,
     SkillId,
 };
-use ebt_lang::diag::{Diagnostic, Span};
+use ebt_lang::{Diagnostic, Span};
 use ebt_world::{Edge, PropValue};
 
 /// More instances than this are refused: a DAG of shared skills can expand exponentially.
@@ -42,7 +44,7 @@ struct Builder<'a> {
     keys: HashMap<String, u32>,
     key_names: Vec<String>,
     key_info: Vec<KeyInfo>,
-    blackboard: Vec<Slot>,
+    blackboard: Vec<BlackboardValue>,
     strings: Vec<String>,
     facts: Vec<Fact>,
     diags: Vec<Diagnostic>,
@@ -58,7 +60,7 @@ enum Job<'a> {
         parent_slots: Vec<u32>,
     },
     Builtin {
-        b: &'a check::Builtin,
+        b: &'a ebt_lang::Builtin,
         slots: Vec<u32>,
     },
 }
@@ -117,16 +119,16 @@ pub fn build(program: &Program, root: SkillId, world: &World) -> Result<Executor
                 let pre = skill.pre.iter().map(|c| b.cond(c, &slots)).collect();
                 let post = skill.post.iter().map(|c| b.cond(c, &slots)).collect();
                 match &skill.body {
-                    Body::Primitive(builtin) => {
+                    SkillBody::Primitive(builtin) => {
                         let kind = b.builtin(&builtin.kind, &slots);
                         b.push_node(kind, path, 0, pre, post, assign);
                     }
-                    Body::Compound {
+                    SkillBody::Compound {
                         processor,
                         children,
                     } => {
                         b.procs.push(processor.clone());
-                        let kind = Kind::Compound(b.procs.len() as u32 - 1);
+                        let kind = NodeKind::Compound(b.procs.len() as u32 - 1);
                         b.push_node(kind, path.clone(), children.len(), pre, post, assign);
                         let names: Vec<&str> = children
                             .iter()
@@ -180,7 +182,7 @@ pub fn build(program: &Program, root: SkillId, world: &World) -> Result<Executor
     }
     b.decide_facts();
     Ok(Executor {
-        mem: Mem {
+        mem: NodeMemory {
             running: vec![false; n],
             index: vec![0; n],
             done: vec![false; n],
@@ -191,7 +193,7 @@ pub fn build(program: &Program, root: SkillId, world: &World) -> Result<Executor
         active: Vec::with_capacity(
             b.nodes
                 .iter()
-                .filter(|x| matches!(x.kind, Kind::Config(_)))
+                .filter(|x| matches!(x.kind, NodeKind::Config(_)))
                 .count(),
         ),
         counts: vec![0; n],
@@ -210,12 +212,12 @@ pub fn build(program: &Program, root: SkillId, world: &World) -> Result<Executor
 impl Builder<'_> {
     fn push_node(
         &mut self,
-        kind: Kind,
+        kind: NodeKind,
         path: String,
         kids: usize,
-        pre: Vec<CondInst>,
-        post: Vec<CondInst>,
-        assign: Vec<(u32, Slot)>,
+        pre: Vec<Guard>,
+        post: Vec<Guard>,
+        assign: Vec<(u32, BlackboardValue)>,
     ) {
         let start = self.children.len() as u32;
         self.children.extend(std::iter::repeat_n(u32::MAX, kids));
@@ -230,14 +232,14 @@ impl Builder<'_> {
         });
     }
 
-    fn slot_value(&mut self, lit: &Literal) -> Slot {
+    fn slot_value(&mut self, lit: &Literal) -> BlackboardValue {
         match lit {
-            Literal::Number { value, .. } => Slot::Num(*value),
-            Literal::Vector { value, .. } => Slot::Vec3(*value),
-            Literal::Bool(b) => Slot::Bool(*b),
+            Literal::Number { value, .. } => BlackboardValue::Num(*value),
+            Literal::Vector { value, .. } => BlackboardValue::Vec3(*value),
+            Literal::Bool(b) => BlackboardValue::Bool(*b),
             Literal::Str(s) => {
                 self.strings.push(s.clone());
-                Slot::Str(self.strings.len() as u32 - 1)
+                BlackboardValue::Str(self.strings.len() as u32 - 1)
             }
         }
     }
@@ -245,7 +247,7 @@ impl Builder<'_> {
     /// The slot of blackboard key `name`, created on first use.
     fn key(&mut self, name: &str, kind: &ParamType, span: Span) -> u32 {
         if let Some(&s) = self.keys.get(name) {
-            if let (Slot::Unset, ParamType::Value(lit)) = (self.blackboard[s as usize], kind) {
+            if let (BlackboardValue::Unset, ParamType::Value(lit)) = (self.blackboard[s as usize], kind) {
                 self.blackboard[s as usize] = self.slot_value(lit);
             }
             return s;
@@ -254,7 +256,7 @@ impl Builder<'_> {
         self.keys.insert(name.to_string(), s);
         self.key_names.push(name.to_string());
         let (object, initial) = match kind {
-            ParamType::Object { ty, label } => (Some((ty.clone(), label.clone())), Slot::Unset),
+            ParamType::Object { ty, label } => (Some((ty.clone(), label.clone())), BlackboardValue::Unset),
             ParamType::Value(lit) => (None, self.slot_value(lit)),
         };
         self.key_info.push(KeyInfo { object, span });
@@ -265,10 +267,10 @@ impl Builder<'_> {
     /// Each parameter's slot, and the assignments literal bindings make.
     fn slots(
         &mut self,
-        skill: &check::Skill,
+        skill: &ebt_lang::Skill,
         bindings: &[Binding],
         parent_slots: &[u32],
-    ) -> (Vec<u32>, Vec<(u32, Slot)>) {
+    ) -> (Vec<u32>, Vec<(u32, BlackboardValue)>) {
         let mut slots = Vec::with_capacity(skill.params.len());
         let mut assign = Vec::new();
         for (j, p) in skill.params.iter().enumerate() {
@@ -286,34 +288,34 @@ impl Builder<'_> {
         (slots, assign)
     }
 
-    fn val(&mut self, op: &Operand, slots: &[u32]) -> Val {
+    fn val(&mut self, op: &Operand, slots: &[u32]) -> Input {
         match op {
-            Operand::Param(k) => Val::Slot(slots[*k]),
-            Operand::Literal(Literal::Number { value, .. }) => Val::Num(*value),
-            Operand::Literal(Literal::Vector { value, .. }) => Val::Vec3(*value),
-            Operand::Literal(Literal::Bool(b)) => Val::Bool(*b),
-            Operand::Literal(Literal::Str(_)) => Val::Num(0.0),
+            Operand::Param(k) => Input::Slot(slots[*k]),
+            Operand::Literal(Literal::Number { value, .. }) => Input::Num(*value),
+            Operand::Literal(Literal::Vector { value, .. }) => Input::Vec3(*value),
+            Operand::Literal(Literal::Bool(b)) => Input::Bool(*b),
+            Operand::Literal(Literal::Str(_)) => Input::Num(0.0),
         }
     }
 
-    fn builtin(&mut self, kind: &BuiltinKind, slots: &[u32]) -> Kind {
+    fn builtin(&mut self, kind: &BuiltinKind, slots: &[u32]) -> NodeKind {
         match kind {
-            BuiltinKind::ConfigMotion(settings) => Kind::Config(
+            BuiltinKind::ConfigMotion(settings) => NodeKind::Config(
                 settings
                     .iter()
-                    .map(|s| SettingInst {
+                    .map(|s| ResolvedSetting {
                         param: s.param,
                         axis: s.axis,
                         value: self.val(&s.value, slots),
                     })
                     .collect(),
             ),
-            BuiltinKind::MotionCtrl => Kind::MotionCtrl,
-            BuiltinKind::Wait(d) => Kind::Wait(self.val(d, slots)),
+            BuiltinKind::MotionCtrl => NodeKind::MotionCtrl,
+            BuiltinKind::Wait(d) => NodeKind::Wait(self.val(d, slots)),
         }
     }
 
-    fn cond(&mut self, c: &check::Condition, slots: &[u32]) -> CondInst {
+    fn cond(&mut self, c: &ebt_lang::Condition, slots: &[u32]) -> Guard {
         let cond = match &c.kind {
             CondKind::IsType { x, ty } => self.placeholder(Fact::IsType(slots[*x], ty.clone())),
             CondKind::IsGrounded { x } => self.placeholder(Fact::IsGrounded(slots[*x])),
@@ -326,7 +328,7 @@ impl Builder<'_> {
                 property,
                 value,
             } => match (ebt_lang::sensed::parse(property), value) {
-                (Some(what), Literal::Number { value, .. }) => Cond::Sensed {
+                (Some(what), Literal::Number { value, .. }) => Test::Sensed {
                     slot: slots[*x],
                     what,
                     op: *op,
@@ -340,30 +342,30 @@ impl Builder<'_> {
                 )),
             },
             CondKind::Relation { dst, relation, src } => match relation {
-                check::Relation::Allen(rel, axis) => Cond::Allen {
+                ebt_lang::Relation::Allen(rel, axis) => Test::Allen {
                     dst: slots[*dst],
                     rel: *rel,
                     axis: *axis,
                     src: slots[*src],
                 },
-                check::Relation::Contain => {
+                ebt_lang::Relation::Contain => {
                     self.placeholder(Fact::Scene(slots[*dst], Edge::Contain, slots[*src]))
                 }
-                check::Relation::HasA => {
+                ebt_lang::Relation::HasA => {
                     self.placeholder(Fact::Scene(slots[*dst], Edge::HasA, slots[*src]))
                 }
             },
         };
-        CondInst {
+        Guard {
             cond,
             negated: c.negated,
         }
     }
 
     /// A fact to decide once the objects are grounded.
-    fn placeholder(&mut self, f: Fact) -> Cond {
+    fn placeholder(&mut self, f: Fact) -> Test {
         self.facts.push(f);
-        Cond::Pending(self.facts.len() as u32 - 1)
+        Test::Pending(self.facts.len() as u32 - 1)
     }
 
     fn ground(&mut self) {
@@ -381,7 +383,7 @@ impl Builder<'_> {
                 }),
             };
             match pick {
-                Some(o) => self.blackboard[s] = Slot::Object(o),
+                Some(o) => self.blackboard[s] = BlackboardValue::Object(o),
                 None => {
                     let what = match &label {
                         Some(l) => format!("type {ty} and label `{l}`"),
@@ -426,7 +428,7 @@ impl Builder<'_> {
 
     fn object(&self, slot: u32) -> Option<usize> {
         match self.blackboard.get(slot as usize) {
-            Some(Slot::Object(o)) => Some(*o),
+            Some(BlackboardValue::Object(o)) => Some(*o),
             _ => None,
         }
     }
@@ -469,8 +471,8 @@ impl Builder<'_> {
         let decided: Vec<bool> = self.facts.iter().map(|f| self.decide(f)).collect();
         for node in &mut self.nodes {
             for c in node.pre.iter_mut().chain(node.post.iter_mut()) {
-                if let Cond::Pending(i) = c.cond {
-                    c.cond = Cond::Fixed(decided[i as usize]);
+                if let Test::Pending(i) = c.cond {
+                    c.cond = Test::Fixed(decided[i as usize]);
                 }
             }
         }

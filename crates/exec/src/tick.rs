@@ -2,20 +2,22 @@
 //! children, post-conditions after success; halting preempted subtrees.
 //! Every rule here has a row in docs/semantics.md and a test.
 
-use crate::*;
+use crate::executor::*;
+use ebt_lang::{Cmp, Processor};
+use ebt_world::World;
 
-fn holds(c: &CondInst, ex: &Executor, ctx: &Ctx) -> bool {
+fn holds(c: &Guard, ex: &Executor, ctx: &TickInput) -> bool {
     let v = match &c.cond {
-        Cond::Fixed(b) => *b,
+        Test::Fixed(b) => *b,
         // `build` decides every pending fact before the tree runs.
-        Cond::Pending(_) => false,
-        Cond::Sensed {
+        Test::Pending(_) => false,
+        Test::Sensed {
             slot,
             what,
             op,
             value,
         } => {
-            let Slot::Object(o) = ex.blackboard[*slot as usize] else {
+            let BlackboardValue::Object(o) = ex.blackboard[*slot as usize] else {
                 return false;
             };
             let x = ctx.state.sensed(ctx.world, o, *what);
@@ -28,13 +30,13 @@ fn holds(c: &CondInst, ex: &Executor, ctx: &Ctx) -> bool {
                 Cmp::Ge => x >= *value,
             }
         }
-        Cond::Allen {
+        Test::Allen {
             dst,
             rel,
             axis,
             src,
         } => {
-            let (Slot::Object(d), Slot::Object(s)) =
+            let (BlackboardValue::Object(d), BlackboardValue::Object(s)) =
                 (ex.blackboard[*dst as usize], ex.blackboard[*src as usize])
             else {
                 return false;
@@ -51,12 +53,12 @@ fn holds(c: &CondInst, ex: &Executor, ctx: &Ctx) -> bool {
     v != c.negated
 }
 
-fn all_hold(conds: &[CondInst], ex: &Executor, ctx: &Ctx) -> bool {
+fn all_hold(conds: &[Guard], ex: &Executor, ctx: &TickInput) -> bool {
     conds.iter().all(|c| holds(c, ex, ctx))
 }
 
 /// Ticks node `n` and returns its status.
-pub fn node(ex: &mut Executor, n: u32, ctx: &Ctx) -> Status {
+pub fn node(ex: &mut Executor, n: u32, ctx: &TickInput) -> Status {
     let i = n as usize;
     ex.counts[i] += 1;
     if !ex.mem.running[i] && !all_hold(&ex.nodes[i].pre, ex, ctx) {
@@ -68,18 +70,18 @@ pub fn node(ex: &mut Executor, n: u32, ctx: &Ctx) -> Status {
         ex.blackboard[slot as usize] = value;
     }
     let mut status = match &ex.nodes[i].kind {
-        Kind::Compound(p) => {
+        NodeKind::Compound(p) => {
             // A counted reference, not a copy: ticking allocates nothing.
             let procs = std::rc::Rc::clone(&ex.procs);
             let p = *p as usize;
             processor(ex, n, &procs[p], ctx)
         }
-        Kind::Config(_) => {
+        NodeKind::Config(_) => {
             ex.mem.alive[i] = ex.tick_count;
             ex.active.push(n);
             Status::Success
         }
-        Kind::MotionCtrl => {
+        NodeKind::MotionCtrl => {
             // Runs while the MG runs; succeeds once a contribution asked it to stop and the EE
             // has stayed settled for `settle_time`: a turning point is not a rest.
             if !(ex.stopping && ctx.ee.v.norm() < ctx.settle_speed) {
@@ -96,11 +98,11 @@ pub fn node(ex: &mut Executor, n: u32, ctx: &Ctx) -> Status {
                 }
             }
         }
-        Kind::Wait(d) => {
+        NodeKind::Wait(d) => {
             if !ex.mem.running[i] {
                 ex.mem.started[i] = ctx.t;
             }
-            let d = super::num(*d, &ex.blackboard).unwrap_or(0.0);
+            let d = crate::executor::num(*d, &ex.blackboard).unwrap_or(0.0);
             // Succeeds on the first tick at which `d` has passed since it started: what its
             // running ancestors contribute meanwhile stays in force for exactly `d`
             // (Wait(5 s) at 20 Hz: 100 tick periods, ticked 101 times).
@@ -147,7 +149,7 @@ fn hold(ex: &mut Executor, child: u32) {
     let (start, end) = (child as usize, ex.nodes[child as usize].end as usize);
     for i in start..end {
         let alive = ex.mem.alive[i];
-        if matches!(ex.nodes[i].kind, Kind::Config(_)) && alive + 1 == ex.tick_count {
+        if matches!(ex.nodes[i].kind, NodeKind::Config(_)) && alive + 1 == ex.tick_count {
             ex.mem.alive[i] = ex.tick_count;
             ex.active.push(i as u32);
         }
@@ -167,7 +169,7 @@ fn failed(s: Status) -> bool {
     matches!(s, Status::Failure | Status::Skipped)
 }
 
-fn processor(ex: &mut Executor, n: u32, p: &Processor, ctx: &Ctx) -> Status {
+fn processor(ex: &mut Executor, n: u32, p: &Processor, ctx: &TickInput) -> Status {
     let i = n as usize;
     let kids = ex.nodes[i].children.clone();
     let count = kids.len();

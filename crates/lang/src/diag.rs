@@ -6,6 +6,8 @@
 use std::fmt;
 use std::sync::Arc;
 
+use serde::{Deserialize, Serialize};
+
 /// Which loaded file a span points into.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct FileId(pub u32);
@@ -129,9 +131,13 @@ impl SourceMap {
     }
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+/// How bad a diagnostic is: an error makes the input invalid, a warning does not.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum Severity {
+    /// The input is refused.
     Error,
+    /// The input is accepted, but likely not what was meant.
     Warning,
 }
 
@@ -453,40 +459,90 @@ impl miette::Diagnostic for MietteDiag {
     }
 }
 
-/// One diagnostic as a JSON object: severity, code, message, file, line, column,
-/// end position, every label with its own position, and the help line.
-pub fn to_json(sources: &SourceMap, diag: &Diagnostic) -> serde_json::Value {
-    let place = |span: Span| {
+/// Where a span lies, for tools: file, 1-based line and column of both ends, byte offset and length.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Place {
+    /// The file's name as given.
+    pub file: String,
+    /// 1-based line of the start.
+    pub line: usize,
+    /// 1-based column (in characters) of the start.
+    pub column: usize,
+    /// 1-based line of the end.
+    pub end_line: usize,
+    /// 1-based column of the end.
+    pub end_column: usize,
+    /// Byte offset of the start.
+    pub offset: u32,
+    /// Length in bytes.
+    pub length: usize,
+}
+
+impl Place {
+    fn of(sources: &SourceMap, span: Span) -> Place {
         let file = sources.get(span.file());
         let (line, column) = file.line_col(span.start as usize);
         let (end_line, end_column) = file.line_col(span.end as usize);
-        serde_json::json!({
-            "file": file.name,
-            "line": line,
-            "column": column,
-            "end_line": end_line,
-            "end_column": end_column,
-            "offset": span.start,
-            "length": span.len(),
-        })
-    };
-    let mut obj = serde_json::json!({
-        "severity": diag.severity.to_string(),
-        "code": format!("ebt::{}", diag.code),
-        "message": diag.message,
-        "help": diag.help,
-        "labels": diag.labels.iter().map(|l| {
-            let mut p = place(l.span);
-            p["message"] = l.message.clone().into();
-            p
-        }).collect::<Vec<_>>(),
-    });
-    if let Some(primary) = diag.primary() {
-        for (k, v) in place(primary.span).as_object().into_iter().flatten() {
-            obj[k] = v.clone();
+        Place {
+            file: file.name.clone(),
+            line,
+            column,
+            end_line,
+            end_column,
+            offset: span.start,
+            length: span.len(),
         }
     }
-    obj
+}
+
+/// One label of a [`DiagnosticReport`], with its own position.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LabelReport {
+    /// Where the label points.
+    #[serde(flatten)]
+    pub place: Place,
+    /// What it says there.
+    pub message: String,
+}
+
+/// One diagnostic as tools read it (`--format json`): severity, code, message,
+/// the primary label's position, every label with its own, and the help line.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct DiagnosticReport {
+    /// `error` or `warning`.
+    pub severity: Severity,
+    /// The code, `ebt::` and the diagnostic's own.
+    pub code: String,
+    /// The one-line message.
+    pub message: String,
+    /// The suggested fix, if any.
+    pub help: Option<String>,
+    /// Every label, the primary first.
+    pub labels: Vec<LabelReport>,
+    /// The primary label's position (absent for a diagnostic with no label).
+    #[serde(flatten)]
+    pub place: Option<Place>,
+}
+
+impl DiagnosticReport {
+    /// Describes `diag`, resolving its spans in `sources`.
+    pub fn new(sources: &SourceMap, diag: &Diagnostic) -> DiagnosticReport {
+        DiagnosticReport {
+            severity: diag.severity,
+            code: format!("ebt::{}", diag.code),
+            message: diag.message.clone(),
+            help: diag.help.clone(),
+            labels: diag
+                .labels
+                .iter()
+                .map(|l| LabelReport {
+                    place: Place::of(sources, l.span),
+                    message: l.message.clone(),
+                })
+                .collect(),
+            place: diag.primary().map(|p| Place::of(sources, p.span)),
+        }
+    }
 }
 
 #[cfg(test)]

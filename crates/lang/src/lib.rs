@@ -1,18 +1,37 @@
-//! The skill language: vocabulary, diagnostics, the pest parser and its AST,
-//! and the checker that turns a file into a validated [`check::Program`].
+//! The skill language: its vocabulary, diagnostics, the pest parser and its
+//! AST, and the checker that turns files into a validated [`Program`].
 //!
 //! ```
 //! let src = b"skill hold { children { ConfigMotion(k.z: 0 N/m), MotionCtrl } }";
-//! let checked = ebt_lang::check::check_bytes("hold.skill", src, &Default::default());
+//! let checked = ebt_lang::check_bytes("hold.skill", src, &Default::default());
 //! assert!(checked.is_valid());
 //! let root = checked.program.root.unwrap();
 //! assert_eq!(checked.program.skill(root).name, "hold");
 //! ```
+//!
+//! | what | items |
+//! |---|---|
+//! | load and parse | [`load`], [`load_str`], [`Loaded`], the syntax tree [`ast`] |
+//! | check | [`check`], [`check_path`], [`check_bytes`] → [`Checked`] holding a [`Program`] |
+//! | the checked program | [`Program`], [`Skill`], [`SkillBody`], [`Child`], [`Processor`], [`Condition`], [`Setting`], ... |
+//! | diagnostics | [`Diagnostic`], [`Span`], [`SourceMap`], [`render_human`], [`DiagnosticReport`] |
+//! | vocabulary | [`units`], [`allen`], [`sensed`], [`params`] (Table I), [`did_you_mean`] |
 
-pub mod check;
-pub mod diag;
-pub mod suggest;
-pub mod syntax;
-pub mod vocab;
+mod check;
+mod diag;
+mod suggest;
+mod syntax;
+mod vocab;
 
+pub use check::program::{
+    Binding, Builtin, BuiltinKind, Child, Cmp, CondKind, Condition, Literal, Operand, Param,
+    ParamIdx, ParamType, Processor, Program, Relation, Setting, Skill, SkillBody, SkillId,
+};
+pub use check::{CheckReport, Checked, FileReport, Options, check, check_bytes, check_path};
+pub use diag::{
+    Diagnostic, DiagnosticReport, FileId, Label, LabelReport, Place, Severity, SourceFile, SourceMap, Span, Style,
+    render_human,
+};
+pub use suggest::{closest, did_you_mean};
+pub use syntax::{Loaded, MAX_FILE_BYTES, ast, load, load_str};
 pub use vocab::{allen, params, sensed, units};

@@ -12,7 +12,7 @@ use ebt_world::Robot;
 
 /// A sinusoidal excitation on one axis: `A sin(2 pi f t + phi)`.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Osc {
+pub struct Oscillation {
     pub axis: usize,
     pub amplitude: f64,
     pub frequency: f64,
@@ -30,8 +30,8 @@ pub struct Config {
     pub kappa: Vector3<f64>,
     pub f_w: Vector3<f64>,
     /// Force excitations of every contribution: they sum.
-    pub force_osc: Vec<Osc>,
-    pub torque_osc: Vec<Osc>,
+    pub force_osc: Vec<Oscillation>,
+    pub torque_osc: Vec<Oscillation>,
     pub c_f: Vector3<f64>,
     pub c_t: Vector3<f64>,
     pub v_max: f64,
@@ -150,7 +150,7 @@ pub struct Command {
     pub angular_damping: f64,
 }
 
-fn excitation(osc: &[Osc], c: &Vector3<f64>, t: f64) -> Vector3<f64> {
+fn excitation(osc: &[Oscillation], c: &Vector3<f64>, t: f64) -> Vector3<f64> {
     let mut f = *c;
     for o in osc {
         f[o.axis] += o.amplitude * (std::f64::consts::TAU * o.frequency * t + o.phase).sin();

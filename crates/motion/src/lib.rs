@@ -1,4 +1,12 @@
-//! The impedance motion generator (paper eq. 1-5): a configuration, the
-//! command it gives in a state, and its integration in free space.
+//! The impedance motion generator (paper eq. 1-5): a configuration of Table I's
+//! parameters, the wrench it commands in a state, and its integration in free space.
+//!
+//! | what | items |
+//! |---|---|
+//! | configuration | [`Config`] (k, kappa, x_g, x_off, oscillations, constants, limits), [`Oscillation`] |
+//! | the law | [`command`]: state and time → [`Command`] (wrench, damping, saturation) |
+//! | free space | [`integrate`]: one step of m dv/dt = F - b v on an [`EeState`] |
 
-pub mod generator;
+mod generator;
+
+pub use generator::{Command, Config, EeState, Oscillation, command, integrate};

@@ -1,5 +1,17 @@
-//! What the tool shows of a program and of a run: tree drawings, traces and plots.
+//! What a person sees of a tree and of a run: tree drawings, trace files and
+//! SVG plots. Nothing here runs anything: it draws what the other layers return.
+//!
+//! | what | items |
+//! |---|---|
+//! | a checked tree | [`tree_text`], [`tree_dot`] (Graphviz); [`MAX_DEPTH_LIMIT`] |
+//! | a run's ticks | [`Trace`] in a [`TraceFormat`] (CSV or JSON lines, [`COLUMNS`]) |
+//! | a run as a figure | [`Recording`] of the rows, drawn as the paper's Fig. 8 |
+//! | sweeps as curves | [`curves`] of [`Curve`]s and their [`CurveBin`]s; [`PlotError`] |
 
-pub mod plot;
-pub mod trace;
-pub mod tree;
+mod plot;
+mod trace;
+mod tree;
+
+pub use plot::{Curve, CurveBin, PlotError, Recording, curves};
+pub use trace::{COLUMNS, Trace, TraceFormat};
+pub use tree::{MAX_DEPTH_LIMIT, dot as tree_dot, ascii as tree_text};

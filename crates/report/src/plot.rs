@@ -4,7 +4,7 @@
 
 use plotters::prelude::*;
 
-use ebt_sim::run::Row;
+use ebt_sim::Row;
 
 /// What a run recorded for its plot, one sample per tick.
 #[derive(Default)]
@@ -35,14 +35,14 @@ impl Recording {
 
     /// Draws the panels into an SVG file; `of` names what the error is measured
     /// from ("target", or "origin" when there is no reference).
-    pub fn svg(&self, path: &std::path::Path, title: &str, of: &str) -> Result<(), String> {
+    pub fn svg(&self, path: &std::path::Path, title: &str, of: &str) -> Result<(), PlotError> {
         if self.t.is_empty() {
-            return Err("the run recorded no ticks".into());
+            return Err(PlotError::NoTicks);
         }
         let lanes = self.lanes.len().max(1);
         let height = 760 + 24 * lanes as u32;
         let root = SVGBackend::new(path, (960, height)).into_drawing_area();
-        let err = |e: DrawingAreaErrorKind<std::io::Error>| e.to_string();
+        let err = |e: DrawingAreaErrorKind<std::io::Error>| PlotError::Draw(e.to_string());
         root.fill(&WHITE).map_err(err)?;
         let root = root.titled(title, ("sans-serif", 18)).map_err(err)?;
         let (z_area, rest) = root.split_vertically(220);
@@ -179,8 +179,8 @@ pub struct CurveBin {
 }
 
 /// Success rate over the varied value, one step curve per sweep; contact rates dashed.
-pub fn curves(path: &std::path::Path, title: &str, curves: &[Curve]) -> Result<(), String> {
-    let err = |e: DrawingAreaErrorKind<std::io::Error>| e.to_string();
+pub fn curves(path: &std::path::Path, title: &str, curves: &[Curve]) -> Result<(), PlotError> {
+    let err = |e: DrawingAreaErrorKind<std::io::Error>| PlotError::Draw(e.to_string());
     let (lo, hi) = curves
         .iter()
         .flat_map(|c| c.bins.iter())
@@ -188,7 +188,7 @@ pub fn curves(path: &std::path::Path, title: &str, curves: &[Curve]) -> Result<(
             (a.min(bin.from), b.max(bin.to))
         });
     if lo >= hi {
-        return Err("the sweeps have no bins".into());
+        return Err(PlotError::NoBins);
     }
     let root = SVGBackend::new(path, (960, 480)).into_drawing_area();
     root.fill(&WHITE).map_err(err)?;
@@ -246,3 +246,26 @@ pub fn curves(path: &std::path::Path, title: &str, curves: &[Curve]) -> Result<(
         .map_err(err)?;
     root.present().map_err(err)
 }
+
+/// Why a plot could not be drawn.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum PlotError {
+    /// A run with no tick has nothing to draw.
+    NoTicks,
+    /// Sweeps with no bin have nothing to draw.
+    NoBins,
+    /// The SVG backend failed (usually: the file cannot be written).
+    Draw(String),
+}
+
+impl std::fmt::Display for PlotError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            PlotError::NoTicks => f.write_str("the run recorded no ticks"),
+            PlotError::NoBins => f.write_str("the sweeps have no bins"),
+            PlotError::Draw(why) => f.write_str(why),
+        }
+    }
+}
+
+impl std::error::Error for PlotError {}

@@ -2,20 +2,39 @@
 
 use std::io::Write;
 
-use ebt_sim::run::Row;
+use serde::Serialize;
+
+use ebt_sim::Row;
+
+/// One JSON line of a trace: the CSV's columns by name.
+#[derive(Serialize)]
+struct JsonRow<'a> {
+    t: f64,
+    x: f64,
+    y: f64,
+    z: f64,
+    vx: f64,
+    vy: f64,
+    vz: f64,
+    fx: f64,
+    fy: f64,
+    fz: f64,
+    force_norm: f64,
+    active: &'a str,
+}
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Format {
+pub enum TraceFormat {
     Csv,
     Jsonl,
 }
 
-impl Format {
+impl TraceFormat {
     /// `.jsonl` gives JSON lines; anything else CSV.
-    pub fn from_path(path: &std::path::Path) -> Format {
+    pub fn from_path(path: &std::path::Path) -> TraceFormat {
         match path.extension().and_then(|e| e.to_str()) {
-            Some("jsonl") => Format::Jsonl,
-            _ => Format::Csv,
+            Some("jsonl") => TraceFormat::Jsonl,
+            _ => TraceFormat::Csv,
         }
     }
 }
@@ -38,13 +57,13 @@ pub const COLUMNS: [&str; 12] = [
 /// Writes rows as they come; the same run writes the same bytes.
 pub struct Trace<W: Write> {
     out: W,
-    format: Format,
+    format: TraceFormat,
     line: String,
 }
 
 impl<W: Write> Trace<W> {
-    pub fn new(mut out: W, format: Format) -> std::io::Result<Trace<W>> {
-        if format == Format::Csv {
+    pub fn new(mut out: W, format: TraceFormat) -> std::io::Result<Trace<W>> {
+        if format == TraceFormat::Csv {
             writeln!(out, "{}", COLUMNS.join(","))?;
         }
         Ok(Trace {
@@ -71,22 +90,31 @@ impl<W: Write> Trace<W> {
             r.force.norm(),
         ];
         match self.format {
-            Format::Csv => {
+            TraceFormat::Csv => {
                 for x in v {
                     let _ = write!(self.line, "{x:.6},");
                 }
                 self.line.push_str(r.active);
             }
-            Format::Jsonl => {
-                self.line.push('{');
-                for (name, x) in COLUMNS.iter().zip(v) {
-                    let _ = write!(self.line, "\"{name}\":{x:.6},");
-                }
-                let _ = write!(
-                    self.line,
-                    "\"active\":{}}}",
-                    serde_json::Value::from(r.active)
-                );
+            TraceFormat::Jsonl => {
+                // Six decimals, as the CSV: the same run gives the same bytes.
+                let six = |x: f64| (x * 1e6).round() / 1e6;
+                let row = JsonRow {
+                    t: six(v[0]),
+                    x: six(v[1]),
+                    y: six(v[2]),
+                    z: six(v[3]),
+                    vx: six(v[4]),
+                    vy: six(v[5]),
+                    vz: six(v[6]),
+                    fx: six(v[7]),
+                    fy: six(v[8]),
+                    fz: six(v[9]),
+                    force_norm: six(v[10]),
+                    active: r.active,
+                };
+                serde_json::to_writer(&mut self.out, &row)?;
+                return self.out.write_all(b"\n");
             }
         }
         self.line.push('\n');

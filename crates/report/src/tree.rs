@@ -5,8 +5,8 @@
 use std::collections::HashSet;
 use std::fmt::Write;
 
-use ebt_lang::check::{Body, Builtin, Child, Program, Skill, SkillId};
-use ebt_lang::diag::{SourceMap, Span};
+use ebt_lang::{SkillBody, Builtin, Child, Program, Skill, SkillId};
+use ebt_lang::{SourceMap, Span};
 
 /// Deeper levels than this are summarised, so that the output stays linear in the tree's size.
 pub const MAX_DEPTH_LIMIT: usize = 512;
@@ -52,8 +52,8 @@ pub fn ascii(p: &Program, sources: &SourceMap, root: SkillId, max_depth: usize) 
 fn line(p: &Program, sources: &SourceMap, id: SkillId) -> String {
     let s = p.skill(id);
     let kind = match &s.body {
-        Body::Compound { processor, .. } => format!("[{}]", processor.name()),
-        Body::Primitive(b) => format!("primitive {}", text(sources, b.span)),
+        SkillBody::Compound { processor, .. } => format!("[{}]", processor.name()),
+        SkillBody::Primitive(b) => format!("primitive {}", text(sources, b.span)),
     };
     format!("{}  {kind}{}", heading(s), conditions(sources, s))
 }
@@ -70,7 +70,7 @@ fn draw_children(
     out: &mut String,
 ) {
     drawn.insert(id);
-    let Body::Compound { children, .. } = &p.skill(id).body else {
+    let SkillBody::Compound { children, .. } = &p.skill(id).body else {
         return;
     };
     if depth > max_depth && !children.is_empty() {
@@ -140,10 +140,10 @@ pub fn dot(p: &Program, sources: &SourceMap, root: SkillId) -> String {
         let s = p.skill(id);
         let mut label = heading(s);
         match &s.body {
-            Body::Compound { processor, .. } => {
+            SkillBody::Compound { processor, .. } => {
                 let _ = write!(label, "\\n{}", processor.name());
             }
-            Body::Primitive(b) => {
+            SkillBody::Primitive(b) => {
                 let _ = write!(label, "\\n{}", dot_escape(&builtin(sources, b)));
             }
         }
@@ -152,7 +152,7 @@ pub fn dot(p: &Program, sources: &SourceMap, root: SkillId) -> String {
                 let _ = write!(label, "\\n{word}: {}", dot_escape(&text(sources, c.span)));
             }
         }
-        let shape = if matches!(s.body, Body::Primitive(_)) {
+        let shape = if matches!(s.body, SkillBody::Primitive(_)) {
             "ellipse"
         } else {
             "box"
@@ -163,7 +163,7 @@ pub fn dot(p: &Program, sources: &SourceMap, root: SkillId) -> String {
             id.0,
             dot_escape_label(&label)
         );
-        if let Body::Compound { children, .. } = &s.body {
+        if let SkillBody::Compound { children, .. } = &s.body {
             for c in children {
                 match c {
                     Child::Builtin(b) => {

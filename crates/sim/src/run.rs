@@ -2,17 +2,23 @@
 //! the motion generator at the controller rate, a runtime moving the end effector.
 
 use nalgebra::{Isometry3, Translation3, Vector3};
+use serde::{Deserialize, Serialize};
 
-use ebt_exec::{Ctx, Executor, Status};
-use ebt_motion::generator::{self, Config, EeState};
+use ebt_exec::{TickInput, Executor, Status};
+use ebt_motion::{self, Config, EeState};
 use crate::runtime::Runtime;
 use ebt_lang::sensed;
 use ebt_world::{ScriptKind, State, Verdict, World};
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// How a run ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum Outcome {
+    /// The root succeeded within the time limit and the goal, if any, was met.
     Success,
+    /// The root failed, or succeeded without meeting the goal.
     Failure,
+    /// The time limit passed first.
     Timeout,
 }
 
@@ -91,7 +97,7 @@ pub fn run(
                 state.forced.push((*object, what, *value));
             }
         }
-        let ctx = Ctx {
+        let ctx = TickInput {
             world,
             state: &state,
             ee: &ee,
@@ -169,7 +175,7 @@ pub fn run(
                     t_d += torque;
                 }
             }
-            let cmd = generator::command(&cfg, robot, &ee, t);
+            let cmd = ebt_motion::command(&cfg, robot, &ee, t);
             let s = runtime.step(&cmd, &f_d, &t_d, dt);
             ee = s.ee;
             force = s.force;

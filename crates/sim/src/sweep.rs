@@ -5,19 +5,13 @@
 
 use rayon::prelude::*;
 
-use ebt_lang::check::{Program, SkillId};
-use ebt_lang::diag::{Diagnostic, FileId};
+use ebt_lang::{Program, SkillId};
+use ebt_lang::{Diagnostic, FileId};
 use ebt_exec::Executor;
 use ebt_world::random::{splitmix, unit};
-use crate::runtime::Runtime;
+use crate::runtime::{RuntimeKind, SceneError};
 use crate::run::{self, Outcome};
 
-/// Which runtime each trial runs on.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum RuntimeKind {
-    Rapier,
-    Free,
-}
 
 pub struct Plan<'a> {
     pub program: &'a Program,
@@ -60,6 +54,35 @@ pub struct Failed {
     pub reason: String,
 }
 
+/// Why a sweep could not run its trials.
+#[derive(Debug)]
+pub enum SweepError {
+    /// A trial's world or tree was refused (its first diagnostic).
+    World(Diagnostic),
+    /// A trial's world could not become a contact scene.
+    Scene(SceneError),
+    /// The thread pool could not start.
+    Threads(rayon::ThreadPoolBuildError),
+}
+
+impl SweepError {
+    fn world(mut diags: Vec<Diagnostic>) -> SweepError {
+        SweepError::World(diags.swap_remove(0))
+    }
+}
+
+impl std::fmt::Display for SweepError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SweepError::World(d) => f.write_str(&d.message),
+            SweepError::Scene(e) => e.fmt(f),
+            SweepError::Threads(e) => e.fmt(f),
+        }
+    }
+}
+
+impl std::error::Error for SweepError {}
+
 /// The seed of trial `t` of bin `b`.
 pub fn trial_seed(seed: u64, b: usize, t: usize) -> u64 {
     splitmix(splitmix(seed ^ splitmix(b as u64)) ^ t as u64)
@@ -69,23 +92,20 @@ pub fn trial_seed(seed: u64, b: usize, t: usize) -> u64 {
 pub fn template(plan: &Plan) -> Result<Executor, Vec<Diagnostic>> {
     let mut sets = plan.sets.to_vec();
     sets.push(format!("{}={}", plan.key, plan.edges[0]));
-    let world = ebt_world::file::parse(plan.world_file, plan.world_text, &sets)?;
+    let world = ebt_world::parse(plan.world_file, plan.world_text, &sets)?;
     ebt_exec::build(plan.program, plan.root, &world)
 }
 
 /// One trial: the world with the drawn value, a run, its outcome.
-fn trial(plan: &Plan, value: f64, seed: u64) -> Result<run::Report, String> {
+fn trial(plan: &Plan, value: f64, seed: u64) -> Result<run::Report, SweepError> {
     let mut sets = plan.sets.to_vec();
     sets.push(format!("{}={value}", plan.key));
-    let world = ebt_world::file::parse_seeded(plan.world_file, plan.world_text, &sets, seed)
-        .map_err(|d| d[0].message.clone())?;
+    let world = ebt_world::parse_seeded(plan.world_file, plan.world_text, &sets, seed)
+        .map_err(SweepError::world)?;
     // Each trial expands its own executor: it is cheap, and executors stay single-threaded.
     let mut exec =
-        ebt_exec::build(plan.program, plan.root, &world).map_err(|d| d[0].message.clone())?;
-    let mut runtime: Box<dyn Runtime> = match plan.runtime {
-        RuntimeKind::Free => Box::new(crate::runtime::free::Free::new(&world)),
-        RuntimeKind::Rapier => Box::new(crate::runtime::rapier::Rapier::new(&world)?),
-    };
+        ebt_exec::build(plan.program, plan.root, &world).map_err(SweepError::world)?;
+    let mut runtime = plan.runtime.build(&world).map_err(SweepError::Scene)?;
     let max_time = plan.max_time.unwrap_or(world.robot.max_time);
     Ok(run::run(
         &mut exec,
@@ -97,16 +117,20 @@ fn trial(plan: &Plan, value: f64, seed: u64) -> Result<run::Report, String> {
 }
 
 /// Runs every trial on `jobs` threads; `progress` is called once per finished trial.
-pub fn run(plan: &Plan, jobs: usize, progress: &(dyn Fn() + Sync)) -> Result<Vec<Bin>, String> {
-    template(plan).map_err(|d| d[0].message.clone())?;
+pub fn sweep(
+    plan: &Plan,
+    jobs: usize,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Vec<Bin>, SweepError> {
+    template(plan).map_err(SweepError::world)?;
     let cells: Vec<(usize, usize)> = (0..plan.edges.len() - 1)
         .flat_map(|b| (0..plan.trials).map(move |t| (b, t)))
         .collect();
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(jobs.max(1))
         .build()
-        .map_err(|e| e.to_string())?;
-    let outcomes: Vec<Result<(f64, u64, run::Report), String>> = pool.install(|| {
+        .map_err(SweepError::Threads)?;
+    let outcomes: Vec<Result<(f64, u64, run::Report), SweepError>> = pool.install(|| {
         cells
             .par_iter()
             .with_max_len(1)

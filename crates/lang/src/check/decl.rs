@@ -9,7 +9,7 @@ use super::program::*;
 use crate::suggest::did_you_mean;
 use crate::allen;
 use crate::diag::{Diagnostic, Span};
-use crate::params::{self, Bound, Shape};
+use crate::params::{self, Bound, ParamShape};
 use crate::sensed;
 use crate::syntax::ast;
 use crate::units::Dim;
@@ -442,7 +442,7 @@ impl Resolver<'_, '_> {
         })
     }
 
-    fn body(&mut self, params: &[Param]) -> Body {
+    fn body(&mut self, params: &[Param]) -> SkillBody {
         let d = self.decl;
         match d.kind {
             ast::DeclKind::Skill => {
@@ -483,7 +483,7 @@ impl Resolver<'_, '_> {
                         Vec::new()
                     }
                 };
-                Body::Compound {
+                SkillBody::Compound {
                     processor,
                     children,
                 }
@@ -521,7 +521,7 @@ impl Resolver<'_, '_> {
                     }
                 };
                 // A broken exec still yields a primitive, so that its uses resolve.
-                Body::Primitive(builtin.unwrap_or(Builtin {
+                SkillBody::Primitive(builtin.unwrap_or(Builtin {
                     kind: BuiltinKind::MotionCtrl,
                     span: d.name.span,
                 }))
@@ -963,7 +963,7 @@ impl Resolver<'_, '_> {
             let axis = match axis_text {
                 None => None,
                 Some(a) => {
-                    if info.shape != Shape::PerAxis {
+                    if info.shape != ParamShape::PerAxis {
                         self.err(
                             Diagnostic::error("no-axes", format!("`{base}` has no axes"))
                                 .label(name.span, "set per axis")
@@ -1017,7 +1017,7 @@ impl Resolver<'_, '_> {
         v: &ast::ArgValue,
         params: &[Param],
     ) -> Option<Operand> {
-        if info.shape == Shape::Flag {
+        if info.shape == ParamShape::Flag {
             return match v {
                 ast::ArgValue::Value(ast::Value::Bool { value, .. }) => {
                     Some(Operand::Literal(Literal::Bool(*value)))
@@ -1050,9 +1050,9 @@ impl Resolver<'_, '_> {
                     );
             return None;
         }
-        let vector_ok = axis.is_none() && info.shape != Shape::Scalar;
+        let vector_ok = axis.is_none() && info.shape != ParamShape::Scalar;
         let value = self.operand(v, params, info.dim, vector_ok)?;
-        if info.shape == Shape::Attitude
+        if info.shape == ParamShape::Attitude
             && let Operand::Literal(Literal::Number { .. }) = value
         {
             self.err(

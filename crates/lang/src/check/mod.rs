@@ -5,11 +5,13 @@
 //! never reached, and parameters that one blackboard key would carry with two types.
 
 mod decl;
-pub mod program;
+mod report;
+pub(crate) mod program;
 
 use std::collections::HashMap;
 
-pub use program::*;
+pub(crate) use program::*;
+pub use report::{CheckReport, FileReport};
 
 use crate::diag::{Diagnostic, FileId};
 use crate::syntax::Loaded;
@@ -128,8 +130,8 @@ pub fn check(loaded: Loaded, opts: &Options) -> Checked {
 
 fn child_skills(s: &Skill) -> impl Iterator<Item = (SkillId, &Child)> {
     let children: &[Child] = match &s.body {
-        Body::Compound { children, .. } => children,
-        Body::Primitive(_) => &[],
+        SkillBody::Compound { children, .. } => children,
+        SkillBody::Primitive(_) => &[],
     };
     children.iter().filter_map(|c| match c {
         Child::Skill { id, .. } => Some((*id, c)),
@@ -356,8 +358,8 @@ fn motion_without_ctrl(p: &Program, root: SkillId, reached: &[bool], diags: &mut
             continue;
         }
         let builtins: Vec<&Builtin> = match &s.body {
-            Body::Primitive(b) => vec![b],
-            Body::Compound { children, .. } => children
+            SkillBody::Primitive(b) => vec![b],
+            SkillBody::Compound { children, .. } => children
                 .iter()
                 .filter_map(|c| match c {
                     Child::Builtin(b) => Some(b),

@@ -44,11 +44,11 @@ pub struct Skill {
     pub params: Vec<Param>,
     pub pre: Vec<Condition>,
     pub post: Vec<Condition>,
-    pub body: Body,
+    pub body: SkillBody,
 }
 
 #[derive(Debug)]
-pub enum Body {
+pub enum SkillBody {
     Compound {
         processor: Processor,
         children: Vec<Child>,

@@ -29,7 +29,7 @@ pub enum MgParam {
 
 /// How a parameter's value is written.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Shape {
+pub enum ParamShape {
     /// Three components, settable one axis at a time (`k.z`) or all at once.
     PerAxis,
     /// An attitude as roll, pitch, yaw; set whole.
@@ -51,7 +51,7 @@ pub struct ParamInfo {
     /// The name in skill files, after Table I (`c_F` for c_Fi).
     pub name: &'static str,
     pub dim: Dim,
-    pub shape: Shape,
+    pub shape: ParamShape,
     pub bound: Bound,
     /// Whether an object parameter may give the value (its position or attitude).
     pub from_object: bool,
@@ -62,7 +62,7 @@ const fn p(
     param: MgParam,
     name: &'static str,
     dim: Dim,
-    shape: Shape,
+    shape: ParamShape,
     bound: Bound,
     from_object: bool,
     meaning: &'static str,
@@ -80,7 +80,7 @@ const fn p(
 
 use Bound::*;
 use MgParam::*;
-use Shape::*;
+use ParamShape::*;
 
 pub const TABLE: &[ParamInfo] = &[
     p(

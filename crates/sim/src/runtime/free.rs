@@ -4,7 +4,7 @@
 use nalgebra::Vector3;
 
 use super::{Runtime, Sensing};
-use ebt_motion::generator::{self, Command, EeState};
+use ebt_motion::{self, Command, EeState};
 use ebt_world::{Robot, World};
 
 pub struct Free {
@@ -39,7 +39,7 @@ impl Runtime for Free {
     }
 
     fn step(&mut self, cmd: &Command, f_d: &Vector3<f64>, t_d: &Vector3<f64>, dt: f64) -> Sensing {
-        generator::integrate(&mut self.state, cmd, &self.robot, f_d, t_d, dt);
+        ebt_motion::integrate(&mut self.state, cmd, &self.robot, f_d, t_d, dt);
         Sensing {
             ee: self.state,
             force: *f_d,

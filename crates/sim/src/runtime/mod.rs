@@ -5,13 +5,20 @@
 //! in free space with the world file's scripted disturbances; `rapier` simulates
 //! contacts, joints and the true poses of the scene.
 
-pub mod convert;
-pub mod free;
-pub mod rapier;
+mod convert;
+mod free;
+mod rapier;
+mod scene_error;
+
+pub use free::Free;
+pub use rapier::Rapier;
+pub use scene_error::SceneError;
 
 use nalgebra::Vector3;
 
-use ebt_motion::generator::{Command, EeState};
+use ebt_world::World;
+
+use ebt_motion::{Command, EeState};
 
 /// What the robot senses after a step.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -22,6 +29,7 @@ pub struct Sensing {
     pub torque: Vector3<f64>,
 }
 
+/// What moves the end effector: a physics engine, free-space integration, or a robot.
 pub trait Runtime {
     /// The end effector's state before the first step.
     fn start(&self) -> EeState;
@@ -31,5 +39,33 @@ pub trait Runtime {
     /// When each of the world's contact monitors first touched (none without contacts).
     fn touched(&self) -> &[Option<f64>] {
         &[]
+    }
+}
+
+/// The runtimes a run may choose: one name per runtime, for the command line and sweeps.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
+pub enum RuntimeKind {
+    /// Contact physics (rapier3d-f64): the MG drives a body that holds the workpiece.
+    Rapier,
+    /// The motion generator in free space; disturbances and sensed values from the world's script.
+    Free,
+}
+
+impl RuntimeKind {
+    /// The name the command line and the JSON outputs use.
+    pub fn name(self) -> &'static str {
+        match self {
+            RuntimeKind::Rapier => "rapier",
+            RuntimeKind::Free => "free",
+        }
+    }
+
+    /// Builds this runtime for `world`.
+    pub fn build(self, world: &World) -> Result<Box<dyn Runtime>, SceneError> {
+        Ok(match self {
+            RuntimeKind::Free => Box::new(Free::new(world)),
+            RuntimeKind::Rapier => Box::new(Rapier::new(world)?),
+        })
     }
 }

@@ -12,8 +12,8 @@ use nalgebra::{Isometry3, Vector3};
 use rapier3d_f64::prelude::*;
 
 use super::convert;
-use super::{Runtime, Sensing};
-use ebt_motion::generator::{Command, EeState};
+use super::{Runtime, SceneError, Sensing};
+use ebt_motion::{Command, EeState};
 use ebt_world::{BodyKind, Robot, Shape as WShape, World};
 
 /// Wedges of a bore's ring by default: polygon chords tangent to the hole's circle,
@@ -52,7 +52,7 @@ fn shape_of(
     shape: WShape,
     size: &Vector3<f64>,
     body: &ebt_world::Body,
-) -> Result<Vec<(Isometry3<f64>, SharedShape)>, String> {
+) -> Result<Vec<(Isometry3<f64>, SharedShape)>, SceneError> {
     let half = size / 2.0;
     let upright = Isometry3::rotation(Vector3::new(std::f64::consts::FRAC_PI_2, 0.0, 0.0));
     let radius = body.radius.unwrap_or(half.x.min(half.y));
@@ -71,9 +71,12 @@ fn shape_of(
                 SharedShape::round_cylinder(height / 2.0 - e, radius - e, e),
             )],
             Some(e) => {
-                return Err(format!(
-                    "`{name}`'s edge radius {e} m does not fit its radius {radius} m and height {height} m"
-                ));
+                return Err(SceneError::EdgeDoesNotFit {
+                    object: name.to_string(),
+                    edge: e,
+                    radius,
+                    height,
+                });
             }
             None => vec![(upright, SharedShape::cylinder(height / 2.0, radius))],
         },
@@ -102,13 +105,16 @@ fn bore(
     depth: f64,
     chamfer: f64,
     wedges: usize,
-) -> Result<Vec<(Isometry3<f64>, SharedShape)>, String> {
+) -> Result<Vec<(Isometry3<f64>, SharedShape)>, SceneError> {
     let half = size / 2.0;
     let outer = half.x.min(half.y);
     if radius + chamfer >= outer || depth > size.z || depth <= chamfer {
-        return Err(format!(
-            "`{name}`'s bore (radius {radius} m, chamfer {chamfer} m, depth {depth} m) does not fit its block"
-        ));
+        return Err(SceneError::BoreDoesNotFit {
+            object: name.to_string(),
+            radius,
+            chamfer,
+            depth,
+        });
     }
     let mut parts = Vec::new();
     let slab = size.z - depth;
@@ -139,7 +145,9 @@ fn bore(
             }
         }
         let hull = SharedShape::convex_hull(&pts)
-            .ok_or_else(|| format!("`{name}`'s bore wedge is degenerate"))?;
+            .ok_or_else(|| SceneError::DegenerateWedge {
+                object: name.to_string(),
+            })?;
         parts.push((Isometry3::identity(), hull));
     }
     // The corners of the block outside the ring's circle.
@@ -181,10 +189,8 @@ fn collider(
 
 impl Rapier {
     /// Builds the scene from the world's *true* poses; fails on a body it cannot model.
-    pub fn new(world: &World) -> Result<Rapier, String> {
-        let ee_obj = world.ee.ok_or(
-            "the contact runtime needs `robot.ee`: the object the motion generator drives",
-        )?;
+    pub fn new(world: &World) -> Result<Rapier, SceneError> {
+        let ee_obj = world.ee.ok_or(SceneError::NoEndEffector)?;
         let truth = world.true_poses();
         let mut pw = PhysicsWorld::new();
         pw.gravity = Vector::new(0.0, 0.0, -9.81);
@@ -265,10 +271,10 @@ impl Rapier {
         }
         for j in &world.joints {
             let (Some((b1, in1)), Some((b2, in2))) = (handles[j.parent], handles[j.child]) else {
-                return Err(format!(
-                    "the joint between `{}` and `{}` needs both bodies",
-                    world.objects[j.parent].name, world.objects[j.child].name
-                ));
+                return Err(SceneError::JointNeedsBodies {
+                    parent: world.objects[j.parent].name.clone(),
+                    child: world.objects[j.child].name.clone(),
+                });
             };
             // The pivot and the axis, in each body's own frame.
             let pivot = truth[j.parent] * nalgebra::Point3::from(j.anchor);

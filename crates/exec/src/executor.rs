@@ -1,0 +1,353 @@
+//! The instance tree and its state: nodes, guards, the blackboard, and the executor that ticks them.
+
+
+use nalgebra::Vector3;
+
+use crate::{build, tick};
+
+use ebt_lang::allen::{Allen, Axis};
+use ebt_lang::{Cmp, Processor};
+use ebt_motion::{Config, EeState, Oscillation};
+use ebt_lang::params::MgParam;
+use ebt_lang::sensed::Sensed;
+use ebt_world::{State, World};
+
+/// What a node returns to its parent.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Status {
+    Success,
+    Failure,
+    Running,
+    /// The skill's pre-conditions did not hold when it was visited: it did nothing.
+    Skipped,
+}
+
+/// A blackboard slot.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum BlackboardValue {
+    Unset,
+    Num(f64),
+    Vec3([f64; 3]),
+    Bool(bool),
+    /// A string, by its index in the executor's string table.
+    Str(u32),
+    /// A world object, by index.
+    Object(usize),
+}
+
+/// A value a primitive reads: fixed, or a blackboard slot read at tick time.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Input {
+    Num(f64),
+    Vec3([f64; 3]),
+    Bool(bool),
+    Slot(u32),
+}
+
+/// One Table I setting of a `ConfigMotion` instance.
+#[derive(Clone, Copy, Debug)]
+pub struct ResolvedSetting {
+    pub param: MgParam,
+    pub axis: Option<u8>,
+    pub value: Input,
+}
+
+#[derive(Clone, Debug)]
+pub enum NodeKind {
+    /// A compound skill: its processor (an index in [`Executor::procs`]) over its children.
+    Compound(u32),
+    /// A built-in `ConfigMotion`: its settings, in order.
+    Config(Vec<ResolvedSetting>),
+    MotionCtrl,
+    Wait(Input),
+}
+
+/// A condition with its objects resolved to blackboard slots.
+#[derive(Clone, Debug)]
+pub enum Test {
+    /// A fact that cannot change during a run (type, grounding, static property, scene graph).
+    Fixed(bool),
+    Sensed {
+        slot: u32,
+        what: Sensed,
+        op: Cmp,
+        value: f64,
+    },
+    Allen {
+        dst: u32,
+        rel: Allen,
+        axis: Axis,
+        src: u32,
+    },
+    /// A fact of the grounding, by index, while the tree is built; replaced by `Fixed` before it runs.
+    Pending(u32),
+}
+
+#[derive(Clone, Debug)]
+pub struct Guard {
+    pub cond: Test,
+    pub negated: bool,
+}
+
+/// A node of the instance tree.
+#[derive(Clone, Debug)]
+pub struct Node {
+    pub kind: NodeKind,
+    /// The node's path in the tree, for traces: `insert_piston/behaviours/shake/ConfigMotion`.
+    pub path: String,
+    pub children: std::ops::Range<u32>,
+    pub pre: Vec<Guard>,
+    pub post: Vec<Guard>,
+    /// Blackboard assignments made when the node is ticked: (slot, value).
+    pub assign: Vec<(u32, BlackboardValue)>,
+    /// The node after this one's subtree in preorder.
+    pub end: u32,
+}
+
+/// Per-node state that changes as the tree runs.
+#[derive(Clone, Debug, Default)]
+pub struct NodeMemory {
+    pub running: Vec<bool>,
+    /// The child a memory processor resumes at.
+    pub index: Vec<u32>,
+    /// Children of a `ParallelFf` that already succeeded.
+    pub done: Vec<bool>,
+    pub tries: Vec<u32>,
+    /// When each `Wait` started; when `MotionCtrl` settled (NaN: not settled).
+    pub started: Vec<f64>,
+    /// The last tick each `ConfigMotion` contributed in.
+    pub alive: Vec<u64>,
+}
+
+/// An expanded, grounded tree, ready to tick.
+#[derive(Clone, Debug)]
+pub struct Executor {
+    pub nodes: Vec<Node>,
+    pub procs: std::rc::Rc<[Processor]>,
+    pub children: Vec<u32>,
+    pub mem: NodeMemory,
+    pub blackboard: Vec<BlackboardValue>,
+    /// Blackboard keys, by slot.
+    pub keys: Vec<String>,
+    pub strings: Vec<String>,
+    /// `ConfigMotion` instances alive at the end of the last tick, in tick order.
+    pub active: Vec<u32>,
+    pub tick_count: u64,
+    /// The configuration the motion generator ran during the last tick.
+    pub stopping: bool,
+    pub tolerance: f64,
+    /// How many times each node was ticked (for benchmarks and tests).
+    pub counts: Vec<u64>,
+}
+
+/// What a tick needs from outside the tree.
+pub struct TickInput<'a> {
+    pub world: &'a World,
+    pub state: &'a State,
+    pub ee: &'a EeState,
+    /// Simulated time at this tick.
+    pub t: f64,
+    pub tick_period: f64,
+    pub settle_speed: f64,
+    /// How long the end effector must stay below `settle_speed` to have settled (s).
+    pub settle_time: f64,
+}
+
+impl Executor {
+    /// Ticks the tree once from the root; `active` then lists the contributions alive.
+    pub fn tick(&mut self, ctx: &TickInput) -> Status {
+        self.tick_count += 1;
+        self.active.clear();
+        let status = tick::node(self, 0, ctx);
+        if status != Status::Running {
+            tick::halt(self, 0);
+        }
+        // Held contributions join late; tick order is preorder.
+        self.active.sort_unstable();
+        status
+    }
+
+    /// The superposed configuration of the alive contributions over `base`, in tick
+    /// order: a parameter set twice takes the later value (constant wrenches included,
+    /// so a retreat can cancel a push); each contribution's oscillation is a term of
+    /// its own, and the terms sum.
+    pub fn merge(&mut self, base: &Config, ctx: &TickInput, out: &mut Config) {
+        out.reset_to(base);
+        for &n in &self.active {
+            let NodeKind::Config(settings) = &self.nodes[n as usize].kind else {
+                continue;
+            };
+            merge_one(settings, &self.blackboard, ctx, out);
+        }
+        self.stopping = out.stop;
+    }
+
+    /// The paths of the contributions alive now, joined by `;`.
+    pub fn active_paths(&self, out: &mut String) {
+        out.clear();
+        for (i, &n) in self.active.iter().enumerate() {
+            if i > 0 {
+                out.push(';');
+            }
+            out.push_str(&self.nodes[n as usize].path);
+        }
+    }
+
+    pub fn children(&self, n: u32) -> &[u32] {
+        let r = &self.nodes[n as usize].children;
+        &self.children[r.start as usize..r.end as usize]
+    }
+}
+
+pub(crate) fn num(v: Input, bb: &[BlackboardValue]) -> Option<f64> {
+    match v {
+        Input::Num(x) => Some(x),
+        Input::Bool(b) => Some(if b { 1.0 } else { 0.0 }),
+        Input::Slot(s) => match bb[s as usize] {
+            BlackboardValue::Num(x) => Some(x),
+            BlackboardValue::Bool(b) => Some(if b { 1.0 } else { 0.0 }),
+            _ => None,
+        },
+        Input::Vec3(_) => None,
+    }
+}
+
+fn vec3(v: Input, bb: &[BlackboardValue]) -> Option<Vector3<f64>> {
+    match v {
+        Input::Vec3(x) => Some(Vector3::from(x)),
+        Input::Slot(s) => match bb[s as usize] {
+            BlackboardValue::Vec3(x) => Some(Vector3::from(x)),
+            _ => None,
+        },
+        _ => None,
+    }
+}
+
+fn object(v: Input, bb: &[BlackboardValue]) -> Option<usize> {
+    match v {
+        Input::Slot(s) => match bb[s as usize] {
+            BlackboardValue::Object(o) => Some(o),
+            _ => None,
+        },
+        _ => None,
+    }
+}
+
+/// Applies one contribution's settings to the configuration being merged.
+fn merge_one(settings: &[ResolvedSetting], bb: &[BlackboardValue], ctx: &TickInput, out: &mut Config) {
+    // This contribution's excitation, per axis: amplitude, frequency, phase.
+    let mut force = [(0.0, 0.0, 0.0); 3];
+    let mut torque = [(0.0, 0.0, 0.0); 3];
+    for s in settings {
+        let axis = s.axis.map(|a| a as usize);
+        let each = |f: &mut dyn FnMut(usize, f64)| {
+            if let Some(x) = num(s.value, bb) {
+                match axis {
+                    Some(a) => f(a, x),
+                    None => (0..3).for_each(|a| f(a, x)),
+                }
+            } else if let Some(v) = vec3(s.value, bb) {
+                (0..3).for_each(|a| f(a, v[a]));
+            }
+        };
+        match s.param {
+            MgParam::GoalPosition if s.axis.is_none() && object(s.value, bb).is_some() => {
+                let o = object(s.value, bb).expect("checked above");
+                out.x_g = ctx.state.poses[o].translation.vector;
+            }
+            MgParam::GoalAttitude => match object(s.value, bb) {
+                Some(o) => out.q_g = ctx.state.poses[o].rotation,
+                None => {
+                    if let Some(v) = vec3(s.value, bb) {
+                        out.q_g = nalgebra::UnitQuaternion::from_euler_angles(v.x, v.y, v.z);
+                    }
+                }
+            },
+            MgParam::AttitudeOffset => {
+                if let Some(v) = vec3(s.value, bb) {
+                    out.q_off = nalgebra::UnitQuaternion::from_euler_angles(v.x, v.y, v.z);
+                }
+            }
+            MgParam::ForceAmplitude => each(&mut |a, x| force[a].0 = x),
+            MgParam::ForceFrequency => each(&mut |a, x| force[a].1 = x),
+            MgParam::ForcePhase => each(&mut |a, x| force[a].2 = x),
+            MgParam::TorqueAmplitude => each(&mut |a, x| torque[a].0 = x),
+            MgParam::TorqueFrequency => each(&mut |a, x| torque[a].1 = x),
+            MgParam::TorquePhase => each(&mut |a, x| torque[a].2 = x),
+            p => each(&mut |a, x| {
+                out.set(
+                    p,
+                    if matches!(
+                        p,
+                        MgParam::MaxVelocity
+                            | MgParam::MaxAngularVelocity
+                            | MgParam::MaxAcceleration
+                            | MgParam::MaxAngularAcceleration
+                            | MgParam::Stop
+                    ) {
+                        None
+                    } else {
+                        Some(a)
+                    },
+                    x,
+                )
+            }),
+        }
+    }
+    for (axis, &(amplitude, frequency, phase)) in force.iter().enumerate() {
+        if amplitude != 0.0 {
+            out.force_osc.push(Oscillation {
+                axis,
+                amplitude,
+                frequency,
+                phase,
+            });
+        }
+    }
+    for (axis, &(amplitude, frequency, phase)) in torque.iter().enumerate() {
+        if amplitude != 0.0 {
+            out.torque_osc.push(Oscillation {
+                axis,
+                amplitude,
+                frequency,
+                phase,
+            });
+        }
+    }
+}
+
+/// `ebt check --world`: the diagnostics of grounding the program in `world`, without running it.
+/// A program with a root is expanded and grounded; a library's object parameters must
+/// each find an object of their type.
+pub fn ground_check(
+    program: &ebt_lang::Program,
+    world: &World,
+) -> Vec<ebt_lang::Diagnostic> {
+    use ebt_lang::ParamType;
+    match program.root {
+        Some(root) => build(program, root, world).err().unwrap_or_default(),
+        None => program
+            .skills
+            .iter()
+            .flat_map(|s| &s.params)
+            .filter_map(|p| match &p.kind {
+                ParamType::Object { ty, label }
+                    if world.candidates(ty, label.as_deref()).next().is_none() =>
+                {
+                    Some(
+                        ebt_lang::Diagnostic::error(
+                            "grounding",
+                            format!(
+                                "parameter `{}` grounds in no object: the world has no {ty}",
+                                p.name
+                            ),
+                        )
+                        .label(p.span, "declared here")
+                        .help("add such an object to the world, or change the parameter's type"),
+                    )
+                }
+                _ => None,
+            })
+            .collect(),
+    }
+}

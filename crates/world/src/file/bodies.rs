@@ -1,0 +1,204 @@
+//! Physical bodies: shapes, their fit in the object's cuboid, and poses.
+
+use super::*;
+
+impl Validator<'_> {
+    /// A body's dimensions must be physical and fit its object's box: caught here,
+    /// with a position, rather than by the runtime.
+    pub(super) fn shape_fits(&mut self, name: &str, b: &Body, size: &Vector3<f64>, at: &Location) {
+        let bad = |this: &mut Self, why: String, help: &str| {
+            this.err(at, "bad-shape", format!("`{name}`'s body: {why}"), help);
+        };
+        for (what, v, strict) in [
+            ("radius", b.radius, true),
+            ("height", b.height, true),
+            ("chamfer", b.chamfer, false),
+            ("edge_radius", b.edge_radius, false),
+        ] {
+            if let Some(v) = v
+                && (v < 0.0 || (strict && v == 0.0))
+            {
+                let must = if strict { "positive" } else { "at least 0" };
+                return bad(
+                    self,
+                    format!("{what} is {v} m"),
+                    &format!("a {what} is {must}"),
+                );
+            }
+        }
+        if b.friction < 0.0 {
+            return bad(
+                self,
+                format!("friction is {}", b.friction),
+                "a friction coefficient is at least 0",
+            );
+        }
+        let half = size / 2.0;
+        let radius = b.radius.unwrap_or(half.x.min(half.y));
+        let height = b.height.unwrap_or(size.z);
+        match b.shape {
+            Shape::Bore => {
+                let chamfer = b.chamfer.unwrap_or(0.0);
+                if size.iter().any(|s| *s <= 0.0) {
+                    bad(
+                        self,
+                        "a bore needs its block's `size`".into(),
+                        "e.g. `size: [0.2, 0.2, 0.1]`",
+                    );
+                } else if radius + chamfer >= half.x.min(half.y)
+                    || height > size.z
+                    || height <= chamfer
+                {
+                    bad(
+                        self,
+                        format!(
+                            "the bore (radius {}, chamfer {}, depth {}) does not fit the block ({} x {} x {})",
+                            length(radius),
+                            length(chamfer),
+                            length(height),
+                            length(size.x),
+                            length(size.y),
+                            length(size.z)
+                        ),
+                        "the hole with its chamfer must leave wall around it, and be no deeper than the block",
+                    );
+                }
+            }
+            Shape::Cylinder => {
+                let e = b.edge_radius.unwrap_or(0.0);
+                if e > 0.0 && (e >= radius || 2.0 * e >= height) {
+                    bad(
+                        self,
+                        format!(
+                            "the edge radius {} does not fit the radius {} and height {}",
+                            length(e),
+                            length(radius),
+                            length(height)
+                        ),
+                        "an edge radius is smaller than the radius and half the height",
+                    );
+                }
+            }
+            Shape::Box if size.iter().any(|s| *s <= 0.0) => bad(
+                self,
+                "a box needs a positive `size` on every axis".into(),
+                "e.g. `size: [0.1, 0.1, 0.05]`",
+            ),
+            Shape::Box | Shape::Sphere | Shape::Capsule => {}
+        }
+        if matches!(b.shape, Shape::Sphere | Shape::Cylinder | Shape::Capsule)
+            && (radius <= 0.0 || (b.shape != Shape::Sphere && height <= 0.0))
+        {
+            bad(
+                self,
+                "its radius and height come from `size` when not given, and are not positive"
+                    .into(),
+                "give `radius` and `height`, or the object a `size`",
+            );
+        }
+    }
+
+    pub(super) fn body(&mut self, name: &str, b: &BodyDef) -> Body {
+        let kind = match b.kind.value.as_str() {
+            "fixed" => BodyKind::Fixed,
+            "dynamic" => BodyKind::Dynamic,
+            other => {
+                self.err(
+                    &b.kind.referenced,
+                    "bad-body",
+                    format!("`{name}`'s body kind `{other}` is unknown"),
+                    "write `fixed` or `dynamic`",
+                );
+                BodyKind::Fixed
+            }
+        };
+        let shape = match b.shape.as_ref().map(|s| s.value.as_str()) {
+            None | Some("box") => Shape::Box,
+            Some("sphere") => Shape::Sphere,
+            Some("cylinder") => Shape::Cylinder,
+            Some("capsule") => Shape::Capsule,
+            Some("bore") => Shape::Bore,
+            Some(other) => {
+                self.err(
+                    &b.shape.as_ref().unwrap().referenced,
+                    "bad-shape",
+                    format!("`{name}`'s shape `{other}` is unknown"),
+                    "shapes: box, sphere, cylinder, capsule, bore",
+                );
+                Shape::Box
+            }
+        };
+        let mass = b
+            .mass
+            .as_ref()
+            .map(|m| self.num(m, Dim::MASS, &format!("{name}.body.mass")));
+        if let (Some(m), Some(def)) = (mass, &b.mass)
+            && m <= 0.0
+            && self.diags.is_empty()
+        {
+            self.err(
+                &def.referenced,
+                "not-positive",
+                format!("`{name}`'s mass must be greater than zero"),
+                "a body has a positive mass",
+            );
+        }
+        Body {
+            kind,
+            shape,
+            mass: mass.unwrap_or(1.0),
+            friction: b
+                .friction
+                .as_ref()
+                .map_or(0.5, |f| self.num(f, Dim::NONE, "friction")),
+            radius: b
+                .radius
+                .as_ref()
+                .map(|r| self.num(r, Dim::LENGTH, "radius")),
+            height: b
+                .height
+                .as_ref()
+                .map(|h| self.num(h, Dim::LENGTH, "height")),
+            chamfer: b
+                .chamfer
+                .as_ref()
+                .map(|h| self.num(h, Dim::LENGTH, "chamfer")),
+            edge_radius: b
+                .edge_radius
+                .as_ref()
+                .map(|h| self.num(h, Dim::LENGTH, "edge_radius")),
+            segments: b.segments.as_ref().and_then(|n| {
+                let v = self.num(n, Dim::NONE, "segments");
+                if v.fract() == 0.0 && (8.0..=256.0).contains(&v) {
+                    Some(v as usize)
+                } else {
+                    self.err(
+                        &n.referenced,
+                        "bad-shape",
+                        format!("`{name}`'s bore has {v} segments"),
+                        "a bore is a ring of 8 to 256 wedges (32 by default)",
+                    );
+                    None
+                }
+            }),
+        }
+    }
+}
+
+/// A length for a message: millimetres at a workpiece's scale, metres in
+/// scientific notation beyond.
+pub(super) fn length(v: f64) -> String {
+    if v.abs() < 10.0 {
+        format!("{} mm", (v * 1e6).round() / 1e3)
+    } else {
+        format!("{v:.3e} m")
+    }
+}
+
+pub(super) fn pose(position: Vector3<f64>, rpy: Vector3<f64>) -> Pose {
+    Pose {
+        position,
+        orientation: UnitQuaternion::from_euler_angles(rpy.x, rpy.y, rpy.z),
+    }
+}
+

@@ -1,0 +1,103 @@
+//! Joints between bodies: revolute and spherical, pin friction, swing.
+
+use super::*;
+
+impl Validator<'_> {
+    /// A joint between two objects with bodies; the child swings, so it must be dynamic.
+    pub(super) fn joint(
+        &mut self,
+        j: &JointDef,
+        index: &IndexMap<&str, usize>,
+        objects: &[Object],
+    ) -> Option<Joint> {
+        let kind = match j.kind.value.as_str() {
+            "revolute" => JointKind::Revolute,
+            "spherical" => JointKind::Spherical,
+            other => {
+                self.err(
+                    &j.kind.referenced,
+                    "bad-joint",
+                    format!("`{other}` is not a joint kind"),
+                    "write `revolute` or `spherical`",
+                );
+                return None;
+            }
+        };
+        let end = |n: &Spanned<String>, this: &mut Self| -> Option<usize> {
+            let i = this.object_index(n, index, "the joint", "joint-body")?;
+            if objects[i].body.is_none() {
+                this.err(
+                    &n.referenced,
+                    "joint-body",
+                    format!("`{}` has no body to join", n.value),
+                    "a joint connects two objects with a `body`",
+                );
+                return None;
+            }
+            Some(i)
+        };
+        let (parent, child) = (end(&j.parent, self), end(&j.child, self));
+        let (parent, child) = (parent?, child?);
+        if parent == child
+            || objects[child]
+                .body
+                .as_ref()
+                .is_some_and(|b| b.kind != BodyKind::Dynamic)
+        {
+            self.err(
+                &j.child.referenced,
+                "joint-body",
+                format!(
+                    "the joint's child `{}` must be a dynamic body other than its parent",
+                    j.child.value
+                ),
+                "the child is the part that swings",
+            );
+            return None;
+        }
+        let anchor = self.vec3(&j.anchor, Dim::LENGTH, "joint.anchor", Vector3::zeros());
+        let axis = self.vec3(&j.axis, Dim::NONE, "joint.axis", Vector3::x());
+        if axis.norm() == 0.0 {
+            self.err(
+                &j.axis.as_ref().map_or(Location::UNKNOWN, |a| a.referenced),
+                "joint-axis",
+                "a joint's axis must not be zero".into(),
+                "e.g. `axis: [1, 0, 0]`",
+            );
+            return None;
+        }
+        let friction = j
+            .friction
+            .as_ref()
+            .map_or(0.0, |f| self.num(f, Dim([2, 1, -1, -1]), "joint.friction"));
+        let swing = j
+            .swing
+            .as_ref()
+            .map_or(0.0, |a| self.num(a, Dim::ANGLE, "joint.swing"));
+        let phase = j
+            .phase
+            .as_ref()
+            .map_or(0.0, |a| self.num(a, Dim::ANGLE, "joint.phase"));
+        if swing.abs() > std::f64::consts::PI
+            && let Some(n) = &j.swing
+        {
+            self.err(
+                &n.referenced,
+                "bad-joint",
+                format!("a swing of {swing:.3} rad is more than a half turn"),
+                "a swing's amplitude is at most pi rad (180 deg)",
+            );
+        }
+        Some(Joint {
+            kind,
+            parent,
+            child,
+            anchor,
+            axis: axis.normalize(),
+            friction,
+            swing,
+            phase,
+        })
+    }
+
+}

@@ -1,0 +1,107 @@
+//! The world file: its YAML schema, `--set` overrides, and validation into a [`World`].
+//!
+//! Every value keeps the location it was written at, so that each error names
+//! the file, line and column. Numbers are SI, or strings with a unit (`"4 cm"`).
+
+use indexmap::IndexMap;
+use nalgebra::{UnitQuaternion, Vector3};
+use serde::Deserialize;
+use serde_saphyr::{Location, Spanned};
+
+use ebt_lang::units::{self, Dim};
+use ebt_lang::{Diagnostic, FileId, SourceMap, Span};
+
+use crate::model::*;
+
+mod bodies;
+mod goal;
+mod joints;
+mod objects;
+mod overrides;
+mod quantity;
+mod robot;
+mod schema;
+mod script;
+mod validate;
+mod values;
+mod yaml_span;
+
+pub use quantity::{QuantityError, parse_quantity};
+use overrides::apply_set;
+use schema::*;
+use validate::Validator;
+use yaml_span::{span_of, yaml_error};
+use bodies::{length, pose};
+
+/// Loads, overrides and validates a world file, drawing its random values from
+/// `seed`; errors carry the file's positions.
+pub fn load(
+    path: &std::path::Path,
+    sets: &[String],
+    seed: u64,
+    sources: &mut SourceMap,
+) -> Result<World, Vec<Diagnostic>> {
+    let name = path.display().to_string();
+    let bytes = match std::fs::read(path) {
+        Ok(b) => b,
+        Err(e) => {
+            return Err(vec![Diagnostic::error(
+                "unreadable",
+                format!("cannot read `{name}`: {e}"),
+            )]);
+        }
+    };
+    let text = match String::from_utf8(bytes) {
+        Ok(t) => t,
+        Err(_) => {
+            return Err(vec![
+                Diagnostic::error("not-utf8", format!("`{name}` is not UTF-8 text"))
+                    .help("a world file is YAML text"),
+            ]);
+        }
+    };
+    let file = sources.add(name, text.clone().into());
+    parse_seeded(file, &text, sets, seed)
+}
+
+/// Parses world text registered as `file`, with seed 0.
+pub fn parse(file: FileId, text: &str, sets: &[String]) -> Result<World, Vec<Diagnostic>> {
+    parse_seeded(file, text, sets, 0)
+}
+
+/// Parses world text registered as `file`, drawing its random values from `seed`.
+pub fn parse_seeded(
+    file: FileId,
+    text: &str,
+    sets: &[String],
+    seed: u64,
+) -> Result<World, Vec<Diagnostic>> {
+    let mut raw: WorldFile = if text.trim().is_empty() {
+        WorldFile::default()
+    } else {
+        serde_saphyr::from_str(text).map_err(|e| vec![yaml_error(file, text, &e)])?
+    };
+    let mut diags = Vec::new();
+    for s in sets {
+        if let Err(d) = apply_set(&mut raw, s) {
+            diags.push(d);
+        }
+    }
+    if !diags.is_empty() {
+        return Err(diags);
+    }
+    let mut v = Validator {
+        file,
+        text,
+        diags: Vec::new(),
+        values: Vec::new(),
+        seed,
+    };
+    let world = v.world(raw);
+    if v.diags.is_empty() {
+        Ok(world)
+    } else {
+        Err(v.diags)
+    }
+}
+

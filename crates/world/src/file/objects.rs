@@ -1,0 +1,200 @@
+//! The `objects:` section of a world file: the scene graph.
+
+use super::*;
+
+impl Validator<'_> {
+    /// The `objects:` section: ids, parents (a tree), relations, sizes, poses, errors, bodies, properties.
+    pub(super) fn objects(&mut self, raw: &WorldFile, index: &IndexMap<&str, usize>) -> Vec<Object> {
+        let mut objects = Vec::with_capacity(raw.objects.len());
+        let mut ids: std::collections::HashMap<i64, &Location> = Default::default();
+        for (name, def) in &raw.objects {
+            let o = &def.value;
+            if o.id.value < -1 {
+                self.err(
+                    &o.id.referenced,
+                    "bad-id",
+                    format!("object `{name}` has id {}", o.id.value),
+                    "ids are -1 (abstract) or 0 and more",
+                );
+            } else if o.id.value >= 0 {
+                if let Some(first) = ids.get(&o.id.value) {
+                    let mut d = Diagnostic::error(
+                        "duplicate-id",
+                        format!("two objects have id {}", o.id.value),
+                    )
+                    .help("give each instantiated object its own id");
+                    if let Some(s) = self.at(&o.id.referenced) {
+                        d = d.label(s, "used again here");
+                    }
+                    if let Some(s) = self.at(first) {
+                        d = d.label(s, "first used here");
+                    }
+                    self.diags.push(d);
+                } else {
+                    ids.insert(o.id.value, &o.id.referenced);
+                }
+            }
+            let parent = match &o.parent {
+                None => None,
+                Some(p) => match index.get(p.value.as_str()) {
+                    Some(&i) => Some(i),
+                    None => {
+                        let near =
+                            ebt_lang::did_you_mean(&p.value, index.keys().copied());
+                        self.err(
+                            &p.referenced,
+                            "missing-parent",
+                            format!(
+                                "`{name}`'s parent `{}` is not an object of this world",
+                                p.value
+                            ),
+                            near.as_deref()
+                                .unwrap_or("declare the parent under `objects:`"),
+                        );
+                        None
+                    }
+                },
+            };
+            let edge = match o.relation.as_ref().map(|r| r.value.as_str()) {
+                None | Some("contain") => Edge::Contain,
+                Some("hasA") => Edge::HasA,
+                Some(other) => {
+                    let loc = o.relation.as_ref().unwrap().referenced;
+                    self.err(
+                        &loc,
+                        "bad-relation",
+                        format!("`{other}` is not a scene-graph relation"),
+                        "write `contain` or `hasA`",
+                    );
+                    Edge::Contain
+                }
+            };
+            let size = self.vec3(
+                &o.size,
+                Dim::LENGTH,
+                &format!("{name}.size"),
+                Vector3::zeros(),
+            );
+            if let Some(given) = &o.size
+                && size.iter().any(|s| *s <= 0.0)
+                && self.diags.is_empty()
+            {
+                self.err(
+                    &given.referenced,
+                    "not-positive",
+                    format!("`{name}`'s size must be positive on every axis"),
+                    "sizes are full extents in metres",
+                );
+            }
+            let position = self.vec3(
+                &o.position,
+                Dim::LENGTH,
+                &format!("{name}.position"),
+                Vector3::zeros(),
+            );
+            let rpy = self.vec3(
+                &o.orientation,
+                Dim::ANGLE,
+                &format!("{name}.orientation"),
+                Vector3::zeros(),
+            );
+            let (mut err_p, err_r) = match &o.error {
+                None => (Vector3::zeros(), Vector3::zeros()),
+                Some(e) => (
+                    self.vec3(
+                        &e.position,
+                        Dim::LENGTH,
+                        &format!("{name}.error.position"),
+                        Vector3::zeros(),
+                    ),
+                    self.vec3(
+                        &e.orientation,
+                        Dim::ANGLE,
+                        &format!("{name}.error.orientation"),
+                        Vector3::zeros(),
+                    ),
+                ),
+            };
+            if let Some(e) = &o.error
+                && let Some(d) = &e.distance
+            {
+                let d = self.num(d, Dim::LENGTH, &format!("{name}.error.distance"));
+                let a = e.direction.as_ref().map_or(0.0, |a| {
+                    self.num(a, Dim::ANGLE, &format!("{name}.error.direction"))
+                });
+                err_p += Vector3::new(d * a.cos(), d * a.sin(), 0.0);
+            }
+            let body = o.body.as_ref().map(|b| {
+                let body = self.body(name, &b.value);
+                if self.diags.is_empty() {
+                    self.shape_fits(name, &body, &size, &b.referenced);
+                }
+                body
+            });
+            let properties = o
+                .properties
+                .iter()
+                .map(|(k, v)| {
+                    let value = match &v.value {
+                        PropDef::Bool(b) => PropValue::Bool(*b),
+                        PropDef::Num(n) => PropValue::Num(*n),
+                        PropDef::Text(t) => match parse_quantity(t) {
+                            Ok((n, _)) => PropValue::Num(n),
+                            Err(_) => PropValue::Text(t.clone()),
+                        },
+                    };
+                    if let PropValue::Num(n) = value
+                        && !n.is_finite()
+                    {
+                        self.err(
+                            &v.referenced,
+                            "not-finite",
+                            format!("property `{k}` of `{name}` is not finite"),
+                            "NaN and infinity are not physical values",
+                        );
+                    }
+                    (k.clone(), value)
+                })
+                .collect();
+            objects.push(Object {
+                name: name.clone(),
+                id: o.id.value,
+                ty: o.ty.clone(),
+                label: o.label.clone().unwrap_or_else(|| name.clone()),
+                parent,
+                edge,
+                pose: pose(position, rpy),
+                error: pose(err_p, err_r),
+                size,
+                body,
+                properties,
+                span: self.at(&def.referenced),
+            });
+        }
+        // Parents must form a tree: follow each chain, at most n steps.
+        let n = objects.len();
+        for start in 0..n {
+            let mut at = objects[start].parent;
+            let mut steps = 0;
+            while let Some(p) = at {
+                steps += 1;
+                if p == start || steps > n {
+                    let loc = raw.objects[start]
+                        .value
+                        .parent
+                        .as_ref()
+                        .map_or(Location::UNKNOWN, |p| p.referenced);
+                    self.err(
+                        &loc,
+                        "parent-cycle",
+                        format!("`{}` is its own ancestor", objects[start].name),
+                        "the scene graph is a tree: follow the parents and break the loop",
+                    );
+                    break;
+                }
+                at = objects[p].parent;
+            }
+        }
+        objects
+    }
+}

@@ -1,0 +1,168 @@
+//! The `--set KEY=VALUE` language: overrides applied to the raw file before validation.
+
+use super::*;
+
+/// `--set KEY=VALUE`: `robot.FIELD`, `OBJECT.FIELD[.x|y|z]` (position, orientation, size,
+/// error.position, error.orientation, body.FIELD, id), `values.NAME` or a bare value name.
+pub(super) fn apply_set(raw: &mut WorldFile, set: &str) -> Result<(), Diagnostic> {
+    let bad =
+        |why: String| Diagnostic::error("bad-set", format!("cannot apply `--set {set}`: {why}"));
+    let (key, value) = set.split_once('=').ok_or_else(|| {
+        bad("expected KEY=VALUE".into())
+            .help("e.g. `--set robot.mass=2` or `--set hole.error.position.x=1.5mm`")
+    })?;
+    let value = RawNum::Text(value.trim().to_string());
+    let parts: Vec<&str> = key.trim().split('.').collect();
+    let here = || Location::UNKNOWN;
+    let num = |v: &RawNum| Spanned::new(v.clone(), here(), here());
+    let set_vec = |slot: &mut Option<Vec3>, axis: Option<&str>| -> Result<(), String> {
+        match axis {
+            None => {
+                // A whole vector as `[x, y, z]` with an optional unit after it.
+                let RawNum::Text(t) = &value else {
+                    unreachable!()
+                };
+                let (body, unit) = match t.rsplit_once(']') {
+                    Some((b, u)) => (b.trim_start_matches('['), u.trim()),
+                    None => return Err("a vector is written `[x, y, z]`".into()),
+                };
+                let items: Vec<RawNum> = body
+                    .split(',')
+                    .map(|x| RawNum::Text(format!("{}{unit}", x.trim())))
+                    .collect();
+                *slot = Some(Spanned::new(items, here(), here()));
+                Ok(())
+            }
+            Some(a) => {
+                let i = ebt_lang::params::axis_index(a)
+                    .ok_or_else(|| format!("unknown axis `{a}`"))? as usize;
+                let v = slot
+                    .get_or_insert_with(|| Spanned::new(vec![RawNum::Num(0.0); 3], here(), here()));
+                if v.value.len() != 3 {
+                    return Err("the vector does not have 3 elements".into());
+                }
+                v.value[i] = value.clone();
+                Ok(())
+            }
+        }
+    };
+    let result: Result<(), String> = match parts.as_slice() {
+        ["values", name] | [name] if !raw.objects.contains_key(*name) && *name != "robot" => {
+            // A random value set from the command line is drawn no more.
+            if raw.values.contains_key(*name) || raw.random.shift_remove(*name).is_some() {
+                raw.values.insert(name.to_string(), num(&value));
+                Ok(())
+            } else {
+                let names = raw
+                    .values
+                    .keys()
+                    .chain(raw.random.keys())
+                    .map(|k| k.as_str());
+                Err(match ebt_lang::did_you_mean(name, names) {
+                    Some(near) => format!("the world has no value `{name}`; {near}"),
+                    None => format!("the world has no value or object `{name}`"),
+                })
+            }
+        }
+        ["robot", field, rest @ ..] => {
+            let r = &mut raw.robot;
+            let slot = match *field {
+                "mass" => Some(&mut r.mass),
+                "inertia" => Some(&mut r.inertia),
+                "v_max" => Some(&mut r.v_max),
+                "a_max" => Some(&mut r.a_max),
+                "omega_max" => Some(&mut r.omega_max),
+                "alpha_max" => Some(&mut r.alpha_max),
+                "tick_rate" => Some(&mut r.tick_rate),
+                "controller_rate" => Some(&mut r.controller_rate),
+                "settle_speed" => Some(&mut r.settle_speed),
+                "settle_time" => Some(&mut r.settle_time),
+                "max_time" => Some(&mut r.max_time),
+                "tolerance" => Some(&mut r.tolerance),
+                _ => None,
+            };
+            match (slot, *field, rest) {
+                (Some(slot), _, []) => {
+                    *slot = Some(num(&value));
+                    Ok(())
+                }
+                (None, "stiffness", r2) => set_vec(&mut r.stiffness, r2.first().copied()),
+                (None, "angular_stiffness", r2) => {
+                    set_vec(&mut r.angular_stiffness, r2.first().copied())
+                }
+                _ => Err(format!(
+                    "the robot has no numeric setting `{}`",
+                    parts[1..].join(".")
+                )),
+            }
+        }
+        [object, field, rest @ ..] => match raw.objects.get_mut(*object) {
+            None => Err(format!("there is no object `{object}`")),
+            Some(o) => {
+                let o = &mut o.value;
+                match (*field, rest) {
+                    ("id", []) => {
+                        match value.as_text().and_then(|t| t.trim().parse::<i64>().ok()) {
+                            Some(id) => {
+                                o.id.value = id;
+                                Ok(())
+                            }
+                            None => Err("an id is a whole number".into()),
+                        }
+                    }
+                    ("position", r2) if r2.len() <= 1 => {
+                        set_vec(&mut o.position, r2.first().copied())
+                    }
+                    ("orientation", r2) if r2.len() <= 1 => {
+                        set_vec(&mut o.orientation, r2.first().copied())
+                    }
+                    ("size", r2) if r2.len() <= 1 => set_vec(&mut o.size, r2.first().copied()),
+                    ("error", [what, r2 @ ..]) if r2.len() <= 1 => {
+                        let e = o.error.get_or_insert(ErrorDef {
+                            position: None,
+                            orientation: None,
+                            distance: None,
+                            direction: None,
+                        });
+                        match *what {
+                            "position" => set_vec(&mut e.position, r2.first().copied()),
+                            "orientation" => set_vec(&mut e.orientation, r2.first().copied()),
+                            _ => Err(format!(
+                                "an error has a position and an orientation, not `{what}`"
+                            )),
+                        }
+                    }
+                    ("body", [what]) => match o.body.as_mut() {
+                        None => Err(format!("`{object}` has no body")),
+                        Some(b) => {
+                            let b = &mut b.value;
+                            let slot = match *what {
+                                "mass" => &mut b.mass,
+                                "friction" => &mut b.friction,
+                                "radius" => &mut b.radius,
+                                "height" => &mut b.height,
+                                "chamfer" => &mut b.chamfer,
+                                "edge_radius" => &mut b.edge_radius,
+                                "segments" => &mut b.segments,
+                                _ => {
+                                    return Err(bad(format!(
+                                        "a body has no numeric field `{what}`"
+                                    )));
+                                }
+                            };
+                            *slot = Some(num(&value));
+                            Ok(())
+                        }
+                    },
+                    _ => Err(format!(
+                        "`{object}` has no numeric field `{}`",
+                        parts[1..].join(".")
+                    )),
+                }
+            }
+        },
+        _ => Err(format!("unknown key `{key}`")),
+    };
+    result.map_err(|why| bad(why).help("keys are `robot.FIELD`, `OBJECT.position.x`, `OBJECT.error.position.x`, `values.NAME`, ... (docs/world.md)"))
+}
+

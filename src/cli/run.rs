@@ -1,0 +1,152 @@
+//! `ebt run FILE --world W`: execute the root skill against a world.
+
+use std::path::PathBuf;
+
+use ebt_sim::{Outcome as RunOutcome, RunSummary, RuntimeKind};
+
+use super::OutputFormat;
+use super::error::{Error, Exit, Outcome};
+use super::load::{build_exec, checked_root, load_world};
+use super::output::print_json;
+
+#[derive(clap::Args, Debug)]
+pub(crate) struct RunArgs {
+    /// The skill file whose root skill runs.
+    file: PathBuf,
+    /// The world file (YAML): the scene, the robot, and what the script does.
+    #[arg(long, value_name = "WORLD")]
+    world: PathBuf,
+    /// The root skill, when a file has several candidates.
+    #[arg(long, value_name = "NAME")]
+    skill: Option<String>,
+    /// Override a world value: `--set robot.mass=2`, `--set hole.error.position.x=1.5mm`.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    sets: Vec<String>,
+    /// Seed of the world's random values (the free runtime has none).
+    #[arg(long, value_name = "N", default_value_t = 0)]
+    seed: u64,
+    /// What moves the end effector.
+    #[arg(long, value_enum, default_value_t = RuntimeKind::Rapier)]
+    runtime: RuntimeKind,
+    /// Simulated seconds before the run times out (default: the world's `robot.max_time`).
+    #[arg(long, value_name = "SECONDS")]
+    max_time: Option<f64>,
+    /// Write one row per tick to OUT.csv, or OUT.jsonl for JSON lines.
+    #[arg(long, value_name = "OUT")]
+    trace: Option<PathBuf>,
+    /// Draw the run as an SVG in the manner of the paper's Fig. 8: the x, y, z error to
+    /// the goal's target and the force norm over time, the active primitives as bars.
+    #[arg(long, value_name = "OUT.svg")]
+    plot: Option<PathBuf>,
+    #[arg(long, value_enum, default_value_t = OutputFormat::Human)]
+    format: OutputFormat,
+}
+
+/// Opens the trace file in the format its extension names.
+fn open_trace(
+    path: &std::path::Path,
+) -> Result<ebt_report::Trace<std::io::BufWriter<std::fs::File>>, Error> {
+    let cannot = |e: std::io::Error| {
+        Error::invalid(format!("cannot write the trace `{}`: {e}", path.display()))
+    };
+    let file = std::fs::File::create(path).map_err(cannot)?;
+    ebt_report::Trace::new(
+        std::io::BufWriter::new(file),
+        ebt_report::TraceFormat::from_path(path),
+    )
+    .map_err(cannot)
+}
+
+pub(crate) fn run(a: &RunArgs) -> Outcome {
+    let (mut checked, root) = checked_root(&a.file, &a.skill)?;
+    let world = load_world(&a.world, &a.sets, a.seed, &mut checked)?;
+    let mut exec = build_exec(&mut checked, root, &world)?;
+    let max_time = match a.max_time {
+        Some(t) if t.is_finite() && t >= 0.0 => t,
+        Some(t) => {
+            return Err(Error::invalid(format!(
+                "--max-time must be a non-negative number of seconds, not {t}"
+            )));
+        }
+        None => world.robot.max_time,
+    };
+    let mut runtime = a
+        .runtime
+        .build(&world)
+        .map_err(|why| Error::invalid(format!("the world cannot be simulated: {why}")))?;
+    let mut trace = a.trace.as_deref().map(open_trace).transpose()?;
+    let mut write_error = None;
+    // The plot measures the error from the goal's target as the robot believes it.
+    let reference = world.goal.as_ref().map_or(nalgebra::Vector3::zeros(), |g| {
+        let mut poses = Vec::new();
+        world.poses(None, &mut poses);
+        poses[g.target].translation.vector
+    });
+    let mut recording = a.plot.as_ref().map(|_| ebt_report::Recording::default());
+    let report = ebt_sim::run(&mut exec, &world, runtime.as_mut(), max_time, &mut |row| {
+        if let Some(t) = &mut trace
+            && let Err(e) = t.row(row)
+        {
+            write_error.get_or_insert(e);
+        }
+        if let Some(r) = &mut recording {
+            r.push(row, &reference);
+        }
+    });
+    if let (Some(path), Some(r)) = (&a.plot, &recording) {
+        let title = format!(
+            "{} on {}: {} after {:.2} s",
+            a.file.display(),
+            a.world.display(),
+            report.outcome.name(),
+            report.sim_time
+        );
+        let of = if world.goal.is_some() {
+            "target"
+        } else {
+            "origin"
+        };
+        r.svg(path, &title, of).map_err(|e| {
+            Error::invalid(format!("cannot write the plot `{}`: {e}", path.display()))
+        })?;
+    }
+    if let Some(t) = trace
+        && let Err(e) = t.finish()
+    {
+        write_error.get_or_insert(e);
+    }
+    if let Some(e) = write_error {
+        return Err(Error::invalid(format!("writing the trace failed: {e}")));
+    }
+    match a.format {
+        OutputFormat::Human => {
+            let p = report.final_position;
+            println!(
+                "{}: {} after {:.3} s ({} ticks); final position [{:.4}, {:.4}, {:.4}] m; max force {:.2} N",
+                report.outcome.name(),
+                report.reason,
+                report.sim_time,
+                report.ticks,
+                p.x,
+                p.y,
+                p.z,
+                report.max_force
+            );
+            if let Some(v) = report.goal {
+                let met = if v.met { "met" } else { "not met" };
+                println!("goal {met}: {v} (true poses)");
+            }
+            for (name, when) in &report.contacts {
+                match when {
+                    Some(t) => println!("contact {name}: first at {t:.3} s"),
+                    None => println!("contact {name}: never"),
+                }
+            }
+        }
+        OutputFormat::Json => print_json(&RunSummary::new(&report, a.runtime, a.seed), false),
+    }
+    Ok(match report.outcome {
+        RunOutcome::Success => Exit::Success,
+        _ => Exit::Failed,
+    })
+}
