@@ -3,7 +3,7 @@
 /// A cooperative parallel of `n` optional motion branches plus MotionCtrl: each
 /// branch is skipped or contributes `A_F.x: 3 N` and `k.z: 500 N/m`, so the tree has
 /// 2^n combinations, and the sets of 34 branches or more saturate F_max = 100 N.
-pub fn optional_branches(n: usize) -> String {
+pub(crate) fn optional_branches(n: usize) -> String {
     let mut s =
         String::from("skill root { params { gripper: Gripper } processor: Parallel children { ");
     for i in 0..n {
@@ -21,7 +21,7 @@ pub fn optional_branches(n: usize) -> String {
 /// A tree of `nodes` instances: a cooperative parallel of branches whose guards
 /// take four Allen relations on the same zone, three of them on z (so pairs of
 /// them contradict and are pruned).
-pub fn wide_tree(nodes: usize) -> String {
+pub(crate) fn wide_tree(nodes: usize) -> String {
     let branches = (nodes - 2) / 2;
     let mut s = String::from(
         "skill root { params { gripper: Gripper, zone: Region } processor: Parallel children { ",

@@ -19,7 +19,7 @@ fn check_sizes(c: &mut Criterion) {
                     ebt_lang::check_bytes("big.skill", text.as_bytes(), &Default::default());
                 assert!(checked.is_valid());
                 checked.program.skills.len()
-            })
+            });
         });
     }
     group.finish();

@@ -39,7 +39,7 @@ fn skill(i: usize, count: usize, out: &mut String) {
 }
 
 /// A valid skill file of at least `bytes` bytes.
-pub fn generate(bytes: usize) -> String {
+pub(crate) fn generate(bytes: usize) -> String {
     let mut probe = String::new();
     skill(1000, 2000, &mut probe);
     let count = (bytes / probe.len()).max(1) + 1;

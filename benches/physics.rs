@@ -5,7 +5,7 @@
 use std::time::Instant;
 
 use ebt_motion::{Command, EeState};
-use ebt_sim::runtime::{Runtime, Sensing};
+use ebt_sim::{Runtime, Sensing};
 use nalgebra::Vector3;
 
 /// Passes steps through to rapier and keeps the commands, to replay them bare.
@@ -75,7 +75,7 @@ fn main() {
 }
 
 fn measure(s: &Scenario) {
-    let sets: Vec<String> = s.sets.iter().map(|x| x.to_string()).collect();
+    let sets: Vec<String> = s.sets.iter().map(ToString::to_string).collect();
     let text = std::fs::read_to_string(s.world).expect("run from the project root");
     let mut sources = ebt_lang::SourceMap::default();
     let file = sources.add(s.world.into(), text.clone().into());

@@ -9,7 +9,7 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Instant;
 
-use ebt_exec::{TickInput, Executor};
+use ebt_exec::{Executor, TickInput};
 use ebt_motion::{Config, EeState};
 use ebt_world::{State, World};
 use nalgebra::{Isometry3, UnitQuaternion, Vector3};
@@ -83,8 +83,7 @@ fn load(skills: &str, skill: Option<&str>) -> (Executor, World) {
     );
     let mut sources = ebt_lang::SourceMap::default();
     let file = sources.add("bench.yaml".into(), WORLD.into());
-    let world =
-        ebt_world::parse(file, WORLD, &[]).unwrap_or_else(|d| panic!("{}", d[0].message));
+    let world = ebt_world::parse(file, WORLD, &[]).unwrap_or_else(|d| panic!("{}", d[0].message));
     let root = checked.program.root.expect("a root");
     let ex = ebt_exec::build(&checked.program, root, &world)
         .unwrap_or_else(|d| panic!("{}", d[0].message));

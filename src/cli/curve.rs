@@ -21,12 +21,8 @@ pub(crate) struct CurveArgs {
 
 /// Reads a sweep result back with the types `ebt sweep` wrote it with.
 fn read(path: &Path) -> Result<SweepResult, Error> {
-    let bad = |why: String| {
-        Error::invalid(format!(
-            "`{}` is not a sweep result: {why}",
-            path.display()
-        ))
-    };
+    let bad =
+        |why: String| Error::invalid(format!("`{}` is not a sweep result: {why}", path.display()));
     let text = std::fs::read_to_string(path).map_err(|e| bad(e.to_string()))?;
     let sweep: SweepResult = serde_json::from_str(&text)
         .map_err(|e| bad(format!("{e} (write it with `ebt sweep --format json`)")))?;
@@ -38,7 +34,10 @@ fn read(path: &Path) -> Result<SweepResult, Error> {
         .iter()
         .find(|b| !(b.from.is_finite() && b.to.is_finite()))
     {
-        return Err(bad(format!("a bin's edges are not finite: {} .. {}", b.from, b.to)));
+        return Err(bad(format!(
+            "a bin's edges are not finite: {} .. {}",
+            b.from, b.to
+        )));
     }
     Ok(sweep)
 }
@@ -73,11 +72,7 @@ pub(crate) fn run(a: &CurveArgs) -> Outcome {
         } else {
             sweep.key
         };
-        curves.push(ebt_report::Curve {
-            label,
-            key,
-            bins,
-        });
+        curves.push(ebt_report::Curve { label, key, bins });
     }
     ebt_report::curves(&a.out, &a.title, &curves)
         .map_err(|e| Error::invalid(format!("cannot write `{}`: {e}", a.out.display())))?;

@@ -9,7 +9,10 @@ use super::error::Error;
 use super::output::{plural, print_diagnostics};
 
 /// Checks a skill file and finds its root.
-pub(crate) fn checked_root(file: &Path, skill: &Option<String>) -> Result<(Checked, SkillId), Error> {
+pub(crate) fn checked_root(
+    file: &Path,
+    skill: &Option<String>,
+) -> Result<(Checked, SkillId), Error> {
     let checked = ebt_lang::check_path(
         file,
         &ebt_lang::Options {

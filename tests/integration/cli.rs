@@ -185,7 +185,7 @@ fn use_shares_skills_between_files() {
 }
 
 /// A fresh directory under the target directory, for files a test writes.
-pub fn tempdir() -> std::path::PathBuf {
+pub(crate) fn tempdir() -> std::path::PathBuf {
     use std::sync::atomic::{AtomicUsize, Ordering};
     static N: AtomicUsize = AtomicUsize::new(0);
     let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!(

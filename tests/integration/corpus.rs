@@ -91,7 +91,7 @@ fn every_broken_world_is_refused_at_its_line_and_column() {
             "tests/integration/world_corpus/{}",
             path.file_name().unwrap().to_string_lossy()
         );
-        let run = crate::run::ebt_in(&dir, &["check", "skills/insert.skill", "--world", &rel]);
+        let run = ebt_in(&dir, &["check", "skills/insert.skill", "--world", &rel]);
         assert_eq!(run.code, 2, "{rel} must be refused:\n{}", run.stderr);
         let located = run.stderr.lines().any(|l| l.contains(&format!("[{rel}:")));
         assert!(
@@ -100,7 +100,7 @@ fn every_broken_world_is_refused_at_its_line_and_column() {
             run.stderr
         );
         insta::assert_snapshot!(run.stderr);
-        let run = crate::run::ebt_in(&dir, &["run", "skills/insert.skill", "--world", &rel]);
+        let run = ebt_in(&dir, &["run", "skills/insert.skill", "--world", &rel]);
         assert_eq!(run.code, 2, "run refuses {rel} too");
     });
     assert!(count >= 10);

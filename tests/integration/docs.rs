@@ -35,7 +35,7 @@ fn blocks() -> Vec<Block> {
                             body: String::new(),
                             doc: doc.clone(),
                             line: i + 1,
-                        })
+                        });
                     }
                 }
             } else if let Some(b) = &mut open {

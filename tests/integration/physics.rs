@@ -76,17 +76,16 @@ fn the_belief_drives_the_skills_and_the_truth_the_contacts() {
 }
 
 /// The contact runtime of a world with a rod on a hinge, and the rod's index.
-pub fn hinged(yaml: &str) -> (ebt_sim::Rapier, usize) {
+pub(crate) fn hinged(yaml: &str) -> (ebt_sim::Rapier, usize) {
     let mut sources = ebt_lang::SourceMap::default();
     let file = sources.add("hinged.yaml".into(), yaml.to_string().into());
-    let world =
-        ebt_world::parse(file, yaml, &[]).unwrap_or_else(|d| panic!("{}", d[0].message));
+    let world = ebt_world::parse(file, yaml, &[]).unwrap_or_else(|d| panic!("{}", d[0].message));
     let rt = ebt_sim::Rapier::new(&world).unwrap();
     (rt, world.find("rod").unwrap())
 }
 
 /// One 1 ms step with the end effector left alone.
-pub fn idle(rt: &mut ebt_sim::Rapier) {
+pub(crate) fn idle(rt: &mut ebt_sim::Rapier) {
     use ebt_sim::Runtime;
     let hold = ebt_motion::Command {
         force: nalgebra::Vector3::zeros(),

@@ -4,19 +4,19 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 /// The project's root: tests refer to `skills/` and `tests/integration/corpus/` from it.
-pub fn root() -> PathBuf {
+pub(crate) fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
 /// The result of one run of `ebt`.
-pub struct Run {
+pub(crate) struct Run {
     pub code: i32,
     pub stdout: String,
     pub stderr: String,
 }
 
 /// Runs `ebt ARGS` in `dir`, without colour, and waits for it.
-pub fn ebt_in(dir: &Path, args: &[&str]) -> Run {
+pub(crate) fn ebt_in(dir: &Path, args: &[&str]) -> Run {
     let out: Output = Command::new(env!("CARGO_BIN_EXE_ebt"))
         .args(args)
         .current_dir(dir)
@@ -34,13 +34,13 @@ pub fn ebt_in(dir: &Path, args: &[&str]) -> Run {
 }
 
 /// Runs `ebt ARGS` from the project's root.
-pub fn ebt(args: &[&str]) -> Run {
+pub(crate) fn ebt(args: &[&str]) -> Run {
     ebt_in(&root(), args)
 }
 
 /// Runs `ebt ARGS` (a `--format json` command) from the project's root: its exit
 /// code and its JSON document. Invalid input (exit 2) fails the test.
-pub fn ebt_json(args: &[&str]) -> (i32, serde_json::Value) {
+pub(crate) fn ebt_json(args: &[&str]) -> (i32, serde_json::Value) {
     let r = ebt(args);
     assert_ne!(r.code, 2, "ebt {}: {}", args.join(" "), r.stderr);
     let doc = serde_json::from_str(&r.stdout)

@@ -1,7 +1,7 @@
 //! docs/semantics.md, row by row: each processor's truth table, memory, pre- and
 //! post-conditions, the blackboard and contributions, ticked through the library.
 
-use ebt_exec::{TickInput, Executor, BlackboardValue, Status};
+use ebt_exec::{BlackboardValue, Executor, Status, TickInput};
 use ebt_motion::EeState;
 use ebt_world::{State, World};
 use nalgebra::{UnitQuaternion, Vector3};
@@ -48,8 +48,8 @@ impl Tree {
         assert!(errors.is_empty(), "{errors:?}");
         let mut sources = ebt_lang::SourceMap::default();
         let file = sources.add("w.yaml".into(), world.into());
-        let world = ebt_world::parse(file, world, &[])
-            .unwrap_or_else(|d| panic!("{:?}", d[0].message));
+        let world =
+            ebt_world::parse(file, world, &[]).unwrap_or_else(|d| panic!("{:?}", d[0].message));
         let ex = ebt_exec::build(&checked.program, checked.program.root.unwrap(), &world)
             .unwrap_or_else(|d| panic!("{}", d[0].message));
         let state = State::new(&world);

@@ -6,7 +6,7 @@ use crate::run::{ebt, ebt_json};
 fn world(yaml: &str, sets: &[&str], seed: u64) -> Result<ebt_world::World, String> {
     let mut sources = ebt_lang::SourceMap::default();
     let file = sources.add("w.yaml".into(), yaml.to_string().into());
-    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+    let sets: Vec<String> = sets.iter().map(ToString::to_string).collect();
     ebt_world::parse_seeded(file, yaml, &sets, seed).map_err(|d| d[0].message.clone())
 }
 

@@ -15,18 +15,16 @@
 //! | without a world | [`stand_in_world`]: objects for every parameter, so a tree builds |
 
 mod analysis;
+mod describe;
+mod prune;
 mod report;
 mod safety;
 mod zdd;
 
-pub use analysis::{
-    Analysis, Combination, MergedConfig, OscillationReport, Overlap, Pruned, analyse, describe,
-    stand_in_world,
-};
+pub use analysis::{Analysis, Pruned, analyse, stand_in_world};
+pub use describe::{Combination, MergedConfig, OscillationReport, Overlap, describe};
 pub use report::{
     CombinationReport, Count, EnumerationReport, PrunedReport, SafetyReport, SetSafety,
 };
-pub use safety::{
-    Delta, Summary, Violation, ViolationDetail, ViolationReport, deltas, summarise,
-};
+pub use safety::{Delta, Summary, Violation, ViolationDetail, ViolationReport, deltas, summarise};
 pub use zdd::{Id, Zdd};

@@ -4,7 +4,7 @@ use std::collections::BTreeMap;
 
 use serde::Serialize;
 
-use crate::analysis::{Combination, MergedConfig, Overlap};
+use crate::describe::{Combination, MergedConfig, Overlap};
 use crate::safety::{Summary, ViolationReport};
 
 /// The whole enumeration: the count, the sets listed, the safety summary, what was pruned.
@@ -70,7 +70,11 @@ impl From<&Combination> for CombinationReport {
             overlaps: c.overlaps.clone(),
             safety: SetSafety {
                 ok: c.violations.is_empty(),
-                violations: c.violations.iter().map(|v| v.report()).collect(),
+                violations: c
+                    .violations
+                    .iter()
+                    .map(super::safety::Violation::report)
+                    .collect(),
             },
         }
     }

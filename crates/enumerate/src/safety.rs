@@ -10,31 +10,13 @@ use std::collections::HashMap;
 use serde::Serialize;
 
 use super::zdd::{EMPTY, Id, UNIT, Zdd};
-use ebt_exec::{Executor, NodeKind, BlackboardValue, Input};
+use ebt_exec::{BlackboardValue, Executor, Input, NodeKind};
 use ebt_lang::params::MgParam;
 use ebt_world::Robot;
 
 /// Slots of the abstract state: k (0-2), kappa (3-5), c_F (6-8), c_T (9-11),
 /// v_max, a_max, omega_max, alpha_max (12-15).
 const SLOTS: usize = 16;
-const NAMES: [&str; SLOTS] = [
-    "k.x",
-    "k.y",
-    "k.z",
-    "kappa.x",
-    "kappa.y",
-    "kappa.z",
-    "c_F.x",
-    "c_F.y",
-    "c_F.z",
-    "c_T.x",
-    "c_T.y",
-    "c_T.z",
-    "v_max",
-    "a_max",
-    "omega_max",
-    "alpha_max",
-];
 
 /// What one contribution sets of the safety-relevant parameters.
 #[derive(Clone, Debug, Default)]
@@ -46,7 +28,7 @@ pub struct Delta {
 
 /// The safety-relevant part of a merged configuration (values by their bits, so it hashes).
 #[derive(Clone, Debug, Default, PartialEq, Eq, Hash)]
-pub struct Merged {
+pub(crate) struct Merged {
     slots: [Option<u64>; SLOTS],
     amp_f: [u64; 3],
     amp_t: [u64; 3],
@@ -55,7 +37,7 @@ pub struct Merged {
 impl Merged {
     /// Adds a contribution that comes *before* everything already merged: it sets
     /// only what later ones did not, and its oscillations add.
-    pub fn add_earlier(&self, d: &Delta) -> Merged {
+    pub(crate) fn add_earlier(&self, d: &Delta) -> Merged {
         let mut m = self.clone();
         for &(s, v) in &d.sets {
             m.slots[s].get_or_insert(v.to_bits());
@@ -195,7 +177,7 @@ pub enum ViolationDetail {
 }
 
 /// The verdicts on one merged configuration.
-pub fn check(m: &Merged, robot: &Robot) -> Vec<Violation> {
+pub(crate) fn check(m: &Merged, robot: &Robot) -> Vec<Violation> {
     let mut out = Vec::new();
     let v_max = m.get(12, robot.v_max);
     let a_max = m.get(13, robot.a_max);
@@ -315,10 +297,10 @@ pub fn deltas(ex: &Executor) -> HashMap<u32, Delta> {
                 (None, MgParam::MaxAngularVelocity) => d.sets.push((14, v[0])),
                 (None, MgParam::MaxAngularAcceleration) => d.sets.push((15, v[0])),
                 (None, MgParam::ForceAmplitude) => {
-                    axes.iter().for_each(|&a| d.amp_f[a] = v[a].abs())
+                    axes.iter().for_each(|&a| d.amp_f[a] = v[a].abs());
                 }
                 (None, MgParam::TorqueAmplitude) => {
-                    axes.iter().for_each(|&a| d.amp_t[a] = v[a].abs())
+                    axes.iter().for_each(|&a| d.amp_t[a] = v[a].abs());
                 }
                 _ => {}
             }
@@ -329,7 +311,7 @@ pub fn deltas(ex: &Executor) -> HashMap<u32, Delta> {
 }
 
 /// The merged state of one set (its members in tick order).
-pub fn merge(set: &[u32], deltas: &HashMap<u32, Delta>) -> Merged {
+pub(crate) fn merge(set: &[u32], deltas: &HashMap<u32, Delta>) -> Merged {
     set.iter()
         .rev()
         .fold(Merged::default(), |m, v| m.add_earlier(&deltas[v]))

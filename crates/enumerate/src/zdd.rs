@@ -8,8 +8,8 @@
 use std::collections::HashMap;
 
 pub type Id = u32;
-pub const EMPTY: Id = 0;
-pub const UNIT: Id = 1;
+pub(crate) const EMPTY: Id = 0;
+pub(crate) const UNIT: Id = 1;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 struct Node {

@@ -8,17 +8,17 @@
 use std::collections::HashMap;
 
 use crate::executor::*;
-use ebt_lang::{Cmp, Processor};
-use ebt_world::World;
 use ebt_lang::{
-    self, Binding, SkillBody, BuiltinKind, Child, CondKind, Literal, Operand, ParamType, Program,
+    self, Binding, BuiltinKind, Child, CondKind, Literal, Operand, ParamType, Program, SkillBody,
     SkillId,
 };
+use ebt_lang::{Cmp, Processor};
 use ebt_lang::{Diagnostic, Span};
+use ebt_world::World;
 use ebt_world::{Edge, PropValue};
 
 /// More instances than this are refused: a DAG of shared skills can expand exponentially.
-pub const MAX_INSTANCES: usize = 1_000_000;
+pub(crate) const MAX_INSTANCES: usize = 1_000_000;
 
 /// A condition that only depends on the grounding; decided once objects are known.
 #[derive(Clone, Debug)]
@@ -247,7 +247,9 @@ impl Builder<'_> {
     /// The slot of blackboard key `name`, created on first use.
     fn key(&mut self, name: &str, kind: &ParamType, span: Span) -> u32 {
         if let Some(&s) = self.keys.get(name) {
-            if let (BlackboardValue::Unset, ParamType::Value(lit)) = (self.blackboard[s as usize], kind) {
+            if let (BlackboardValue::Unset, ParamType::Value(lit)) =
+                (self.blackboard[s as usize], kind)
+            {
                 self.blackboard[s as usize] = self.slot_value(lit);
             }
             return s;
@@ -256,7 +258,9 @@ impl Builder<'_> {
         self.keys.insert(name.to_string(), s);
         self.key_names.push(name.to_string());
         let (object, initial) = match kind {
-            ParamType::Object { ty, label } => (Some((ty.clone(), label.clone())), BlackboardValue::Unset),
+            ParamType::Object { ty, label } => {
+                (Some((ty.clone(), label.clone())), BlackboardValue::Unset)
+            }
             ParamType::Value(lit) => (None, self.slot_value(lit)),
         };
         self.key_info.push(KeyInfo { object, span });

@@ -1,15 +1,14 @@
 //! The instance tree and its state: nodes, guards, the blackboard, and the executor that ticks them.
 
-
 use nalgebra::Vector3;
 
 use crate::{build, tick};
 
 use ebt_lang::allen::{Allen, Axis};
-use ebt_lang::{Cmp, Processor};
-use ebt_motion::{Config, EeState, Oscillation};
 use ebt_lang::params::MgParam;
 use ebt_lang::sensed::Sensed;
+use ebt_lang::{Cmp, Processor};
+use ebt_motion::{Config, EeState, Oscillation};
 use ebt_world::{State, World};
 
 /// What a node returns to its parent.
@@ -234,7 +233,12 @@ fn object(v: Input, bb: &[BlackboardValue]) -> Option<usize> {
 }
 
 /// Applies one contribution's settings to the configuration being merged.
-fn merge_one(settings: &[ResolvedSetting], bb: &[BlackboardValue], ctx: &TickInput, out: &mut Config) {
+fn merge_one(
+    settings: &[ResolvedSetting],
+    bb: &[BlackboardValue],
+    ctx: &TickInput,
+    out: &mut Config,
+) {
     // This contribution's excitation, per axis: amplitude, frequency, phase.
     let mut force = [(0.0, 0.0, 0.0); 3];
     let mut torque = [(0.0, 0.0, 0.0); 3];
@@ -290,7 +294,7 @@ fn merge_one(settings: &[ResolvedSetting], bb: &[BlackboardValue], ctx: &TickInp
                         Some(a)
                     },
                     x,
-                )
+                );
             }),
         }
     }
@@ -319,10 +323,7 @@ fn merge_one(settings: &[ResolvedSetting], bb: &[BlackboardValue], ctx: &TickInp
 /// `ebt check --world`: the diagnostics of grounding the program in `world`, without running it.
 /// A program with a root is expanded and grounded; a library's object parameters must
 /// each find an object of their type.
-pub fn ground_check(
-    program: &ebt_lang::Program,
-    world: &World,
-) -> Vec<ebt_lang::Diagnostic> {
+pub fn ground_check(program: &ebt_lang::Program, world: &World) -> Vec<ebt_lang::Diagnostic> {
     use ebt_lang::ParamType;
     match program.root {
         Some(root) => build(program, root, world).err().unwrap_or_default(),

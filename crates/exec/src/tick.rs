@@ -4,7 +4,6 @@
 
 use crate::executor::*;
 use ebt_lang::{Cmp, Processor};
-use ebt_world::World;
 
 fn holds(c: &Guard, ex: &Executor, ctx: &TickInput) -> bool {
     let v = match &c.cond {
@@ -58,7 +57,7 @@ fn all_hold(conds: &[Guard], ex: &Executor, ctx: &TickInput) -> bool {
 }
 
 /// Ticks node `n` and returns its status.
-pub fn node(ex: &mut Executor, n: u32, ctx: &TickInput) -> Status {
+pub(crate) fn node(ex: &mut Executor, n: u32, ctx: &TickInput) -> Status {
     let i = n as usize;
     ex.counts[i] += 1;
     if !ex.mem.running[i] && !all_hold(&ex.nodes[i].pre, ex, ctx) {
@@ -102,7 +101,7 @@ pub fn node(ex: &mut Executor, n: u32, ctx: &TickInput) -> Status {
             if !ex.mem.running[i] {
                 ex.mem.started[i] = ctx.t;
             }
-            let d = crate::executor::num(*d, &ex.blackboard).unwrap_or(0.0);
+            let d = num(*d, &ex.blackboard).unwrap_or(0.0);
             // Succeeds on the first tick at which `d` has passed since it started: what its
             // running ancestors contribute meanwhile stays in force for exactly `d`
             // (Wait(5 s) at 20 Hz: 100 tick periods, ticked 101 times).
@@ -135,7 +134,7 @@ fn reset(ex: &mut Executor, i: usize) {
 
 /// Stops node `n` and every node below it: their memory is cleared and their
 /// contributions end with them. Subtrees are contiguous in preorder, so this is a loop.
-pub fn halt(ex: &mut Executor, n: u32) {
+pub(crate) fn halt(ex: &mut Executor, n: u32) {
     for i in n as usize..ex.nodes[n as usize].end as usize {
         ex.mem.running[i] = false;
         ex.mem.index[i] = 0;

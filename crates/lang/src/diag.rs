@@ -1,7 +1,7 @@
 //! Diagnostics: source files, spans, and the errors and warnings that point into them.
 //!
 //! The library only builds [`Diagnostic`]s; the CLI renders them, through miette
-//! for people ([`render_human`]) or as one JSON document for tools ([`to_json`]).
+//! for people ([`render_human`]) or as one JSON document for tools ([`DiagnosticReport`]).
 
 use std::fmt;
 use std::sync::Arc;
@@ -211,7 +211,7 @@ impl Diagnostic {
 /// Orders diagnostics by file and position (errors before warnings at one place),
 /// and shortens names quoted in their texts, so that a 200,000-character
 /// identifier does not make a 200,000-character message.
-pub fn finish(diags: &mut [Diagnostic]) {
+pub(crate) fn finish(diags: &mut [Diagnostic]) {
     diags.sort_by_key(|d| {
         let at = d.primary().map(|l| (l.span.file, l.span.start));
         (at, d.severity)
@@ -329,7 +329,7 @@ fn render_excerpt(sources: &SourceMap, diag: &Diagnostic) -> String {
         }
         let before: String = file.text[from..start].escape_debug().collect();
         let marked: String = file.text[start..to].escape_debug().collect();
-        let _ = std::fmt::Write::write_fmt(
+        let _ = fmt::Write::write_fmt(
             &mut out,
             format_args!(
                 "  --> {}:{line}:{col}\n   | …{before}{marked}…\n   |  {}{} {}\n",

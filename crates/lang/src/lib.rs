@@ -29,8 +29,8 @@ pub use check::program::{
 };
 pub use check::{CheckReport, Checked, FileReport, Options, check, check_bytes, check_path};
 pub use diag::{
-    Diagnostic, DiagnosticReport, FileId, Label, LabelReport, Place, Severity, SourceFile, SourceMap, Span, Style,
-    render_human,
+    Diagnostic, DiagnosticReport, FileId, Label, LabelReport, Place, Severity, SourceFile,
+    SourceMap, Span, Style, render_human,
 };
 pub use suggest::{closest, did_you_mean};
 pub use syntax::{Loaded, MAX_FILE_BYTES, ast, load, load_str};

@@ -14,4 +14,4 @@ mod tree;
 
 pub use plot::{Curve, CurveBin, PlotError, Recording, curves};
 pub use trace::{COLUMNS, Trace, TraceFormat};
-pub use tree::{MAX_DEPTH_LIMIT, dot as tree_dot, ascii as tree_text};
+pub use tree::{MAX_DEPTH_LIMIT, ascii as tree_text, dot as tree_dot};

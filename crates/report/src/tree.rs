@@ -5,7 +5,7 @@
 use std::collections::HashSet;
 use std::fmt::Write;
 
-use ebt_lang::{SkillBody, Builtin, Child, Program, Skill, SkillId};
+use ebt_lang::{Builtin, Child, Program, Skill, SkillBody, SkillId};
 use ebt_lang::{SourceMap, Span};
 
 /// Deeper levels than this are summarised, so that the output stays linear in the tree's size.

@@ -13,9 +13,7 @@ mod run;
 mod runtime;
 mod sweep;
 
-pub use reports::{
-    BinResult, ContactCount, FailureResult, GoalSummary, RunSummary, SweepResult,
-};
+pub use reports::{BinResult, ContactCount, FailureResult, GoalSummary, RunSummary, SweepResult};
 pub use run::{Outcome, Report, Row, run};
 pub use runtime::{Free, Rapier, Runtime, RuntimeKind, SceneError, Sensing};
 pub use sweep::{Bin, Failed, Plan, SweepError, sweep, template, trial_seed};

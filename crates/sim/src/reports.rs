@@ -102,6 +102,7 @@ pub struct BinResult {
     /// Trials that succeeded (root and goal).
     pub successes: usize,
     /// Trials that timed out.
+    #[serde(default)]
     pub timeouts: usize,
     /// Per contact monitor: trials in which the pair touched, and how many of those succeeded.
     #[serde(default)]

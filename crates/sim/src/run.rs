@@ -4,10 +4,10 @@
 use nalgebra::{Isometry3, Translation3, Vector3};
 use serde::{Deserialize, Serialize};
 
-use ebt_exec::{TickInput, Executor, Status};
-use ebt_motion::{self, Config, EeState};
 use crate::runtime::Runtime;
+use ebt_exec::{Executor, Status, TickInput};
 use ebt_lang::sensed;
+use ebt_motion::{self, Config, EeState};
 use ebt_world::{ScriptKind, State, Verdict, World};
 
 /// How a run ended.

@@ -5,13 +5,12 @@
 
 use rayon::prelude::*;
 
-use ebt_lang::{Program, SkillId};
-use ebt_lang::{Diagnostic, FileId};
-use ebt_exec::Executor;
-use ebt_world::random::{splitmix, unit};
-use crate::runtime::{RuntimeKind, SceneError};
 use crate::run::{self, Outcome};
-
+use crate::runtime::{RuntimeKind, SceneError};
+use ebt_exec::Executor;
+use ebt_lang::{Diagnostic, FileId};
+use ebt_lang::{Program, SkillId};
+use ebt_world::random::{splitmix, unit};
 
 pub struct Plan<'a> {
     pub program: &'a Program,
@@ -103,8 +102,7 @@ fn trial(plan: &Plan, value: f64, seed: u64) -> Result<run::Report, SweepError> 
     let world = ebt_world::parse_seeded(plan.world_file, plan.world_text, &sets, seed)
         .map_err(SweepError::world)?;
     // Each trial expands its own executor: it is cheap, and executors stay single-threaded.
-    let mut exec =
-        ebt_exec::build(plan.program, plan.root, &world).map_err(SweepError::world)?;
+    let mut exec = ebt_exec::build(plan.program, plan.root, &world).map_err(SweepError::world)?;
     let mut runtime = plan.runtime.build(&world).map_err(SweepError::Scene)?;
     let max_time = plan.max_time.unwrap_or(world.robot.max_time);
     Ok(run::run(

@@ -6,11 +6,10 @@
 //! only a physics runtime reads the *truth*, the belief composed with each
 //! object's perception error.
 
-
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 
-use ebt_lang::allen::{Allen, Axis};
 use ebt_lang::Span;
+use ebt_lang::allen::{Allen, Axis};
 
 /// A pose relative to the parent's frame.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -5,8 +5,8 @@
 //! never reached, and parameters that one blackboard key would carry with two types.
 
 mod decl;
-mod report;
 pub(crate) mod program;
+mod report;
 
 use std::collections::HashMap;
 
@@ -335,13 +335,14 @@ fn blackboard_types(p: &Program, reached: &[bool], diags: &mut Vec<Diagnostic>) 
 fn key_type(kind: &ParamType) -> String {
     match kind {
         ParamType::Object { ty, .. } => format!("an object of type {ty}"),
-        ParamType::Value(Literal::Number { dim, .. }) => {
-            dim.map(|d| d.describe()).unwrap_or("a number".into())
-        }
+        ParamType::Value(Literal::Number { dim, .. }) => dim
+            .map(super::vocab::units::Dim::describe)
+            .unwrap_or("a number".into()),
         ParamType::Value(Literal::Vector { dim, .. }) => {
             format!(
                 "a vector of {}",
-                dim.map(|d| d.describe()).unwrap_or("numbers".into())
+                dim.map(super::vocab::units::Dim::describe)
+                    .unwrap_or("numbers".into())
             )
         }
         ParamType::Value(Literal::Str(_)) => "a string".into(),

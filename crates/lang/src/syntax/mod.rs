@@ -4,9 +4,11 @@
 //! and syntax diagnostics.
 
 pub mod ast;
+mod builder;
 mod parser;
+mod pest_error;
 
-pub use parser::{MAX_NESTING, parse};
+pub(crate) use parser::parse;
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;

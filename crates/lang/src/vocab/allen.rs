@@ -112,11 +112,11 @@ impl Allen {
     pub fn between(x: (f64, f64), y: (f64, f64), tol: f64) -> Allen {
         let cmp = |a: f64, b: f64| {
             if (a - b).abs() <= tol {
-                Ordering::Equal
+                Equal
             } else if a < b {
-                Ordering::Less
+                Less
             } else {
-                Ordering::Greater
+                Greater
             }
         };
         use Ordering::*;

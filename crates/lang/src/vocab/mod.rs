@@ -3,6 +3,7 @@
 //! generator's parameters).
 
 pub mod allen;
+pub(crate) mod builtins;
 pub mod params;
 pub mod sensed;
 pub mod units;

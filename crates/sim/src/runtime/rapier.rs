@@ -144,10 +144,9 @@ fn bore(
                 pts.push(Vector::new(r * c, r * s, z));
             }
         }
-        let hull = SharedShape::convex_hull(&pts)
-            .ok_or_else(|| SceneError::DegenerateWedge {
-                object: name.to_string(),
-            })?;
+        let hull = SharedShape::convex_hull(&pts).ok_or_else(|| SceneError::DegenerateWedge {
+            object: name.to_string(),
+        })?;
         parts.push((Isometry3::identity(), hull));
     }
     // The corners of the block outside the ring's circle.
@@ -428,7 +427,7 @@ impl Runtime for Rapier {
                 && self
                     .world
                     .contact_pair(ca, cb)
-                    .is_some_and(|p| p.has_any_active_contact())
+                    .is_some_and(ContactPair::has_any_active_contact)
             {
                 self.touched[k] = Some(self.t);
             }

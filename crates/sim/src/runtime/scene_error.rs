@@ -71,7 +71,10 @@ impl fmt::Display for SceneError {
                 write!(f, "`{object}`'s bore wedge is degenerate")
             }
             SceneError::JointNeedsBodies { parent, child } => {
-                write!(f, "the joint between `{parent}` and `{child}` needs both bodies")
+                write!(
+                    f,
+                    "the joint between `{parent}` and `{child}` needs both bodies"
+                )
             }
         }
     }

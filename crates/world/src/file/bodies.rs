@@ -201,4 +201,3 @@ pub(super) fn pose(position: Vector3<f64>, rpy: Vector3<f64>) -> Pose {
         orientation: UnitQuaternion::from_euler_angles(rpy.x, rpy.y, rpy.z),
     }
 }
-

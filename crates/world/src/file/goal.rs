@@ -94,5 +94,4 @@ impl Validator<'_> {
             b,
         })
     }
-
 }

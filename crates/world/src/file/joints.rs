@@ -99,5 +99,4 @@ impl Validator<'_> {
             phase,
         })
     }
-
 }

@@ -8,7 +8,7 @@ use nalgebra::{UnitQuaternion, Vector3};
 use serde::Deserialize;
 use serde_saphyr::{Location, Spanned};
 
-use ebt_lang::units::{self, Dim};
+use ebt_lang::units::Dim;
 use ebt_lang::{Diagnostic, FileId, SourceMap, Span};
 
 use crate::model::*;
@@ -26,12 +26,12 @@ mod validate;
 mod values;
 mod yaml_span;
 
-pub use quantity::{QuantityError, parse_quantity};
+use bodies::pose;
 use overrides::apply_set;
+pub use quantity::{QuantityError, parse_quantity};
 use schema::*;
 use validate::Validator;
 use yaml_span::{span_of, yaml_error};
-use bodies::{length, pose};
 
 /// Loads, overrides and validates a world file, drawing its random values from
 /// `seed`; errors carry the file's positions.
@@ -51,14 +51,11 @@ pub fn load(
             )]);
         }
     };
-    let text = match String::from_utf8(bytes) {
-        Ok(t) => t,
-        Err(_) => {
-            return Err(vec![
-                Diagnostic::error("not-utf8", format!("`{name}` is not UTF-8 text"))
-                    .help("a world file is YAML text"),
-            ]);
-        }
+    let Ok(text) = String::from_utf8(bytes) else {
+        return Err(vec![
+            Diagnostic::error("not-utf8", format!("`{name}` is not UTF-8 text"))
+                .help("a world file is YAML text"),
+        ]);
     };
     let file = sources.add(name, text.clone().into());
     parse_seeded(file, &text, sets, seed)
@@ -104,4 +101,3 @@ pub fn parse_seeded(
         Err(v.diags)
     }
 }
-

@@ -4,7 +4,11 @@ use super::*;
 
 impl Validator<'_> {
     /// The `objects:` section: ids, parents (a tree), relations, sizes, poses, errors, bodies, properties.
-    pub(super) fn objects(&mut self, raw: &WorldFile, index: &IndexMap<&str, usize>) -> Vec<Object> {
+    pub(super) fn objects(
+        &mut self,
+        raw: &WorldFile,
+        index: &IndexMap<&str, usize>,
+    ) -> Vec<Object> {
         let mut objects = Vec::with_capacity(raw.objects.len());
         let mut ids: std::collections::HashMap<i64, &Location> = Default::default();
         for (name, def) in &raw.objects {
@@ -39,8 +43,7 @@ impl Validator<'_> {
                 Some(p) => match index.get(p.value.as_str()) {
                     Some(&i) => Some(i),
                     None => {
-                        let near =
-                            ebt_lang::did_you_mean(&p.value, index.keys().copied());
+                        let near = ebt_lang::did_you_mean(&p.value, index.keys().copied());
                         self.err(
                             &p.referenced,
                             "missing-parent",

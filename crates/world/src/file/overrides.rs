@@ -57,7 +57,7 @@ pub(super) fn apply_set(raw: &mut WorldFile, set: &str) -> Result<(), Diagnostic
                     .values
                     .keys()
                     .chain(raw.random.keys())
-                    .map(|k| k.as_str());
+                    .map(String::as_str);
                 Err(match ebt_lang::did_you_mean(name, names) {
                     Some(near) => format!("the world has no value `{name}`; {near}"),
                     None => format!("the world has no value or object `{name}`"),
@@ -165,4 +165,3 @@ pub(super) fn apply_set(raw: &mut WorldFile, set: &str) -> Result<(), Diagnostic
     };
     result.map_err(|why| bad(why).help("keys are `robot.FIELD`, `OBJECT.position.x`, `OBJECT.error.position.x`, `values.NAME`, ... (docs/world.md)"))
 }
-

@@ -47,6 +47,6 @@ pub fn parse_quantity(text: &str) -> Result<(f64, Option<Dim>), QuantityError> {
         return Ok((number, None));
     }
     let (factor, dim) =
-        units::parse_unit(unit).map_err(|e| QuantityError::UnknownUnit(e.word.to_string()))?;
+        units::parse_unit(unit).map_err(|e| QuantityError::UnknownUnit(e.word.clone()))?;
     Ok((number * factor, Some(dim)))
 }

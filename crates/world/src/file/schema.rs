@@ -5,7 +5,7 @@ use super::*;
 /// A number as written: SI, or a string with a unit.
 #[derive(Deserialize, Debug, Clone)]
 #[serde(untagged)]
-pub enum RawNum {
+pub(super) enum RawNum {
     Num(f64),
     Text(String),
 }
@@ -155,4 +155,3 @@ pub(super) struct EventDef {
     pub(super) property: Option<String>,
     pub(super) value: Option<Num>,
 }
-

@@ -4,7 +4,11 @@ use super::*;
 
 impl Validator<'_> {
     /// The `script:` section: the free runtime's disturbances and sensed values.
-    pub(super) fn script(&mut self, raw: &WorldFile, index: &IndexMap<&str, usize>) -> Vec<ScriptEvent> {
+    pub(super) fn script(
+        &mut self,
+        raw: &WorldFile,
+        index: &IndexMap<&str, usize>,
+    ) -> Vec<ScriptEvent> {
         let mut script = Vec::new();
         for ev in &raw.script {
             let e = &ev.value;
@@ -19,7 +23,7 @@ impl Validator<'_> {
                     torque: self.vec3(t, Dim::TORQUE, "script.torque", Vector3::zeros()),
                 },
                 (None, None, Some(o), Some(p), Some(v)) => {
-                    match self.object_index(o, &index, "the script", "missing-object") {
+                    match self.object_index(o, index, "the script", "missing-object") {
                         Some(i) => {
                             let dim = ebt_lang::sensed::dimension(p).unwrap_or(Dim::NONE);
                             let value = match &v.value {

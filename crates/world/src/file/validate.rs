@@ -162,5 +162,4 @@ impl Validator<'_> {
         world.monitors = monitors;
         world
     }
-
 }

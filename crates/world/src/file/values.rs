@@ -72,5 +72,4 @@ impl Validator<'_> {
             self.values.push((k.clone(), x, dim));
         }
     }
-
 }

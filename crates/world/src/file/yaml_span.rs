@@ -34,4 +34,3 @@ pub(super) fn span_of(file: FileId, text: &str, loc: &Location) -> Span {
     let start = (start + col.saturating_sub(1)).min(text.len());
     Span::new(file, start, (start + 1).min(text.len()))
 }
-

@@ -1,0 +1,274 @@
+//! Children: calls of skills and built-ins, bindings of their parameters, `Wait`, operands.
+
+use super::*;
+
+impl Resolver<'_, '_> {
+    pub(super) fn child(&mut self, call: &ast::Call, params: &[Param]) -> Option<Child> {
+        let name = call.name.text.as_str();
+        if BUILTINS.contains(&name) {
+            return self.builtin_call(call, params).map(Child::Builtin);
+        }
+        let Some(&id) = self.scope.ids.get(name) else {
+            let names = self.scope.ids.keys().map(String::as_str).chain(BUILTINS);
+            self.err(
+                Diagnostic::error("unknown-child", format!("no skill or primitive is called `{name}`"))
+                    .label(call.name.span, "unknown child")
+                    .help(did_you_mean(name, names).unwrap_or_else(|| {
+                        format!("declare `skill {name} {{ ... }}`, `use` the file that has it, or use a built-in: ConfigMotion, MotionCtrl, Wait")
+                    })),
+            );
+            return None;
+        };
+        let target = &self.scope.sigs[id.0 as usize];
+        let mut bindings = Vec::new();
+        for arg in &call.args {
+            let Some(pname) = &arg.name else {
+                self.err(
+                    Diagnostic::error(
+                        "positional-binding",
+                        format!("arguments to skill `{name}` must be named"),
+                    )
+                    .label(arg.span, "which parameter does this set?")
+                    .help(format!("write `{name}(param: value)`")),
+                );
+                continue;
+            };
+            let Some(pi) = target.params.iter().position(|p| p.name == pname.text) else {
+                let names = target.params.iter().map(|p| p.name.as_str());
+                self.err(
+                    Diagnostic::error(
+                        "unknown-param",
+                        format!("`{}` is not a parameter of `{name}`", pname.text),
+                    )
+                    .label(pname.span, "unknown parameter")
+                    .label(target.name_span, format!("`{name}` is declared here"))
+                    .help(did_you_mean(&pname.text, names).unwrap_or_else(|| {
+                        format!(
+                            "the parameters of `{name}` are: {}",
+                            target
+                                .params
+                                .iter()
+                                .map(|p| p.name.as_str())
+                                .collect::<Vec<_>>()
+                                .join(", ")
+                        )
+                    })),
+                );
+                continue;
+            };
+            let want = &target.params[pi];
+            let value = match &arg.value {
+                ast::ArgValue::Name(key) => {
+                    let Some(k) = self.param_ref(key, params, "the binding") else {
+                        continue;
+                    };
+                    let (have, want_t) = (type_of(&params[k].kind), want.ty.clone());
+                    if have != want_t {
+                        self.err(
+                            Diagnostic::error(
+                                "binding-type",
+                                format!(
+                                    "`{}` is {have}, but `{name}`'s `{}` is {want_t}",
+                                    key.text, pname.text
+                                ),
+                            )
+                            .label(key.span, have.clone())
+                            .label(want.span, format!("declared as {want_t} here"))
+                            .help("bind a parameter of the same type"),
+                        );
+                        continue;
+                    }
+                    Operand::Param(k)
+                }
+                ast::ArgValue::Value(v) => {
+                    let lit = literal(v);
+                    let want_t = want.ty.clone();
+                    let have = type_of(&ParamType::Value(lit.clone()));
+                    if have != want_t {
+                        self.err(
+                            Diagnostic::error("binding-type", format!("`{name}`'s `{}` is {want_t}, given {have}", pname.text))
+                                .label(v.span(), have.clone())
+                                .label(want.span, format!("declared as {want_t} here"))
+                                .help("object parameters ground in the world and take no literal; give a value of the declared kind"),
+                        );
+                        continue;
+                    }
+                    Operand::Literal(lit)
+                }
+            };
+            bindings.push(Binding { param: pi, value });
+        }
+        Some(Child::Skill {
+            id,
+            bindings,
+            span: call.span,
+        })
+    }
+
+    pub(super) fn builtin_call(&mut self, call: &ast::Call, params: &[Param]) -> Option<Builtin> {
+        let kind = match call.name.text.as_str() {
+            "ConfigMotion" => BuiltinKind::ConfigMotion(self.config_motion(call, params)),
+            "MotionCtrl" => {
+                if let Some(a) = call.args.first() {
+                    self.err(
+                        Diagnostic::error("arity", "`MotionCtrl` takes no arguments")
+                            .label(a.span, "unexpected argument")
+                            .help("MotionCtrl runs the motion generator with the superposed configuration; configure it with ConfigMotion"),
+                    );
+                }
+                BuiltinKind::MotionCtrl
+            }
+            "Wait" => BuiltinKind::Wait(self.wait(call, params)?),
+            other => {
+                self.err(
+                    Diagnostic::error(
+                        "exec-not-builtin",
+                        format!("`{other}` is not a built-in primitive"),
+                    )
+                    .label(call.name.span, "exec runs a built-in function")
+                    .help(did_you_mean(other, BUILTINS).unwrap_or_else(|| {
+                        "the built-ins are ConfigMotion, MotionCtrl and Wait".into()
+                    })),
+                );
+                return None;
+            }
+        };
+        Some(Builtin {
+            kind,
+            span: call.span,
+        })
+    }
+
+    pub(super) fn wait(&mut self, call: &ast::Call, params: &[Param]) -> Option<Operand> {
+        let [arg] = call.args.as_slice() else {
+            self.err(
+                Diagnostic::error(
+                    "arity",
+                    format!("`Wait` takes 1 argument, found {}", call.args.len()),
+                )
+                .label(call.span, "expected `Wait(duration)`")
+                .help("write `Wait(5 s)`"),
+            );
+            return None;
+        };
+        if let Some(n) = &arg.name
+            && n.text != "duration"
+        {
+            self.err(
+                Diagnostic::error(
+                    "unknown-arg",
+                    format!("`Wait` has no argument `{}`", n.text),
+                )
+                .label(n.span, "unknown argument")
+                .help("`Wait` takes one duration: `Wait(5 s)` or `Wait(duration: 5 s)`"),
+            );
+            return None;
+        }
+        let value = self.operand(&arg.value, params, Dim::TIME, false)?;
+        if let Operand::Literal(Literal::Number { value, .. }) = value
+            && value < 0.0
+        {
+            self.err(
+                Diagnostic::error("impossible-value", "a negative duration")
+                    .label(arg.value.span(), "must be at least 0 s")
+                    .help("Wait waits on simulated time; give how long, e.g. `5 s`"),
+            );
+            return None;
+        }
+        Some(value)
+    }
+
+    /// A scalar operand of a known dimension: a literal or a value parameter.
+    pub(super) fn operand(
+        &mut self,
+        v: &ast::ArgValue,
+        params: &[Param],
+        dim: Dim,
+        vector_ok: bool,
+    ) -> Option<Operand> {
+        match v {
+            ast::ArgValue::Value(val) => {
+                let lit = literal(val);
+                let ok_shape = match &lit {
+                    Literal::Number { .. } => true,
+                    Literal::Vector { .. } => vector_ok,
+                    _ => false,
+                };
+                if !ok_shape {
+                    self.err(
+                        Diagnostic::error(
+                            "value-kind",
+                            format!(
+                                "expected {}, found {}",
+                                dim.describe(),
+                                describe_literal(&lit)
+                            ),
+                        )
+                        .label(val.span(), format!("expected {}", dim.describe()))
+                        .help(format!("write a number in {dim}")),
+                    );
+                    return None;
+                }
+                if !vector_dims_agree(val, self.diags) {
+                    return None;
+                }
+                if let Some(given) = lit.dim()
+                    && given != dim
+                {
+                    self.err(
+                        Diagnostic::error(
+                            "dimension",
+                            format!("expected {}, found {}", dim.describe(), given.describe()),
+                        )
+                        .label(val.span(), format!("this is {}", given.describe()))
+                        .help(format!("write it in {dim}")),
+                    );
+                    return None;
+                }
+                Some(Operand::Literal(lit))
+            }
+            ast::ArgValue::Name(id) => {
+                let i = self.param_ref(id, params, "the argument")?;
+                match &params[i].kind {
+                    ParamType::Value(lit @ (Literal::Number { .. } | Literal::Vector { .. })) => {
+                        let is_vec = matches!(lit, Literal::Vector { .. });
+                        if (is_vec && !vector_ok) || lit.dim().is_some_and(|d| d != dim) {
+                            let declared = params[i].span;
+                            self.err(
+                                Diagnostic::error(
+                                    "dimension",
+                                    format!(
+                                        "expected {}, but `{}` is {}",
+                                        dim.describe(),
+                                        id.text,
+                                        describe_literal(lit)
+                                    ),
+                                )
+                                .label(id.span, format!("expected {}", dim.describe()))
+                                .label(declared, "declared here")
+                                .help("pass a parameter of the expected dimension"),
+                            );
+                            return None;
+                        }
+                        Some(Operand::Param(i))
+                    }
+                    other => {
+                        let what = match other {
+                            ParamType::Object { ty, .. } => format!("an object of type {ty}"),
+                            ParamType::Value(l) => describe_literal(l),
+                        };
+                        self.err(
+                            Diagnostic::error(
+                                "value-kind",
+                                format!("expected {}, but `{}` is {what}", dim.describe(), id.text),
+                            )
+                            .label(id.span, format!("expected {}", dim.describe()))
+                            .help("only `x_g` and `q_g` take an object (its position or attitude)"),
+                        );
+                        None
+                    }
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,193 @@
+//! `ConfigMotion` settings: Table I parameters, axes, units and bounds.
+
+use super::*;
+
+impl Resolver<'_, '_> {
+    pub(super) fn config_motion(&mut self, call: &ast::Call, params: &[Param]) -> Vec<Setting> {
+        let mut out: Vec<Setting> = Vec::new();
+        for arg in &call.args {
+            let Some(name) = &arg.name else {
+                self.err(
+                    Diagnostic::error("positional-config", "ConfigMotion takes named parameters")
+                        .label(arg.span, "which parameter does this set?")
+                        .help(
+                            "name the Table I parameter: `ConfigMotion(k.z: 0 N/m, c_F.z: -80 N)`",
+                        ),
+                );
+                continue;
+            };
+            let (base, axis_text) = match name.text.split_once('.') {
+                Some((b, a)) => (b, Some(a)),
+                None => (name.text.as_str(), None),
+            };
+            let Some(info) = params::by_name(base) else {
+                let base_span = Span {
+                    end: name.span.start + base.len() as u32,
+                    ..name.span
+                };
+                self.err(
+                    Diagnostic::error(
+                        "unknown-config",
+                        format!("ConfigMotion has no parameter `{base}`"),
+                    )
+                    .label(base_span, "not a motion generator parameter")
+                    .help(
+                        did_you_mean(base, params::TABLE.iter().map(|i| i.name)).unwrap_or_else(
+                            || {
+                                format!(
+                                    "the parameters (Table I) are: {}",
+                                    params::TABLE
+                                        .iter()
+                                        .map(|i| i.name)
+                                        .collect::<Vec<_>>()
+                                        .join(", ")
+                                )
+                            },
+                        ),
+                    ),
+                );
+                continue;
+            };
+            let axis = match axis_text {
+                None => None,
+                Some(a) => {
+                    if info.shape != ParamShape::PerAxis {
+                        self.err(
+                            Diagnostic::error("no-axes", format!("`{base}` has no axes"))
+                                .label(name.span, "set per axis")
+                                .help(format!("set `{base}` as a whole: `{base}: ...`")),
+                        );
+                        continue;
+                    }
+                    match params::axis_index(a) {
+                        Some(i) => Some(i),
+                        None => {
+                            self.err(
+                                Diagnostic::error("unknown-axis", format!("unknown axis `{a}`"))
+                                    .label(name.span, "not an axis")
+                                    .help(format!("the axes are x, y, z (or 1, 2, 3): `{base}.z`")),
+                            );
+                            continue;
+                        }
+                    }
+                }
+            };
+            let Some(value) = self.setting_value(info, axis, &arg.value, params) else {
+                continue;
+            };
+            let clash = out.iter().find(|s| {
+                s.param == info.param && (s.axis.is_none() || axis.is_none() || s.axis == axis)
+            });
+            if let Some(first) = clash {
+                let first = first.span;
+                self.err(
+                    Diagnostic::error("set-twice", format!("`{base}` is set twice in one ConfigMotion"))
+                        .label(arg.span, "set again here")
+                        .label(first, "first set here")
+                        .help("keep one; to combine motions, put them in separate ConfigMotion children of a Parallel"),
+                );
+                continue;
+            }
+            out.push(Setting {
+                param: info.param,
+                axis,
+                value,
+                span: arg.span,
+            });
+        }
+        out
+    }
+
+    pub(super) fn setting_value(
+        &mut self,
+        info: &params::ParamInfo,
+        axis: Option<u8>,
+        v: &ast::ArgValue,
+        params: &[Param],
+    ) -> Option<Operand> {
+        if info.shape == ParamShape::Flag {
+            return match v {
+                ast::ArgValue::Value(ast::Value::Bool { value, .. }) => {
+                    Some(Operand::Literal(Literal::Bool(*value)))
+                }
+                _ => {
+                    self.err(
+                        Diagnostic::error(
+                            "value-kind",
+                            format!("`{}` is `true` or `false`", info.name),
+                        )
+                        .label(v.span(), "expected a boolean")
+                        .help(format!("write `{}: true`", info.name)),
+                    );
+                    None
+                }
+            };
+        }
+        // An object gives its position (x_g) or attitude (q_g).
+        if let ast::ArgValue::Name(id) = v
+            && let Some(i) = params.iter().position(|p| p.name == id.text)
+            && let ParamType::Object { .. } = params[i].kind
+        {
+            if info.from_object && axis.is_none() {
+                return Some(Operand::Param(i));
+            }
+            self.err(
+                        Diagnostic::error("value-kind", format!("`{}` takes {}, not an object", info.name, info.dim.describe()))
+                            .label(id.span, "an object parameter")
+                            .help("only `x_g` and `q_g` (whole, not per axis) take an object: its position or attitude"),
+                    );
+            return None;
+        }
+        let vector_ok = axis.is_none() && info.shape != ParamShape::Scalar;
+        let value = self.operand(v, params, info.dim, vector_ok)?;
+        if info.shape == ParamShape::Attitude
+            && let Operand::Literal(Literal::Number { .. }) = value
+        {
+            self.err(
+                Diagnostic::error(
+                    "value-kind",
+                    format!("`{}` is an attitude: roll, pitch and yaw", info.name),
+                )
+                .label(v.span(), "expected a 3-vector of angles")
+                .help(format!("write `{}: [0, 0, 90] deg`", info.name)),
+            );
+            return None;
+        }
+        if let Operand::Literal(lit) = &value {
+            let values: Vec<f64> = match lit {
+                Literal::Number { value, .. } => vec![*value],
+                Literal::Vector { value, .. } => value.to_vec(),
+                _ => vec![],
+            };
+            let bad = match info.bound {
+                Bound::Any => None,
+                Bound::NonNegative => values
+                    .iter()
+                    .any(|x| *x < 0.0)
+                    .then_some("must not be negative"),
+                Bound::Positive => values
+                    .iter()
+                    .any(|x| *x <= 0.0)
+                    .then_some("must be greater than zero"),
+            };
+            if let Some(why) = bad {
+                self.err(
+                    Diagnostic::error(
+                        "impossible-value",
+                        format!("{} `{}` {why}", info.meaning, info.name),
+                    )
+                    .label(v.span(), why)
+                    .help(match info.bound {
+                        Bound::Positive => format!(
+                            "a limit of zero would stop the robot; give {} above zero",
+                            info.dim.describe()
+                        ),
+                        _ => format!("give a value of at least 0 {}", info.dim),
+                    }),
+                );
+                return None;
+            }
+        }
+        Some(value)
+    }
+}

@@ -1,0 +1,122 @@
+//! Processors: the paper's Serial, Selector, Parallel and decorators, with their arguments.
+
+use super::*;
+
+impl Resolver<'_, '_> {
+    pub(super) fn processor(&mut self, p: &ast::ProcExpr) -> Option<Processor> {
+        let name = p.name.text.as_str();
+        let args = p.args.as_deref();
+        let simple = |proc: Processor, this: &mut Self| {
+            if let Some(a) = args {
+                this.err(
+                    Diagnostic::error("arity", format!("`{name}` takes no arguments"))
+                        .label(p.span, "arguments given here")
+                        .help(format!("write `processor: {name}`")),
+                );
+                if !a.is_empty() {
+                    return None;
+                }
+            }
+            Some(proc)
+        };
+        match name {
+            "Serial" | "->" => simple(Processor::Serial { memory: false }, self),
+            "Serial*" | "->*" => simple(Processor::Serial { memory: true }, self),
+            "Selector" | "?" => simple(Processor::Selector { memory: false }, self),
+            "Selector*" | "?*" => simple(Processor::Selector { memory: true }, self),
+            "ParallelFf" => simple(Processor::ParallelFf, self),
+            "ParallelFs" => simple(Processor::ParallelFs, self),
+            "Parallel" => simple(Processor::Parallel, self),
+            "NoFail" | "RetryOnFail" => {
+                let form = if name == "NoFail" {
+                    "NoFail(Serial)"
+                } else {
+                    "RetryOnFail(Serial, 3)"
+                };
+                let want = if name == "NoFail" { 1 } else { 2 };
+                let a = args.unwrap_or(&[]);
+                if a.len() != want {
+                    self.err(
+                        Diagnostic::error(
+                            "arity",
+                            format!(
+                                "`{name}` takes {want} argument{}, found {}",
+                                if want == 1 { "" } else { "s" },
+                                a.len()
+                            ),
+                        )
+                        .label(p.span, format!("expected `{form}`"))
+                        .help(format!(
+                            "`{name}` decorates a processor: `processor: {form}`"
+                        )),
+                    );
+                    return None;
+                }
+                let inner = match &a[0] {
+                    ast::ProcArg::Proc(inner) => self.processor(inner)?,
+                    ast::ProcArg::Number { span, .. } => {
+                        self.err(
+                            Diagnostic::error(
+                                "processor-arg",
+                                format!("`{name}` decorates a processor, not a number"),
+                            )
+                            .label(*span, "expected a processor")
+                            .help(format!("write `processor: {form}`")),
+                        );
+                        return None;
+                    }
+                };
+                if name == "NoFail" {
+                    return Some(Processor::NoFail(Box::new(inner)));
+                }
+                match &a[1] {
+                    ast::ProcArg::Number { value, .. }
+                        if *value >= 1.0 && value.fract() == 0.0 && *value <= u32::MAX as f64 =>
+                    {
+                        Some(Processor::RetryOnFail(Box::new(inner), *value as u32))
+                    }
+                    other => {
+                        let span = match other {
+                            ast::ProcArg::Number { span, .. } => *span,
+                            ast::ProcArg::Proc(e) => e.span,
+                        };
+                        self.err(
+                            Diagnostic::error(
+                                "retry-count",
+                                "the number of tries must be a whole number of at least 1",
+                            )
+                            .label(span, "not a count of tries")
+                            .help("write `RetryOnFail(Serial, 3)` to try up to 3 times"),
+                        );
+                        None
+                    }
+                }
+            }
+            _ => {
+                let hint = match name {
+                    "Sequence" | "ReactiveSequence" => {
+                        Some("did you mean `Serial`? (ebt uses the paper's names)".to_string())
+                    }
+                    "SequenceWithMemory" | "SequenceStar" | "SerialStar" => {
+                        Some("did you mean `Serial*`?".to_string())
+                    }
+                    "Fallback" | "ReactiveFallback" => {
+                        Some("did you mean `Selector`? (ebt uses the paper's names)".to_string())
+                    }
+                    "SelectorStar" => Some("did you mean `Selector*`?".to_string()),
+                    _ => did_you_mean(name, PROCESSORS),
+                };
+                self.err(
+                    Diagnostic::error("unknown-processor", format!("unknown processor `{name}`"))
+                        .label(p.name.span, "not a processor")
+                        .help(hint.unwrap_or_else(|| {
+                            "the processors are Serial, Serial*, Selector, Selector*, ParallelFf, ParallelFs, \
+                             Parallel, NoFail(p) and RetryOnFail(p, n)"
+                                .into()
+                        })),
+                );
+                None
+            }
+        }
+    }
+}
