@@ -55,7 +55,7 @@ pub(crate) fn run(a: &CheckArgs) -> Outcome {
                         0 => String::new(),
                         n => format!(", {}", plural(n, "warning")),
                     };
-                    println!(
+                    outln!(
                         "{name}: ok ({}, {what}{warn})",
                         plural(checked.program.skills.len(), "skill")
                     );

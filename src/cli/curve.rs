@@ -23,8 +23,9 @@ pub(crate) struct CurveArgs {
 fn read(path: &Path) -> Result<SweepResult, Error> {
     let bad =
         |why: String| Error::invalid(format!("`{}` is not a sweep result: {why}", path.display()));
-    let text = std::fs::read_to_string(path).map_err(|e| bad(e.to_string()))?;
-    let sweep: SweepResult = serde_json::from_str(&text)
+    let bytes =
+        ebt_lang::read_file(path, ebt_lang::MAX_FILE_BYTES).map_err(|e| bad(e.to_string()))?;
+    let sweep: SweepResult = serde_json::from_slice(&bytes)
         .map_err(|e| bad(format!("{e} (write it with `ebt sweep --format json`)")))?;
     if sweep.bins.is_empty() {
         return Err(bad("it has no bins".into()));

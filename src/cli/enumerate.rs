@@ -103,10 +103,12 @@ pub(crate) fn run(a: &EnumerateArgs) -> Outcome {
     if !a.count {
         let limit = a.limit.map_or(u128::MAX, u128::from);
         let mut sets: Vec<Vec<u32>> = Vec::new();
-        an.zdd.each(an.all, &mut |s| {
-            sets.push(s.to_vec());
-            (sets.len() as u128) < limit
-        });
+        if limit > 0 {
+            an.zdd.each(an.all, &mut |s| {
+                sets.push(s.to_vec());
+                (sets.len() as u128) < limit
+            });
+        }
         for s in &sets {
             let c = ebt_enumerate::describe(&mut ex, w, &deltas, s);
             unsafe_listed += u128::from(!c.violations.is_empty());
@@ -125,12 +127,12 @@ pub(crate) fn run(a: &EnumerateArgs) -> Outcome {
             } else {
                 total.to_string()
             };
-            println!(
+            outln!(
                 "{shown} combination{}: {summary_text}",
                 if total == 1 { "" } else { "s" }
             );
             for (i, c) in listed.iter().enumerate() {
-                println!(
+                outln!(
                     "[{}] {}",
                     i + 1,
                     if c.active.is_empty() {
@@ -140,7 +142,7 @@ pub(crate) fn run(a: &EnumerateArgs) -> Outcome {
                     }
                 );
                 let cf = &c.config;
-                println!(
+                outln!(
                     "    k {} N/m, c_F {} N, oscillations {}, v_max {} m/s, a_max {} m/s^2, b {:.1} N s/m, F_max {:.1} N{}",
                     json(&cf.k),
                     json(&cf.c_f),
@@ -152,7 +154,7 @@ pub(crate) fn run(a: &EnumerateArgs) -> Outcome {
                     if cf.stop { ", stop" } else { "" }
                 );
                 for o in &c.overlaps {
-                    println!(
+                    outln!(
                         "    overlap {}: {} ({})",
                         o.parameter,
                         o.set_by.join(", "),
@@ -160,19 +162,19 @@ pub(crate) fn run(a: &EnumerateArgs) -> Outcome {
                     );
                 }
                 if c.violations.is_empty() {
-                    println!("    safe");
+                    outln!("    safe");
                 } else {
                     for v in &c.violations {
-                        println!("    UNSAFE: {}", v.describe());
+                        outln!("    UNSAFE: {}", v.describe());
                     }
                 }
             }
             if (listed.len() as u128) < total && !a.count {
-                println!("... {} more (raise --limit)", total - listed.len() as u128);
+                outln!("... {} more (raise --limit)", total - listed.len() as u128);
             }
             if a.explain {
                 for e in &pruned {
-                    println!(
+                    outln!(
                         "pruned: {} together with {}: {}",
                         json(&e.with),
                         json(&e.and),
@@ -180,7 +182,7 @@ pub(crate) fn run(a: &EnumerateArgs) -> Outcome {
                     );
                 }
                 if pruned.is_empty() {
-                    println!("pruned: nothing (no two members' conditions contradict each other)");
+                    outln!("pruned: nothing (no two members' conditions contradict each other)");
                 }
             }
         }

@@ -22,9 +22,10 @@ pub(crate) fn checked_root(
     if !checked.is_valid() {
         print_diagnostics(&checked);
         return Err(Error::invalid(format!(
-            "{} is not valid: {}",
+            "{} is not valid: {}, {}",
             file.display(),
-            plural(checked.errors(), "error")
+            plural(checked.errors(), "error"),
+            plural(checked.warnings(), "warning")
         )));
     }
     match checked.program.root {

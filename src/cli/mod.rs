@@ -4,12 +4,14 @@
 //! its own arguments, and returns an [`error::Outcome`] that maps to the exit
 //! code: 0 success, 1 the task ran and did not succeed, 2 invalid input or usage.
 
+#[macro_use]
+mod output;
+
 mod check;
 mod curve;
 mod enumerate;
 mod error;
 mod load;
-mod output;
 mod run;
 mod sweep;
 mod tree;
@@ -71,6 +73,22 @@ pub(crate) fn main(args: impl IntoIterator<Item = impl Into<OsString> + Clone>) 
         Command::Tree(a) => tree::run(&a),
         Command::Curve(a) => curve::run(&a),
     })
+}
+
+/// A `--max-time`: a non-negative time, in seconds or with a unit (`5s`, `500ms`).
+fn seconds(text: &str) -> Result<f64, String> {
+    let (t, dim) = ebt_world::parse_quantity(text).map_err(|e| e.to_string())?;
+    if dim.is_some_and(|d| d != ebt_lang::units::Dim::TIME) {
+        return Err(format!(
+            "`{text}` is not a time; write seconds, `5s` or `500ms`"
+        ));
+    }
+    if !t.is_finite() || t < 0.0 {
+        return Err(format!(
+            "a time limit is a non-negative number of seconds, not {text}"
+        ));
+    }
+    Ok(t)
 }
 
 /// Runs a command on a thread with a 512 MiB stack (reserved, not committed): deep

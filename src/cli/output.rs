@@ -1,5 +1,6 @@
 //! Printing: diagnostics to stderr (coloured only on a terminal), JSON documents to stdout.
 
+use std::fmt;
 use std::io::{IsTerminal, Write};
 
 use serde::Serialize;
@@ -27,6 +28,33 @@ pub(crate) fn print_diagnostics(checked: &Checked) {
     }
 }
 
+/// `println!` for results: a closed pipe (`ebt enumerate | head`) ends the process
+/// quietly with exit 0, as `ls | head` does; any other write error (a full disk) is
+/// one line on stderr and exit 2.
+macro_rules! outln {
+    ($($arg:tt)*) => {
+        $crate::cli::output::write_stdout(format_args!("{}\n", format_args!($($arg)*)))
+    };
+}
+
+/// `print!` for results, with [`outln!`]'s handling of write errors.
+macro_rules! out {
+    ($($arg:tt)*) => {
+        $crate::cli::output::write_stdout(format_args!($($arg)*))
+    };
+}
+
+pub(crate) fn write_stdout(args: fmt::Arguments<'_>) {
+    let mut stdout = std::io::stdout().lock();
+    if let Err(e) = stdout.write_fmt(args).and_then(|()| stdout.flush()) {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            std::process::exit(0);
+        }
+        eprintln!("error: cannot write the output: {e}");
+        std::process::exit(2);
+    }
+}
+
 pub(crate) fn plural(n: usize, word: &str) -> String {
     format!("{n} {word}{}", if n == 1 { "" } else { "s" })
 }
@@ -36,11 +64,11 @@ pub(crate) fn print_json(doc: &impl Serialize, pretty: bool) {
     // Through a `Value`, whose maps are sorted: the output does not depend on field order.
     let value = serde_json::to_value(doc).expect("typed reports always serialise");
     if pretty {
-        println!(
+        outln!(
             "{}",
             serde_json::to_string_pretty(&value).expect("JSON values always serialise")
         );
     } else {
-        println!("{value}");
+        outln!("{value}");
     }
 }

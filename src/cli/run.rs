@@ -28,8 +28,8 @@ pub(crate) struct RunArgs {
     /// What moves the end effector.
     #[arg(long, value_enum, default_value_t = RuntimeKind::Rapier)]
     runtime: RuntimeKind,
-    /// Simulated seconds before the run times out (default: the world's `robot.max_time`).
-    #[arg(long, value_name = "SECONDS")]
+    /// Simulated time before the run times out, `40` or `40s` (default: the world's `robot.max_time`).
+    #[arg(long, value_name = "SECONDS", allow_hyphen_values = true, value_parser = super::seconds)]
     max_time: Option<f64>,
     /// Write one row per tick to OUT.csv, or OUT.jsonl for JSON lines.
     #[arg(long, value_name = "OUT")]
@@ -61,15 +61,7 @@ pub(crate) fn run(a: &RunArgs) -> Outcome {
     let (mut checked, root) = checked_root(&a.file, &a.skill)?;
     let world = load_world(&a.world, &a.sets, a.seed, &mut checked)?;
     let mut exec = build_exec(&mut checked, root, &world)?;
-    let max_time = match a.max_time {
-        Some(t) if t.is_finite() && t >= 0.0 => t,
-        Some(t) => {
-            return Err(Error::invalid(format!(
-                "--max-time must be a non-negative number of seconds, not {t}"
-            )));
-        }
-        None => world.robot.max_time,
-    };
+    let max_time = a.max_time.unwrap_or(world.robot.max_time);
     let mut runtime = a
         .runtime
         .build(&world)
@@ -121,7 +113,7 @@ pub(crate) fn run(a: &RunArgs) -> Outcome {
     match a.format {
         OutputFormat::Human => {
             let p = report.final_position;
-            println!(
+            outln!(
                 "{}: {} after {:.3} s ({} ticks); final position [{:.4}, {:.4}, {:.4}] m; max force {:.2} N",
                 report.outcome.name(),
                 report.reason,
@@ -134,12 +126,12 @@ pub(crate) fn run(a: &RunArgs) -> Outcome {
             );
             if let Some(v) = report.goal {
                 let met = if v.met { "met" } else { "not met" };
-                println!("goal {met}: {v} (true poses)");
+                outln!("goal {met}: {v} (true poses)");
             }
             for (name, when) in &report.contacts {
                 match when {
-                    Some(t) => println!("contact {name}: first at {t:.3} s"),
-                    None => println!("contact {name}: never"),
+                    Some(t) => outln!("contact {name}: first at {t:.3} s"),
+                    None => outln!("contact {name}: never"),
                 }
             }
         }

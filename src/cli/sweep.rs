@@ -29,9 +29,9 @@ pub(crate) struct SweepArgs {
     /// Seed of the sweep: every trial's value and world seed derive from it.
     #[arg(long, value_name = "N", default_value_t = 0)]
     seed: u64,
-    /// Threads; the result does not depend on it (default: the machine's cores).
+    /// Threads, at least 1; the result does not depend on it (default: the machine's cores).
     #[arg(long, value_name = "N")]
-    jobs: Option<usize>,
+    jobs: Option<std::num::NonZeroUsize>,
     /// The root skill, when a file has several candidates.
     #[arg(long, value_name = "NAME")]
     skill: Option<String>,
@@ -41,8 +41,8 @@ pub(crate) struct SweepArgs {
     /// What moves the end effector.
     #[arg(long, value_enum, default_value_t = RuntimeKind::Rapier)]
     runtime: RuntimeKind,
-    /// Simulated seconds before a trial times out (default: the world's `robot.max_time`).
-    #[arg(long, value_name = "SECONDS")]
+    /// Simulated time before a trial times out, `40` or `40s` (default: the world's `robot.max_time`).
+    #[arg(long, value_name = "SECONDS", allow_hyphen_values = true, value_parser = super::seconds)]
     max_time: Option<f64>,
     #[arg(long, value_enum, default_value_t = OutputFormat::Human)]
     format: OutputFormat,
@@ -50,27 +50,45 @@ pub(crate) struct SweepArgs {
 
 /// The varied key, its range and the bin edges, from `--vary` and `--bins`.
 fn bins(a: &SweepArgs) -> Result<(&str, Vec<f64>), Error> {
-    let num = |t: &str| ebt_world::parse_quantity(t).map(|(v, _)| v);
     let usage = || Error::invalid(format!("--vary takes KEY=FROM..TO, not `{}`", a.vary));
     let (key, range) = a.vary.split_once('=').ok_or_else(usage)?;
     let (from, to) = range.split_once("..").ok_or_else(usage)?;
-    let (from, to) = match (num(from), num(to)) {
-        (Ok(f), Ok(t)) if f < t => (f, t),
+    let ((from, d1), (to, d2)) = match (
+        ebt_world::parse_quantity(from),
+        ebt_world::parse_quantity(to),
+    ) {
+        (Ok(f), Ok(t)) if f.0 < t.0 => (f, t),
         _ => {
             return Err(Error::invalid(format!(
                 "--vary: `{range}` is not a range FROM..TO with FROM < TO"
             )));
         }
     };
-    let edges = match a.bins.split(',').map(num).collect::<Result<Vec<f64>, _>>() {
-        Ok(e) if e.len() >= 2 && e.windows(2).all(|w| w[0] < w[1]) => e,
-        _ => {
+    let range_dim = d1.or(d2);
+    let mut edges = Vec::new();
+    for text in a.bins.split(',') {
+        let Ok((edge, dim)) = ebt_world::parse_quantity(text) else {
+            edges.clear();
+            break;
+        };
+        if let (Some(d), Some(r)) = (dim, range_dim)
+            && d != r
+        {
             return Err(Error::invalid(format!(
-                "--bins takes at least two increasing edges, not `{}`",
-                a.bins
+                "--bins: `{}` is {}, but the range `{range}` is {}",
+                text.trim(),
+                d.describe(),
+                r.describe()
             )));
         }
-    };
+        edges.push(edge);
+    }
+    if edges.len() < 2 || edges.windows(2).any(|w| w[0] >= w[1]) {
+        return Err(Error::invalid(format!(
+            "--bins takes at least two increasing edges, not `{}`",
+            a.bins
+        )));
+    }
     if edges[0] < from - 1e-12 || edges[edges.len() - 1] > to + 1e-12 {
         return Err(Error::invalid(format!(
             "--bins {} lie outside the range {from}..{to}",
@@ -88,8 +106,8 @@ pub(crate) fn run(a: &SweepArgs) -> Outcome {
     let (mut checked, root) = checked_root(&a.file, &a.skill)?;
     // Load once to report a broken world with positions; trials re-parse the same text.
     load_world(&a.world, &a.sets, a.seed, &mut checked)?;
-    let text = std::fs::read_to_string(&a.world).unwrap_or_default();
     let file = ebt_lang::FileId(checked.sources.len() as u32 - 1);
+    let text = checked.sources.get(file).text.clone();
     let plan = ebt_sim::Plan {
         program: &checked.program,
         root,
@@ -103,14 +121,20 @@ pub(crate) fn run(a: &SweepArgs) -> Outcome {
         runtime: a.runtime,
         max_time: a.max_time,
     };
-    if let Err(d) = ebt_sim::template(&plan) {
+    if let Err(mut d) = ebt_sim::template(&plan) {
+        // The varied key is applied as a `--set`; say it is `--vary`'s.
+        let as_set = format!("cannot apply `--set {key}={}`", edges[0]);
+        for x in d.iter_mut().filter(|x| x.code == ebt_lang::Code::BadSet) {
+            x.message = x.message.replacen(&as_set, &format!("--vary {key}"), 1);
+        }
         checked.diags = d;
         print_diagnostics(&checked);
         return Err(Error::Reported);
     }
     let jobs = a
         .jobs
-        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, std::num::NonZero::get));
+        .or_else(|| std::thread::available_parallelism().ok())
+        .map_or(1, std::num::NonZero::get);
     let total = (edges.len() - 1) * a.trials;
     let bar = if std::io::stderr().is_terminal() {
         indicatif::ProgressBar::new(total as u64)
@@ -124,9 +148,10 @@ pub(crate) fn run(a: &SweepArgs) -> Outcome {
     let wall = started.elapsed().as_secs_f64();
     match a.format {
         OutputFormat::Human => {
-            println!(
+            outln!(
                 "{key}: {} trials per bin, seed {}, {jobs} jobs, {wall:.1} s",
-                a.trials, a.seed
+                a.trials,
+                a.seed
             );
             let names: Vec<&str> = bins
                 .first()
@@ -139,7 +164,7 @@ pub(crate) fn run(a: &SweepArgs) -> Outcome {
             for n in &names {
                 head.push_str(&format!(" {n:>w$}", w = n.len().max(12)));
             }
-            println!("{head}");
+            outln!("{head}");
             for b in &bins {
                 let mut line = format!(
                     "{:>12} {:>12} {:>7} {:>10} {:>5.0}% {:>9}",
@@ -153,10 +178,10 @@ pub(crate) fn run(a: &SweepArgs) -> Outcome {
                 for (n, c) in names.iter().zip(&b.contacts) {
                     line.push_str(&format!(" {:>w$}", c.1, w = n.len().max(12)));
                 }
-                println!("{line}");
+                outln!("{line}");
             }
             if !names.is_empty() {
-                println!(
+                outln!(
                     "(contact columns: trials in which the pair touched; `--format json` adds how many of those succeeded)"
                 );
             }

@@ -35,6 +35,6 @@ pub(crate) fn run(a: &TreeArgs) -> Outcome {
         }
         TreeFormat::Dot => ebt_report::tree_dot(&checked.program, &checked.sources, root),
     };
-    print!("{text}");
+    out!("{text}");
     Ok(Exit::Success)
 }

@@ -1,11 +1,11 @@
 //! Hostile input: every case ends in a diagnostic and exit 2 (or 0 where valid),
 //! never a panic, a hang or a stack overflow.
 
+use crate::binary::ebt;
 use crate::cli::tempdir;
-use crate::run::ebt;
 
 /// Writes `bytes` to a file, checks it, and returns the run.
-fn check_bytes(name: &str, bytes: &[u8]) -> crate::run::Run {
+fn check_bytes(name: &str, bytes: &[u8]) -> crate::binary::Run {
     let dir = tempdir();
     let f = dir.join(name);
     std::fs::write(&f, bytes).unwrap();
@@ -130,7 +130,7 @@ mod generated {
 /// Inputs the fuzzer found, each named after the bug it caught.
 #[test]
 fn fuzz_regressions_end_in_a_diagnostic() {
-    let dir = crate::run::root().join("tests/integration/regressions");
+    let dir = crate::binary::root().join("tests/integration/regressions");
     let mut n = 0;
     for entry in std::fs::read_dir(&dir).unwrap() {
         let path = entry.unwrap().path();

@@ -1,6 +1,6 @@
 //! The command line contract (`docs/cli.md`): every shipped skill file, exit codes, formats.
 
-use crate::run::{ebt, root};
+use crate::binary::{ebt, root};
 
 fn shipped_skills() -> Vec<String> {
     let mut files: Vec<String> = std::fs::read_dir(root().join("skills"))
@@ -98,13 +98,13 @@ fn the_fig6_tree_has_its_three_branches_in_tick_order() {
 fn a_file_with_several_roots_takes_skill() {
     let dir = root().join("tests/integration");
     let f = "corpus/several_roots.skill";
-    let bad = crate::run::ebt_in(&dir, &["check", f]);
+    let bad = crate::binary::ebt_in(&dir, &["check", f]);
     assert_eq!(bad.code, 2);
     assert!(bad.stderr.contains("--skill insert_a"), "{}", bad.stderr);
-    let good = crate::run::ebt_in(&dir, &["check", f, "--skill", "insert_b"]);
+    let good = crate::binary::ebt_in(&dir, &["check", f, "--skill", "insert_b"]);
     assert_eq!(good.code, 0, "{}", good.stderr);
     assert!(good.stdout.contains("root `insert_b`"));
-    let typo = crate::run::ebt_in(&dir, &["tree", f, "--skill", "insert_c"]);
+    let typo = crate::binary::ebt_in(&dir, &["tree", f, "--skill", "insert_c"]);
     assert_eq!(typo.code, 2);
     assert!(
         typo.stderr.contains("did you mean `insert_"),

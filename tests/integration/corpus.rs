@@ -1,7 +1,7 @@
 //! The corpus of invalid skill files: each must be refused with exit 2, and its
 //! rendered diagnostics (plain theme) must match the reviewed snapshot.
 
-use crate::run::{ebt_in, root};
+use crate::binary::{ebt_in, root};
 
 #[test]
 fn every_invalid_file_is_refused_with_its_snapshot() {
@@ -108,14 +108,14 @@ fn every_broken_world_is_refused_at_its_line_and_column() {
 
 #[test]
 fn check_with_a_world_grounds_every_parameter() {
-    let ok = crate::run::ebt(&[
+    let ok = crate::binary::ebt(&[
         "check",
         "skills/insert.skill",
         "--world",
         "worlds/block.yaml",
     ]);
     assert_eq!(ok.code, 0, "{}", ok.stderr);
-    let bad = crate::run::ebt(&[
+    let bad = crate::binary::ebt(&[
         "check",
         "skills/insert.skill",
         "--world",
@@ -131,7 +131,7 @@ fn check_with_a_world_grounds_every_parameter() {
         d["file"], "skills/insert.skill",
         "the label points at the parameter's declaration"
     );
-    let lib = crate::run::ebt(&[
+    let lib = crate::binary::ebt(&[
         "check",
         "skills/motions.skill",
         "--world",

@@ -1,8 +1,8 @@
 //! Every example in `docs/` is run: ```skill blocks must check (```skill,invalid
 //! blocks must be refused), and ```console blocks must print what they show.
 
+use crate::binary::{ebt, root};
 use crate::cli::tempdir;
-use crate::run::{ebt, root};
 
 struct Block {
     info: String,

@@ -2,8 +2,8 @@
 
 use std::collections::BTreeSet;
 
+use crate::binary::{ebt, root};
 use crate::cli::tempdir;
-use crate::run::{ebt, root};
 
 mod branches {
     include!("../../benches/branches.rs");

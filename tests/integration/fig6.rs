@@ -1,8 +1,8 @@
 //! The paper's Fig. 6 tree on the block world with the contact-free runtime,
 //! each behaviour of Sec. IV-B provoked by a scripted sensed force.
 
+use crate::binary::{ebt, root};
 use crate::cli::tempdir;
-use crate::run::{ebt, root};
 
 struct Tick {
     t: f64,

@@ -2,16 +2,17 @@
 //! diagnostic corpus, the grammar, and hostile input.
 
 mod bad_input;
+mod binary;
 mod cli;
 mod corpus;
 mod docs;
 mod enumerate;
 mod fig6;
+mod files_and_pipes;
 mod grammar;
 mod physics;
 mod piston;
 mod properties;
-mod run;
 mod semantics;
 mod sweep;
 mod world;

@@ -2,7 +2,7 @@
 //! The peg is 60 mm long below the tool point, the hole 40 mm deep in a 100 mm
 //! block: seated, the tool point is at z = 0.12 m; resting on the block, 0.16 m.
 
-use crate::run::ebt_json;
+use crate::binary::ebt_json;
 
 fn run(sets: &[&str], max_time: &str) -> (i32, serde_json::Value) {
     let mut args = vec![

@@ -5,7 +5,7 @@
 //! Geometry: the deck is at z = 0.36 m; seated, the gripper (the crown's centre)
 //! is flush with the deck; the piston is 60 mm tall; radial clearance 0.1 mm.
 
-use crate::run::{ebt, ebt_json};
+use crate::binary::{ebt, ebt_json};
 
 fn run(skill: &str, sets: &[&str], seed: &str, max_time: &str) -> (i32, serde_json::Value) {
     let mut args = vec![

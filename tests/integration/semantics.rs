@@ -354,7 +354,7 @@ fn contributions_merge_in_tick_order() {
 
 #[test]
 fn scene_graph_relations_follow_the_world() {
-    let world = std::fs::read_to_string(crate::run::root().join("worlds/block.yaml")).unwrap();
+    let world = std::fs::read_to_string(crate::binary::root().join("worlds/block.yaml")).unwrap();
     let tree = |pre: &str| {
         let mut t = Tree::with_world(
             &format!(

@@ -1,6 +1,6 @@
 //! `ebt sweep`: per-bin success counts that depend on the seed, never on `--jobs`.
 
-use crate::run::ebt;
+use crate::binary::ebt;
 
 fn sweep(jobs: &str, seed: &str) -> serde_json::Value {
     let r = ebt(&[

@@ -1,7 +1,7 @@
 //! World files: values, seeded random values, the polar perception error, the
 //! goal and contact monitors, as the loader builds them.
 
-use crate::run::{ebt, ebt_json};
+use crate::binary::{ebt, ebt_json};
 
 fn world(yaml: &str, sets: &[&str], seed: u64) -> Result<ebt_world::World, String> {
     let mut sources = ebt_lang::SourceMap::default();

@@ -1,6 +1,6 @@
 //! The families of contributions a tree can have in force, pruned of contradictory guards, and each set described.
 
-use crate::prune::contradictions;
+use crate::prune::{Pruned, contradictions};
 use crate::zdd::{EMPTY, Id, UNIT, Zdd};
 use ebt_exec::{Executor, Guard, NodeKind, Test};
 use ebt_lang::Processor;
@@ -16,14 +16,6 @@ struct Family {
     skip: bool,
 }
 
-/// Sets ruled out: those holding a leaf of `a` and a leaf of `b`, and why.
-#[derive(Clone, Debug)]
-pub struct Pruned {
-    pub a: Vec<u32>,
-    pub b: Vec<u32>,
-    pub why: String,
-}
-
 /// The analysis of one tree.
 pub struct Analysis {
     pub zdd: Zdd,
@@ -32,34 +24,6 @@ pub struct Analysis {
     pub pruned: Vec<Pruned>,
     /// `ConfigMotion` instances by node index.
     pub leaves: Vec<u32>,
-}
-
-/// Whether node `n` can still be running at the end of a tick.
-pub(crate) fn can_run(ex: &Executor, n: usize, memo: &mut [Option<bool>]) -> bool {
-    if let Some(b) = memo[n] {
-        return b;
-    }
-    let own = match &ex.nodes[n].kind {
-        NodeKind::Wait(_) | NodeKind::MotionCtrl => true,
-        NodeKind::Config(_) => false,
-        NodeKind::Compound(p) => matches!(&ex.procs[*p as usize], Processor::RetryOnFail(..)),
-    };
-    let r = own
-        || ex
-            .children(n as u32)
-            .iter()
-            .any(|&c| can_run(ex, c as usize, memo));
-    memo[n] = Some(r);
-    r
-}
-
-/// Whether a processor keeps finished children's contributions while it runs.
-pub(crate) fn holds(p: &Processor) -> bool {
-    match p {
-        Processor::Serial { memory: true } | Processor::ParallelFf => true,
-        Processor::NoFail(p) | Processor::RetryOnFail(p, _) => holds(p),
-        _ => false,
-    }
 }
 
 fn may_fail(conds: &[Guard]) -> bool {

@@ -21,8 +21,9 @@ mod report;
 mod safety;
 mod zdd;
 
-pub use analysis::{Analysis, Pruned, analyse, stand_in_world};
+pub use analysis::{Analysis, analyse, stand_in_world};
 pub use describe::{Combination, MergedConfig, OscillationReport, Overlap, describe};
+pub use prune::Pruned;
 pub use report::{
     CombinationReport, Count, EnumerationReport, PrunedReport, SafetyReport, SetSafety,
 };

@@ -3,11 +3,9 @@
 use std::collections::HashMap;
 
 use ebt_exec::{Executor, Guard, NodeKind, Test};
-use ebt_lang::Cmp;
 use ebt_lang::allen::Allen;
+use ebt_lang::{Cmp, Processor};
 use ebt_world::World;
-
-use crate::analysis::{Pruned, can_run, holds};
 
 /// The pre-conditions that must hold in any tick a leaf contributes: those of its
 /// ancestors that cannot be running (so they were visited afresh that tick) and
@@ -240,4 +238,40 @@ pub(crate) fn contradictions(ex: &Executor, world: Option<&World>, leaves: &[u32
 struct Geometry<'w> {
     world: Option<&'w World>,
     state: Option<&'w ebt_world::State>,
+}
+
+/// Sets ruled out: those holding a leaf of `a` and a leaf of `b`, and why.
+#[derive(Clone, Debug)]
+pub struct Pruned {
+    pub a: Vec<u32>,
+    pub b: Vec<u32>,
+    pub why: String,
+}
+
+/// Whether node `n` can still be running at the end of a tick.
+pub(crate) fn can_run(ex: &Executor, n: usize, memo: &mut [Option<bool>]) -> bool {
+    if let Some(b) = memo[n] {
+        return b;
+    }
+    let own = match &ex.nodes[n].kind {
+        NodeKind::Wait(_) | NodeKind::MotionCtrl => true,
+        NodeKind::Config(_) => false,
+        NodeKind::Compound(p) => matches!(&ex.procs[*p as usize], Processor::RetryOnFail(..)),
+    };
+    let r = own
+        || ex
+            .children(n as u32)
+            .iter()
+            .any(|&c| can_run(ex, c as usize, memo));
+    memo[n] = Some(r);
+    r
+}
+
+/// Whether a processor keeps finished children's contributions while it runs.
+pub(crate) fn holds(p: &Processor) -> bool {
+    match p {
+        Processor::Serial { memory: true } | Processor::ParallelFf => true,
+        Processor::NoFail(p) | Processor::RetryOnFail(p, _) => holds(p),
+        _ => false,
+    }
 }

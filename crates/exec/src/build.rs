@@ -5,6 +5,7 @@
 //! map to blackboard slots (through bindings), and object slots ground in the
 //! world's objects by type, label and, among several candidates, name.
 
+use ebt_lang::Code;
 use std::collections::HashMap;
 
 use crate::executor::*;
@@ -93,7 +94,7 @@ pub fn build(program: &Program, root: SkillId, world: &World) -> Result<Executor
     while let Some((job, path, parent)) = stack.pop() {
         if b.nodes.len() >= MAX_INSTANCES {
             return Err(vec![Diagnostic::error(
-                "too-large",
+                Code::TooLarge,
                 format!("the tree expands to more than {MAX_INSTANCES} instances"),
             )
             .label(program.skill(root).span, "the root of the tree")
@@ -421,7 +422,7 @@ impl Builder<'_> {
                         )
                     };
                     self.diags.push(
-                        Diagnostic::error("grounding", msg)
+                        Diagnostic::error(Code::Grounding, msg)
                             .label(self.key_info[s].span, "declared here")
                             .help(help),
                     );
@@ -480,5 +481,38 @@ impl Builder<'_> {
                 }
             }
         }
+    }
+}
+
+/// `ebt check --world`: the diagnostics of grounding the program in `world`, without running it.
+/// A program with a root is expanded and grounded; a library's object parameters must
+/// each find an object of their type.
+pub fn ground_check(program: &Program, world: &World) -> Vec<Diagnostic> {
+    use ebt_lang::ParamType;
+    match program.root {
+        Some(root) => build(program, root, world).err().unwrap_or_default(),
+        None => program
+            .skills
+            .iter()
+            .flat_map(|s| &s.params)
+            .filter_map(|p| match &p.kind {
+                ParamType::Object { ty, label }
+                    if world.candidates(ty, label.as_deref()).next().is_none() =>
+                {
+                    Some(
+                        Diagnostic::error(
+                            Code::Grounding,
+                            format!(
+                                "parameter `{}` grounds in no object: the world has no {ty}",
+                                p.name
+                            ),
+                        )
+                        .label(p.span, "declared here")
+                        .help("add such an object to the world, or change the parameter's type"),
+                    )
+                }
+                _ => None,
+            })
+            .collect(),
     }
 }

@@ -2,8 +2,6 @@
 
 use nalgebra::Vector3;
 
-use crate::{build, tick};
-
 use ebt_lang::allen::{Allen, Axis};
 use ebt_lang::params::MgParam;
 use ebt_lang::sensed::Sensed;
@@ -153,19 +151,6 @@ pub struct TickInput<'a> {
 }
 
 impl Executor {
-    /// Ticks the tree once from the root; `active` then lists the contributions alive.
-    pub fn tick(&mut self, ctx: &TickInput) -> Status {
-        self.tick_count += 1;
-        self.active.clear();
-        let status = tick::node(self, 0, ctx);
-        if status != Status::Running {
-            tick::halt(self, 0);
-        }
-        // Held contributions join late; tick order is preorder.
-        self.active.sort_unstable();
-        status
-    }
-
     /// The superposed configuration of the alive contributions over `base`, in tick
     /// order: a parameter set twice takes the later value (constant wrenches included,
     /// so a retreat can cancel a push); each contribution's oscillation is a term of
@@ -317,38 +302,5 @@ fn merge_one(
                 phase,
             });
         }
-    }
-}
-
-/// `ebt check --world`: the diagnostics of grounding the program in `world`, without running it.
-/// A program with a root is expanded and grounded; a library's object parameters must
-/// each find an object of their type.
-pub fn ground_check(program: &ebt_lang::Program, world: &World) -> Vec<ebt_lang::Diagnostic> {
-    use ebt_lang::ParamType;
-    match program.root {
-        Some(root) => build(program, root, world).err().unwrap_or_default(),
-        None => program
-            .skills
-            .iter()
-            .flat_map(|s| &s.params)
-            .filter_map(|p| match &p.kind {
-                ParamType::Object { ty, label }
-                    if world.candidates(ty, label.as_deref()).next().is_none() =>
-                {
-                    Some(
-                        ebt_lang::Diagnostic::error(
-                            "grounding",
-                            format!(
-                                "parameter `{}` grounds in no object: the world has no {ty}",
-                                p.name
-                            ),
-                        )
-                        .label(p.span, "declared here")
-                        .help("add such an object to the world, or change the parameter's type"),
-                    )
-                }
-                _ => None,
-            })
-            .collect(),
     }
 }

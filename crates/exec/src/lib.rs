@@ -17,8 +17,8 @@ mod build;
 mod executor;
 mod tick;
 
-pub use build::build;
+pub use build::{build, ground_check};
 pub use executor::{
     BlackboardValue, Executor, Guard, Input, Node, NodeKind, NodeMemory, ResolvedSetting, Status,
-    Test, TickInput, ground_check,
+    Test, TickInput,
 };

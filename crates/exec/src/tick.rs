@@ -311,3 +311,18 @@ fn processor(ex: &mut Executor, n: u32, p: &Processor, ctx: &TickInput) -> Statu
         },
     }
 }
+
+impl Executor {
+    /// Ticks the tree once from the root; `active` then lists the contributions alive.
+    pub fn tick(&mut self, ctx: &TickInput) -> Status {
+        self.tick_count += 1;
+        self.active.clear();
+        let status = node(self, 0, ctx);
+        if status != Status::Running {
+            halt(self, 0);
+        }
+        // Held contributions join late; tick order is preorder.
+        self.active.sort_unstable();
+        status
+    }
+}

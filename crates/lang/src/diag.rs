@@ -8,6 +8,8 @@ use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
+pub use crate::code::Code;
+
 /// Which loaded file a span points into.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct FileId(pub u32);
@@ -162,7 +164,7 @@ pub struct Label {
 pub struct Diagnostic {
     pub severity: Severity,
     /// A stable, kebab-case name of the problem (`unknown-child`), shown as `ebt::unknown-child`.
-    pub code: &'static str,
+    pub code: Code,
     pub message: String,
     /// The first label is the primary one; it decides the reported line and column.
     pub labels: Vec<Label>,
@@ -170,7 +172,7 @@ pub struct Diagnostic {
 }
 
 impl Diagnostic {
-    pub fn error(code: &'static str, message: impl Into<String>) -> Diagnostic {
+    pub fn error(code: Code, message: impl Into<String>) -> Diagnostic {
         Diagnostic {
             severity: Severity::Error,
             code,
@@ -179,7 +181,7 @@ impl Diagnostic {
             help: None,
         }
     }
-    pub fn warning(code: &'static str, message: impl Into<String>) -> Diagnostic {
+    pub fn warning(code: Code, message: impl Into<String>) -> Diagnostic {
         Diagnostic {
             severity: Severity::Warning,
             ..Diagnostic::error(code, message)
@@ -380,7 +382,7 @@ impl MietteDiag {
     fn new(sources: &SourceMap, diag: &Diagnostic) -> MietteDiag {
         let mut here = MietteDiag {
             severity: diag.severity,
-            code: diag.code,
+            code: diag.code.as_str(),
             message: diag.message.clone(),
             help: diag.help.clone(),
             source: None,

@@ -18,7 +18,9 @@
 //! | vocabulary | [`units`], [`allen`], [`sensed`], [`params`] (Table I), [`did_you_mean`] |
 
 mod check;
+mod code;
 mod diag;
+mod read;
 mod suggest;
 mod syntax;
 mod vocab;
@@ -29,9 +31,10 @@ pub use check::program::{
 };
 pub use check::{CheckReport, Checked, FileReport, Options, check, check_bytes, check_path};
 pub use diag::{
-    Diagnostic, DiagnosticReport, FileId, Label, LabelReport, Place, Severity, SourceFile,
+    Code, Diagnostic, DiagnosticReport, FileId, Label, LabelReport, Place, Severity, SourceFile,
     SourceMap, Span, Style, render_human,
 };
+pub use read::{MAX_FILE_BYTES, ReadError, read_file};
 pub use suggest::{closest, did_you_mean};
-pub use syntax::{Loaded, MAX_FILE_BYTES, ast, load, load_str};
+pub use syntax::{Loaded, ast, load, load_str};
 pub use vocab::{allen, params, sensed, units};

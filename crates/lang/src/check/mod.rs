@@ -8,6 +8,7 @@ mod decl;
 pub(crate) mod program;
 mod report;
 
+use crate::Code;
 use std::collections::HashMap;
 
 pub(crate) use program::*;
@@ -44,16 +45,19 @@ pub fn check(loaded: Loaded, opts: &Options) -> Checked {
         let name = d.name.text.as_str();
         let problem = if decl::BUILTINS.contains(&name) {
             Some(
-                Diagnostic::error("builtin-name", format!("`{name}` is a built-in primitive"))
-                    .label(d.name.span, "this name is taken")
-                    .help(format!(
-                        "name it after what it does, e.g. `my_{}`",
-                        name.to_lowercase()
-                    )),
+                Diagnostic::error(
+                    Code::BuiltinName,
+                    format!("`{name}` is a built-in primitive"),
+                )
+                .label(d.name.span, "this name is taken")
+                .help(format!(
+                    "name it after what it does, e.g. `my_{}`",
+                    name.to_lowercase()
+                )),
             )
         } else {
             ids.get(name).map(|first| {
-                Diagnostic::error("duplicate-skill", format!("`{name}` is declared twice"))
+                Diagnostic::error(Code::DuplicateSkill, format!("`{name}` is declared twice"))
                     .label(d.name.span, "declared again here")
                     .label(sigs[first.0 as usize].name_span, "first declared here")
                     .help("names are unique across a file and the files it uses; rename one")
@@ -107,7 +111,7 @@ pub fn check(loaded: Loaded, opts: &Options) -> Checked {
             if !reached[i] && Some(files[i]) == entry {
                 diags.push(
                     Diagnostic::warning(
-                        "unreachable",
+                        Code::Unreachable,
                         format!("skill `{}` is never reached from the root", s.name),
                     )
                     .label(s.span, "never ticked")
@@ -190,7 +194,7 @@ fn cycles(p: &Program, diags: &mut Vec<Diagnostic>) {
                                 path.join(" → ")
                             };
                             diags.push(
-                                Diagnostic::error("cycle", format!("skill `{}` contains itself: {shown}", p.skills[v].name))
+                                Diagnostic::error(Code::Cycle, format!("skill `{}` contains itself: {shown}", p.skills[v].name))
                                     .label(c.span(), "this child closes the cycle")
                                     .label(p.skills[v].span, "the cycle starts here")
                                     .help("children must form a directed acyclic graph; to repeat, use `RetryOnFail` or a loop in the processor"),
@@ -216,7 +220,7 @@ fn root(
         if found.is_none() {
             diags.push(
                 Diagnostic::error(
-                    "unknown-root",
+                    Code::UnknownRoot,
                     format!("there is no skill `{name}` to start from"),
                 )
                 .help(
@@ -255,12 +259,12 @@ fn root(
             let any = (0..p.skills.len()).any(|i| Some(files[i]) == entry);
             let mut d = if any {
                 Diagnostic::error(
-                    "no-root",
+                    Code::NoRoot,
                     "no root: every skill of this file is some other skill's child",
                 )
                 .help("a tree needs one skill that nothing else uses; is there a cycle?")
             } else {
-                Diagnostic::error("no-root", "this file declares no skill")
+                Diagnostic::error(Code::NoRoot, "this file declares no skill")
                     .help("declare one: `skill insert : Insert { processor: Parallel  children { ... } }`")
             };
             if let Some(s) = (0..p.skills.len()).find(|&i| Some(files[i]) == entry) {
@@ -271,7 +275,7 @@ fn root(
         }
         many => {
             let names: Vec<&str> = many.iter().map(|&i| p.skills[i].name.as_str()).collect();
-            let mut d = Diagnostic::error("several-roots", format!("{} skills could be the root", many.len())).help(
+            let mut d = Diagnostic::error(Code::SeveralRoots, format!("{} skills could be the root", many.len())).help(
                 format!(
                     "pick one with `--skill {}`, or write `library` at the top if this file only defines skills for other files to use",
                     names[0]
@@ -317,7 +321,7 @@ fn blackboard_types(p: &Program, reached: &[bool], diags: &mut Vec<Diagnostic>) 
                 Some((other, other_ty)) if *other_ty != ty => {
                     diags.push(
                         Diagnostic::error(
-                            "blackboard-type",
+                            Code::BlackboardType,
                             format!("blackboard key `{}` is {ty} here and {other_ty} elsewhere", param.name),
                         )
                         .label(param.span, ty.clone())
@@ -380,7 +384,7 @@ fn motion_without_ctrl(p: &Program, root: SkillId, reached: &[bool], diags: &mut
     }
     if let (Some(at), false) = (config, ctrl) {
         diags.push(
-            Diagnostic::warning("no-motion-ctrl", format!("the tree of `{}` configures motion but never runs it", p.skill(root).name))
+            Diagnostic::warning(Code::NoMotionCtrl, format!("the tree of `{}` configures motion but never runs it", p.skill(root).name))
                 .label(at, "this contribution reaches no MotionCtrl")
                 .help("add `MotionCtrl` beside the configuring branches under a `Parallel`, as in the paper's Fig. 6"),
         );

@@ -1,5 +1,6 @@
 //! The AST builder: pest pairs into [`File`]s with spans; numbers and units resolved to SI.
 
+use crate::Code;
 use pest::iterators::Pair;
 
 use super::ast::*;
@@ -86,7 +87,7 @@ impl Builder<'_> {
                         if let Some((_, first)) = seen.iter().find(|(r, _)| *r == rule) {
                             self.diags.push(
                                 Diagnostic::error(
-                                    "duplicate-field",
+                                    Code::DuplicateField,
                                     format!(
                                         "`{}` is given twice in `{}`",
                                         field_name(rule),
@@ -257,7 +258,7 @@ impl Builder<'_> {
                         if q.dim.is_some() {
                             self.diags.push(
                                 Diagnostic::error(
-                                    "unit-twice",
+                                    Code::UnitTwice,
                                     "this element has a unit, and so has the vector",
                                 )
                                 .label(q.span, "unit here")
@@ -272,7 +273,7 @@ impl Builder<'_> {
                 if items.len() != 3 {
                     self.diags.push(
                         Diagnostic::error(
-                            "vector-size",
+                            Code::VectorSize,
                             format!("a vector has 3 elements, this one has {}", items.len()),
                         )
                         .label(span, "not a 3-vector")
@@ -310,7 +311,7 @@ impl Builder<'_> {
             _ => {
                 self.diags.push(
                     Diagnostic::error(
-                        "number-range",
+                        Code::NumberRange,
                         "this number is too large for a 64-bit float",
                     )
                     .label(span, "out of range")
@@ -334,7 +335,7 @@ impl Builder<'_> {
                 );
                 let suggestion = crate::suggest::closest(&e.word, units::unit_names());
                 self.diags.push(
-                    Diagnostic::error("unknown-unit", format!("unknown unit `{}`", e.word))
+                    Diagnostic::error(Code::UnknownUnit, format!("unknown unit `{}`", e.word))
                         .label(at, "not a unit")
                         .help(match suggestion {
                             Some(s) => format!("did you mean `{s}`?"),
@@ -368,7 +369,7 @@ impl Builder<'_> {
                 Some((_, other)) => {
                     let start = self.base + body.as_span().start() + i;
                     self.diags.push(
-                        Diagnostic::error("bad-escape", format!("unknown escape `\\{other}`"))
+                        Diagnostic::error(Code::BadEscape, format!("unknown escape `\\{other}`"))
                             .label(
                                 Span::new(self.file, start, start + 1 + other.len_utf8()),
                                 "not an escape",

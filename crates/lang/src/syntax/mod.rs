@@ -10,13 +10,12 @@ mod pest_error;
 
 pub(crate) use parser::parse;
 
+use crate::Code;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use crate::diag::{Diagnostic, FileId, SourceMap, Span};
-
-/// Files larger than this are refused unread: skill files are text written by people.
-pub const MAX_FILE_BYTES: u64 = 256 * 1024 * 1024;
+use crate::read::ReadError;
 
 /// A skill file and every file it uses, parsed.
 #[derive(Debug, Default)]
@@ -39,14 +38,17 @@ pub fn load(path: &Path) -> Loaded {
             continue;
         }
         seen.push(key);
-        let text = match read(&path) {
+        let text = match crate::read::read_file(&path, crate::read::MAX_FILE_BYTES) {
             Ok(bytes) => bytes,
             Err(why) => {
-                let mut d = Diagnostic::error("unreadable", format!("cannot read `{name}`: {why}"));
+                let mut d =
+                    Diagnostic::error(Code::Unreadable, format!("cannot read `{name}`: {why}"));
                 if let Some(at) = used_at {
-                    d = d
-                        .label(at, "used here")
-                        .help("the path is relative to the file that uses it");
+                    d = d.label(at, "used here");
+                    if matches!(&why, ReadError::Io(e) if e.kind() == std::io::ErrorKind::NotFound)
+                    {
+                        d = d.help("the path is relative to the file that uses it");
+                    }
                 }
                 loaded.diags.push(d);
                 continue;
@@ -79,21 +81,6 @@ pub fn load_str(name: &str, bytes: &[u8]) -> Loaded {
     loaded
 }
 
-fn read(path: &Path) -> Result<Vec<u8>, String> {
-    let meta = std::fs::metadata(path).map_err(|e| e.to_string())?;
-    if meta.is_dir() {
-        return Err("it is a directory".into());
-    }
-    if meta.len() > MAX_FILE_BYTES {
-        return Err(format!(
-            "it has {} bytes, more than the {} MiB a skill file may have",
-            meta.len(),
-            MAX_FILE_BYTES >> 20
-        ));
-    }
-    std::fs::read(path).map_err(|e| e.to_string())
-}
-
 /// Registers a file's text; text that is not UTF-8 is registered lossily and reported.
 fn add_source(loaded: &mut Loaded, name: String, bytes: Vec<u8>) -> (FileId, Option<Arc<str>>) {
     match String::from_utf8(bytes) {
@@ -106,7 +93,7 @@ fn add_source(loaded: &mut Loaded, name: String, bytes: Vec<u8>) -> (FileId, Opt
             let lossy: Arc<str> = String::from_utf8_lossy(e.as_bytes()).into();
             let id = loaded.sources.add(name, lossy);
             loaded.diags.push(
-                Diagnostic::error("not-utf8", "the file is not UTF-8 text")
+                Diagnostic::error(Code::NotUtf8, "the file is not UTF-8 text")
                     .label(
                         Span::new(id, at, at + '\u{FFFD}'.len_utf8()),
                         "this byte is not valid UTF-8",

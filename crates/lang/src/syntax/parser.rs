@@ -5,6 +5,7 @@
 //! after a syntax error the parser resumes at the next top-level item and one
 //! run reports every broken skill.
 
+use crate::Code;
 use pest::Parser as _;
 
 use super::ast::*;
@@ -78,7 +79,7 @@ fn parse_range(file: FileId, src: &str, start: usize, end: usize) -> (File, Vec<
                             if let Some(first) = ast.library {
                                 b.diags.push(
                                     Diagnostic::warning(
-                                        "repeated-library",
+                                        Code::RepeatedLibrary,
                                         "`library` is written twice",
                                     )
                                     .label(span, "written again here")
@@ -140,7 +141,7 @@ fn check_nesting(file: FileId, src: &str) -> Option<Diagnostic> {
                 if depth > MAX_NESTING {
                     return Some(
                         Diagnostic::error(
-                            "too-deep",
+                            Code::TooDeep,
                             format!("brackets nest more than {MAX_NESTING} levels deep"),
                         )
                         .label(Span::new(file, i, i + 1), format!("level {depth} opens here"))

@@ -1,6 +1,7 @@
 //! Our pest → diagnostic adapter: the file, the position, and human names for what was expected.
 
 use super::parser::Rule;
+use crate::Code;
 use crate::diag::{Diagnostic, FileId, Span};
 
 /// Adapts a pest error to a diagnostic with the file, the exact position and
@@ -94,12 +95,15 @@ pub(super) fn pest_error(
     } else {
         None
     };
-    Diagnostic::error("syntax", format!("expected {expected_text}, found {found}"))
-        .label(
-            Span::new(file, at, at + found_len),
-            format!("expected {expected_text}"),
-        )
-        .help_opt(help)
+    Diagnostic::error(
+        Code::Syntax,
+        format!("expected {expected_text}, found {found}"),
+    )
+    .label(
+        Span::new(file, at, at + found_len),
+        format!("expected {expected_text}"),
+    )
+    .help_opt(help)
 }
 
 /// What an expected literal token is called in messages: structural tokens as

@@ -7,7 +7,7 @@ impl Validator<'_> {
     /// with a position, rather than by the runtime.
     pub(super) fn shape_fits(&mut self, name: &str, b: &Body, size: &Vector3<f64>, at: &Location) {
         let bad = |this: &mut Self, why: String, help: &str| {
-            this.err(at, "bad-shape", format!("`{name}`'s body: {why}"), help);
+            this.err(at, Code::BadShape, format!("`{name}`'s body: {why}"), help);
         };
         for (what, v, strict) in [
             ("radius", b.radius, true),
@@ -105,7 +105,7 @@ impl Validator<'_> {
             other => {
                 self.err(
                     &b.kind.referenced,
-                    "bad-body",
+                    Code::BadBody,
                     format!("`{name}`'s body kind `{other}` is unknown"),
                     "write `fixed` or `dynamic`",
                 );
@@ -121,7 +121,7 @@ impl Validator<'_> {
             Some(other) => {
                 self.err(
                     &b.shape.as_ref().unwrap().referenced,
-                    "bad-shape",
+                    Code::BadShape,
                     format!("`{name}`'s shape `{other}` is unknown"),
                     "shapes: box, sphere, cylinder, capsule, bore",
                 );
@@ -138,7 +138,7 @@ impl Validator<'_> {
         {
             self.err(
                 &def.referenced,
-                "not-positive",
+                Code::NotPositive,
                 format!("`{name}`'s mass must be greater than zero"),
                 "a body has a positive mass",
             );
@@ -174,7 +174,7 @@ impl Validator<'_> {
                 } else {
                     self.err(
                         &n.referenced,
-                        "bad-shape",
+                        Code::BadShape,
                         format!("`{name}`'s bore has {v} segments"),
                         "a bore is a ring of 8 to 256 wedges (32 by default)",
                     );

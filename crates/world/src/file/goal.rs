@@ -9,7 +9,7 @@ impl Validator<'_> {
         n: &Spanned<String>,
         index: &IndexMap<&str, usize>,
         what: &str,
-        code: &'static str,
+        code: Code,
     ) -> Option<usize> {
         let found = index.get(n.value.as_str()).copied();
         if found.is_none() {
@@ -25,7 +25,7 @@ impl Validator<'_> {
     }
 
     pub(super) fn goal(&mut self, g: &GoalDef, index: &IndexMap<&str, usize>) -> Option<Goal> {
-        let target = self.object_index(&g.target, index, "the goal", "missing-object")?;
+        let target = self.object_index(&g.target, index, "the goal", Code::MissingObject)?;
         let mm = 0.001;
         let depth = g
             .depth
@@ -41,7 +41,7 @@ impl Validator<'_> {
             {
                 self.err(
                     &n.referenced,
-                    "not-positive",
+                    Code::NotPositive,
                     "a goal's tolerance must be greater than zero".into(),
                     "e.g. `depth: 1 mm`",
                 );
@@ -64,7 +64,7 @@ impl Validator<'_> {
         let [a, b] = pair.value.as_slice() else {
             self.err(
                 &pair.referenced,
-                "bad-contact",
+                Code::BadContact,
                 format!(
                     "contact `{name}` names two objects, not {}",
                     pair.value.len()
@@ -75,14 +75,14 @@ impl Validator<'_> {
         };
         let what = format!("contact `{name}`");
         let (a, b) = (
-            self.object_index(a, index, &what, "missing-object"),
-            self.object_index(b, index, &what, "missing-object"),
+            self.object_index(a, index, &what, Code::MissingObject),
+            self.object_index(b, index, &what, Code::MissingObject),
         );
         let (a, b) = (a?, b?);
         if objects[a].body.is_none() || objects[b].body.is_none() || a == b {
             self.err(
                 &pair.referenced,
-                "bad-contact",
+                Code::BadContact,
                 format!("contact `{name}` needs two different objects with bodies"),
                 "regions have no body to touch",
             );

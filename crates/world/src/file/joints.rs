@@ -16,7 +16,7 @@ impl Validator<'_> {
             other => {
                 self.err(
                     &j.kind.referenced,
-                    "bad-joint",
+                    Code::BadJoint,
                     format!("`{other}` is not a joint kind"),
                     "write `revolute` or `spherical`",
                 );
@@ -24,11 +24,11 @@ impl Validator<'_> {
             }
         };
         let end = |n: &Spanned<String>, this: &mut Self| -> Option<usize> {
-            let i = this.object_index(n, index, "the joint", "joint-body")?;
+            let i = this.object_index(n, index, "the joint", Code::JointBody)?;
             if objects[i].body.is_none() {
                 this.err(
                     &n.referenced,
-                    "joint-body",
+                    Code::JointBody,
                     format!("`{}` has no body to join", n.value),
                     "a joint connects two objects with a `body`",
                 );
@@ -46,7 +46,7 @@ impl Validator<'_> {
         {
             self.err(
                 &j.child.referenced,
-                "joint-body",
+                Code::JointBody,
                 format!(
                     "the joint's child `{}` must be a dynamic body other than its parent",
                     j.child.value
@@ -60,7 +60,7 @@ impl Validator<'_> {
         if axis.norm() == 0.0 {
             self.err(
                 &j.axis.as_ref().map_or(Location::UNKNOWN, |a| a.referenced),
-                "joint-axis",
+                Code::JointAxis,
                 "a joint's axis must not be zero".into(),
                 "e.g. `axis: [1, 0, 0]`",
             );
@@ -83,7 +83,7 @@ impl Validator<'_> {
         {
             self.err(
                 &n.referenced,
-                "bad-joint",
+                Code::BadJoint,
                 format!("a swing of {swing:.3} rad is more than a half turn"),
                 "a swing's amplitude is at most pi rad (180 deg)",
             );

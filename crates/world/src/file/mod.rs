@@ -9,7 +9,7 @@ use serde::Deserialize;
 use serde_saphyr::{Location, Spanned};
 
 use ebt_lang::units::Dim;
-use ebt_lang::{Diagnostic, FileId, SourceMap, Span};
+use ebt_lang::{Code, Diagnostic, FileId, SourceMap, Span};
 
 use crate::model::*;
 
@@ -42,18 +42,18 @@ pub fn load(
     sources: &mut SourceMap,
 ) -> Result<World, Vec<Diagnostic>> {
     let name = path.display().to_string();
-    let bytes = match std::fs::read(path) {
+    let bytes = match ebt_lang::read_file(path, ebt_lang::MAX_FILE_BYTES) {
         Ok(b) => b,
         Err(e) => {
             return Err(vec![Diagnostic::error(
-                "unreadable",
+                Code::Unreadable,
                 format!("cannot read `{name}`: {e}"),
             )]);
         }
     };
     let Ok(text) = String::from_utf8(bytes) else {
         return Err(vec![
-            Diagnostic::error("not-utf8", format!("`{name}` is not UTF-8 text"))
+            Diagnostic::error(Code::NotUtf8, format!("`{name}` is not UTF-8 text"))
                 .help("a world file is YAML text"),
         ]);
     };

@@ -16,14 +16,14 @@ impl Validator<'_> {
             if o.id.value < -1 {
                 self.err(
                     &o.id.referenced,
-                    "bad-id",
+                    Code::BadId,
                     format!("object `{name}` has id {}", o.id.value),
                     "ids are -1 (abstract) or 0 and more",
                 );
             } else if o.id.value >= 0 {
                 if let Some(first) = ids.get(&o.id.value) {
                     let mut d = Diagnostic::error(
-                        "duplicate-id",
+                        Code::DuplicateId,
                         format!("two objects have id {}", o.id.value),
                     )
                     .help("give each instantiated object its own id");
@@ -46,7 +46,7 @@ impl Validator<'_> {
                         let near = ebt_lang::did_you_mean(&p.value, index.keys().copied());
                         self.err(
                             &p.referenced,
-                            "missing-parent",
+                            Code::MissingParent,
                             format!(
                                 "`{name}`'s parent `{}` is not an object of this world",
                                 p.value
@@ -65,7 +65,7 @@ impl Validator<'_> {
                     let loc = o.relation.as_ref().unwrap().referenced;
                     self.err(
                         &loc,
-                        "bad-relation",
+                        Code::BadRelation,
                         format!("`{other}` is not a scene-graph relation"),
                         "write `contain` or `hasA`",
                     );
@@ -84,7 +84,7 @@ impl Validator<'_> {
             {
                 self.err(
                     &given.referenced,
-                    "not-positive",
+                    Code::NotPositive,
                     format!("`{name}`'s size must be positive on every axis"),
                     "sizes are full extents in metres",
                 );
@@ -151,7 +151,7 @@ impl Validator<'_> {
                     {
                         self.err(
                             &v.referenced,
-                            "not-finite",
+                            Code::NotFinite,
                             format!("property `{k}` of `{name}` is not finite"),
                             "NaN and infinity are not physical values",
                         );
@@ -189,7 +189,7 @@ impl Validator<'_> {
                         .map_or(Location::UNKNOWN, |p| p.referenced);
                     self.err(
                         &loc,
-                        "parent-cycle",
+                        Code::ParentCycle,
                         format!("`{}` is its own ancestor", objects[start].name),
                         "the scene graph is a tree: follow the parents and break the loop",
                     );

@@ -6,7 +6,7 @@ use super::*;
 /// error.position, error.orientation, body.FIELD, id), `values.NAME` or a bare value name.
 pub(super) fn apply_set(raw: &mut WorldFile, set: &str) -> Result<(), Diagnostic> {
     let bad =
-        |why: String| Diagnostic::error("bad-set", format!("cannot apply `--set {set}`: {why}"));
+        |why: String| Diagnostic::error(Code::BadSet, format!("cannot apply `--set {set}`: {why}"));
     let (key, value) = set.split_once('=').ok_or_else(|| {
         bad("expected KEY=VALUE".into())
             .help("e.g. `--set robot.mass=2` or `--set hole.error.position.x=1.5mm`")
@@ -15,7 +15,7 @@ pub(super) fn apply_set(raw: &mut WorldFile, set: &str) -> Result<(), Diagnostic
     let parts: Vec<&str> = key.trim().split('.').collect();
     let here = || Location::UNKNOWN;
     let num = |v: &RawNum| Spanned::new(v.clone(), here(), here());
-    let set_vec = |slot: &mut Option<Vec3>, axis: Option<&str>| -> Result<(), String> {
+    let set_vec = |slot: &mut Option<Vec3>, axis: Option<&str>| -> Result<(), SetProblem> {
         match axis {
             None => {
                 // A whole vector as `[x, y, z]` with an optional unit after it.
@@ -24,7 +24,7 @@ pub(super) fn apply_set(raw: &mut WorldFile, set: &str) -> Result<(), Diagnostic
                 };
                 let (body, unit) = match t.rsplit_once(']') {
                     Some((b, u)) => (b.trim_start_matches('['), u.trim()),
-                    None => return Err("a vector is written `[x, y, z]`".into()),
+                    None => return Err(SetProblem::NotAVector),
                 };
                 let items: Vec<RawNum> = body
                     .split(',')
@@ -35,18 +35,19 @@ pub(super) fn apply_set(raw: &mut WorldFile, set: &str) -> Result<(), Diagnostic
             }
             Some(a) => {
                 let i = ebt_lang::params::axis_index(a)
-                    .ok_or_else(|| format!("unknown axis `{a}`"))? as usize;
+                    .ok_or_else(|| SetProblem::UnknownAxis(a.to_string()))?
+                    as usize;
                 let v = slot
                     .get_or_insert_with(|| Spanned::new(vec![RawNum::Num(0.0); 3], here(), here()));
                 if v.value.len() != 3 {
-                    return Err("the vector does not have 3 elements".into());
+                    return Err(SetProblem::VectorSize);
                 }
                 v.value[i] = value.clone();
                 Ok(())
             }
         }
     };
-    let result: Result<(), String> = match parts.as_slice() {
+    let result: Result<(), SetProblem> = match parts.as_slice() {
         ["values", name] | [name] if !raw.objects.contains_key(*name) && *name != "robot" => {
             // A random value set from the command line is drawn no more.
             if raw.values.contains_key(*name) || raw.random.shift_remove(*name).is_some() {
@@ -58,9 +59,9 @@ pub(super) fn apply_set(raw: &mut WorldFile, set: &str) -> Result<(), Diagnostic
                     .keys()
                     .chain(raw.random.keys())
                     .map(String::as_str);
-                Err(match ebt_lang::did_you_mean(name, names) {
-                    Some(near) => format!("the world has no value `{name}`; {near}"),
-                    None => format!("the world has no value or object `{name}`"),
+                Err(SetProblem::NoValue {
+                    name: name.to_string(),
+                    near: ebt_lang::did_you_mean(name, names),
                 })
             }
         }
@@ -90,14 +91,11 @@ pub(super) fn apply_set(raw: &mut WorldFile, set: &str) -> Result<(), Diagnostic
                 (None, "angular_stiffness", r2) => {
                     set_vec(&mut r.angular_stiffness, r2.first().copied())
                 }
-                _ => Err(format!(
-                    "the robot has no numeric setting `{}`",
-                    parts[1..].join(".")
-                )),
+                _ => Err(SetProblem::NoRobotSetting(parts[1..].join("."))),
             }
         }
         [object, field, rest @ ..] => match raw.objects.get_mut(*object) {
-            None => Err(format!("there is no object `{object}`")),
+            None => Err(SetProblem::NoObject(object.to_string())),
             Some(o) => {
                 let o = &mut o.value;
                 match (*field, rest) {
@@ -107,7 +105,7 @@ pub(super) fn apply_set(raw: &mut WorldFile, set: &str) -> Result<(), Diagnostic
                                 o.id.value = id;
                                 Ok(())
                             }
-                            None => Err("an id is a whole number".into()),
+                            None => Err(SetProblem::NotAnId),
                         }
                     }
                     ("position", r2) if r2.len() <= 1 => {
@@ -127,13 +125,11 @@ pub(super) fn apply_set(raw: &mut WorldFile, set: &str) -> Result<(), Diagnostic
                         match *what {
                             "position" => set_vec(&mut e.position, r2.first().copied()),
                             "orientation" => set_vec(&mut e.orientation, r2.first().copied()),
-                            _ => Err(format!(
-                                "an error has a position and an orientation, not `{what}`"
-                            )),
+                            _ => Err(SetProblem::NoErrorField(what.to_string())),
                         }
                     }
                     ("body", [what]) => match o.body.as_mut() {
-                        None => Err(format!("`{object}` has no body")),
+                        None => Err(SetProblem::NoBody(object.to_string())),
                         Some(b) => {
                             let b = &mut b.value;
                             let slot = match *what {
@@ -145,23 +141,69 @@ pub(super) fn apply_set(raw: &mut WorldFile, set: &str) -> Result<(), Diagnostic
                                 "edge_radius" => &mut b.edge_radius,
                                 "segments" => &mut b.segments,
                                 _ => {
-                                    return Err(bad(format!(
-                                        "a body has no numeric field `{what}`"
-                                    )));
+                                    return Err(bad(
+                                        SetProblem::NoBodyField(what.to_string()).to_string()
+                                    ));
                                 }
                             };
                             *slot = Some(num(&value));
                             Ok(())
                         }
                     },
-                    _ => Err(format!(
-                        "`{object}` has no numeric field `{}`",
-                        parts[1..].join(".")
-                    )),
+                    _ => Err(SetProblem::NoObjectField {
+                        object: object.to_string(),
+                        field: parts[1..].join("."),
+                    }),
                 }
             }
         },
-        _ => Err(format!("unknown key `{key}`")),
+        _ => Err(SetProblem::UnknownKey(key.to_string())),
     };
-    result.map_err(|why| bad(why).help("keys are `robot.FIELD`, `OBJECT.position.x`, `OBJECT.error.position.x`, `values.NAME`, ... (docs/world.md)"))
+    result.map_err(|why| bad(why.to_string()).help("keys are `robot.FIELD`, `OBJECT.position.x`, `OBJECT.error.position.x`, `values.NAME`, ... (docs/world.md)"))
+}
+
+/// Why a `--set` key or value does not apply; the message follows "cannot apply `--set ...`: ".
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub(super) enum SetProblem {
+    NotAVector,
+    UnknownAxis(String),
+    VectorSize,
+    NoValue { name: String, near: Option<String> },
+    NoRobotSetting(String),
+    NoObject(String),
+    NotAnId,
+    NoErrorField(String),
+    NoBody(String),
+    NoBodyField(String),
+    NoObjectField { object: String, field: String },
+    UnknownKey(String),
+}
+
+impl std::fmt::Display for SetProblem {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SetProblem::NotAVector => f.write_str("a vector is written `[x, y, z]`"),
+            SetProblem::UnknownAxis(a) => write!(f, "unknown axis `{a}`"),
+            SetProblem::VectorSize => f.write_str("the vector does not have 3 elements"),
+            SetProblem::NoValue {
+                name,
+                near: Some(near),
+            } => write!(f, "the world has no value `{name}`; {near}"),
+            SetProblem::NoValue { name, near: None } => {
+                write!(f, "the world has no value or object `{name}`")
+            }
+            SetProblem::NoRobotSetting(s) => write!(f, "the robot has no numeric setting `{s}`"),
+            SetProblem::NoObject(o) => write!(f, "there is no object `{o}`"),
+            SetProblem::NotAnId => f.write_str("an id is a whole number"),
+            SetProblem::NoErrorField(w) => {
+                write!(f, "an error has a position and an orientation, not `{w}`")
+            }
+            SetProblem::NoBody(o) => write!(f, "`{o}` has no body"),
+            SetProblem::NoBodyField(w) => write!(f, "a body has no numeric field `{w}`"),
+            SetProblem::NoObjectField { object, field } => {
+                write!(f, "`{object}` has no numeric field `{field}`")
+            }
+            SetProblem::UnknownKey(k) => write!(f, "unknown key `{k}`"),
+        }
+    }
 }

@@ -64,7 +64,7 @@ impl Validator<'_> {
                     if t < 0.0 {
                         self.err(
                             &n.referenced,
-                            "not-positive",
+                            Code::NotPositive,
                             format!("robot.settle_time must not be negative, not {t}"),
                             "0 s settles at the first slow tick",
                         );
@@ -96,7 +96,7 @@ impl Validator<'_> {
             if k.iter().any(|v| *v < 0.0) {
                 self.err(
                     &loc.unwrap_or(Location::UNKNOWN),
-                    "not-positive",
+                    Code::NotPositive,
                     format!("{what} must not be negative"),
                     "stiffness is at least 0",
                 );
@@ -111,7 +111,7 @@ impl Validator<'_> {
                 .map_or(Location::UNKNOWN, |n| n.referenced);
             self.err(
                 &loc,
-                "rates",
+                Code::Rates,
                 format!(
                     "the controller rate ({} Hz) must be a whole multiple of the tick rate ({} Hz)",
                     robot.controller_rate, robot.tick_rate

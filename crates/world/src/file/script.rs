@@ -23,7 +23,7 @@ impl Validator<'_> {
                     torque: self.vec3(t, Dim::TORQUE, "script.torque", Vector3::zeros()),
                 },
                 (None, None, Some(o), Some(p), Some(v)) => {
-                    match self.object_index(o, index, "the script", "missing-object") {
+                    match self.object_index(o, index, "the script", Code::MissingObject) {
                         Some(i) => {
                             let dim = ebt_lang::sensed::dimension(p).unwrap_or(Dim::NONE);
                             let value = match &v.value {
@@ -40,7 +40,7 @@ impl Validator<'_> {
                     }
                 }
                 _ => {
-                    self.err(&ev.referenced, "bad-event", "a script event is a disturbance (`force`/`torque`) or a sensed value (`object`, `property`, `value`)".into(), "e.g. `{ at: 3 s, for: 0.2 s, force: [0, 0, 15] }`");
+                    self.err(&ev.referenced, Code::BadEvent, "a script event is a disturbance (`force`/`torque`) or a sensed value (`object`, `property`, `value`)".into(), "e.g. `{ at: 3 s, for: 0.2 s, force: [0, 0, 15] }`");
                     continue;
                 }
             };

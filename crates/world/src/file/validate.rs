@@ -16,7 +16,7 @@ impl Validator<'_> {
         (*loc != Location::UNKNOWN).then(|| span_of(self.file, self.text, loc))
     }
 
-    pub(super) fn err(&mut self, loc: &Location, code: &'static str, msg: String, help: &str) {
+    pub(super) fn err(&mut self, loc: &Location, code: Code, msg: String, help: &str) {
         let mut d = Diagnostic::error(code, msg).help(help);
         match self.at(loc) {
             Some(span) => d = d.label(span, "here"),
@@ -39,7 +39,7 @@ impl Validator<'_> {
                 Err(why) => {
                     self.err(
                         &n.referenced,
-                        "world-value",
+                        Code::WorldValue,
                         format!("{what}: {why}"),
                         "write a number, or a string with a unit: `\"4 cm\"`",
                     );
@@ -50,7 +50,7 @@ impl Validator<'_> {
         if let Some(g) = given.filter(|g| *g != dim) {
             self.err(
                 &n.referenced,
-                "dimension",
+                Code::Dimension,
                 format!("{what} is {}, given {}", dim.describe(), g.describe()),
                 "use a unit of the right dimension",
             );
@@ -59,7 +59,7 @@ impl Validator<'_> {
         if !value.is_finite() {
             self.err(
                 &n.referenced,
-                "not-finite",
+                Code::NotFinite,
                 format!("{what} is not a finite number"),
                 "NaN and infinity are not physical values",
             );
@@ -74,7 +74,7 @@ impl Validator<'_> {
         if v <= 0.0 && self.diags.is_empty() {
             self.err(
                 &n.referenced,
-                "not-positive",
+                Code::NotPositive,
                 format!("{what} must be greater than zero, not {v}"),
                 "give a positive value",
             );
@@ -93,7 +93,7 @@ impl Validator<'_> {
         if v.value.len() != 3 {
             self.err(
                 &v.referenced,
-                "vector-size",
+                Code::VectorSize,
                 format!("{what} has 3 elements, not {}", v.value.len()),
                 "write `[x, y, z]`",
             );
@@ -125,7 +125,7 @@ impl Validator<'_> {
                 None => {
                     self.err(
                         &e.referenced,
-                        "missing-ee",
+                        Code::MissingEe,
                         format!(
                             "the end effector `{}` is not an object of this world",
                             e.value

@@ -11,7 +11,7 @@ impl Validator<'_> {
                 RawNum::Text(t) => parse_quantity(t).unwrap_or_else(|_| {
                     self.err(
                         &v.referenced,
-                        "world-value",
+                        Code::WorldValue,
                         format!("value `{k}`: `{t}` is not a number"),
                         "write a number, or a string with a unit",
                     );
@@ -21,7 +21,7 @@ impl Validator<'_> {
             if !x.is_finite() {
                 self.err(
                     &v.referenced,
-                    "not-finite",
+                    Code::NotFinite,
                     format!("value `{k}` is not finite"),
                     "NaN and infinity are not physical values",
                 );
@@ -33,7 +33,7 @@ impl Validator<'_> {
             if raw.values.contains_key(k) {
                 self.err(
                     &r.referenced,
-                    "duplicate-value",
+                    Code::DuplicateValue,
                     format!("`{k}` is both a value and a random value"),
                     "keep one of the two",
                 );
@@ -61,7 +61,7 @@ impl Validator<'_> {
                 _ => {
                     self.err(
                         at,
-                        "bad-random",
+                        Code::BadRandom,
                         format!("random value `{k}` needs `uniform: [low, high]` with finite low <= high of one dimension"),
                         "e.g. `direction: { uniform: [0 deg, 360 deg] }`",
                     );

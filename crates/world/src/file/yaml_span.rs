@@ -7,7 +7,7 @@ pub(super) fn yaml_error(file: FileId, text: &str, e: &serde_saphyr::Error) -> D
     let message = serde_saphyr::UserMessageFormatter
         .format_message(e)
         .into_owned();
-    let mut d = Diagnostic::error("world-file", message.clone());
+    let mut d = Diagnostic::error(Code::WorldFile, message.clone());
     if let Some(loc) = e.location() {
         let at = span_of(file, text, &loc);
         d = d.label(at, "here");

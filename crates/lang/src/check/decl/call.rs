@@ -11,7 +11,7 @@ impl Resolver<'_, '_> {
         let Some(&id) = self.scope.ids.get(name) else {
             let names = self.scope.ids.keys().map(String::as_str).chain(BUILTINS);
             self.err(
-                Diagnostic::error("unknown-child", format!("no skill or primitive is called `{name}`"))
+                Diagnostic::error(Code::UnknownChild, format!("no skill or primitive is called `{name}`"))
                     .label(call.name.span, "unknown child")
                     .help(did_you_mean(name, names).unwrap_or_else(|| {
                         format!("declare `skill {name} {{ ... }}`, `use` the file that has it, or use a built-in: ConfigMotion, MotionCtrl, Wait")
@@ -25,7 +25,7 @@ impl Resolver<'_, '_> {
             let Some(pname) = &arg.name else {
                 self.err(
                     Diagnostic::error(
-                        "positional-binding",
+                        Code::PositionalBinding,
                         format!("arguments to skill `{name}` must be named"),
                     )
                     .label(arg.span, "which parameter does this set?")
@@ -37,7 +37,7 @@ impl Resolver<'_, '_> {
                 let names = target.params.iter().map(|p| p.name.as_str());
                 self.err(
                     Diagnostic::error(
-                        "unknown-param",
+                        Code::UnknownParam,
                         format!("`{}` is not a parameter of `{name}`", pname.text),
                     )
                     .label(pname.span, "unknown parameter")
@@ -66,7 +66,7 @@ impl Resolver<'_, '_> {
                     if have != want_t {
                         self.err(
                             Diagnostic::error(
-                                "binding-type",
+                                Code::BindingType,
                                 format!(
                                     "`{}` is {have}, but `{name}`'s `{}` is {want_t}",
                                     key.text, pname.text
@@ -86,7 +86,7 @@ impl Resolver<'_, '_> {
                     let have = type_of(&ParamType::Value(lit.clone()));
                     if have != want_t {
                         self.err(
-                            Diagnostic::error("binding-type", format!("`{name}`'s `{}` is {want_t}, given {have}", pname.text))
+                            Diagnostic::error(Code::BindingType, format!("`{name}`'s `{}` is {want_t}, given {have}", pname.text))
                                 .label(v.span(), have.clone())
                                 .label(want.span, format!("declared as {want_t} here"))
                                 .help("object parameters ground in the world and take no literal; give a value of the declared kind"),
@@ -111,7 +111,7 @@ impl Resolver<'_, '_> {
             "MotionCtrl" => {
                 if let Some(a) = call.args.first() {
                     self.err(
-                        Diagnostic::error("arity", "`MotionCtrl` takes no arguments")
+                        Diagnostic::error(Code::Arity, "`MotionCtrl` takes no arguments")
                             .label(a.span, "unexpected argument")
                             .help("MotionCtrl runs the motion generator with the superposed configuration; configure it with ConfigMotion"),
                     );
@@ -122,7 +122,7 @@ impl Resolver<'_, '_> {
             other => {
                 self.err(
                     Diagnostic::error(
-                        "exec-not-builtin",
+                        Code::ExecNotBuiltin,
                         format!("`{other}` is not a built-in primitive"),
                     )
                     .label(call.name.span, "exec runs a built-in function")
@@ -143,7 +143,7 @@ impl Resolver<'_, '_> {
         let [arg] = call.args.as_slice() else {
             self.err(
                 Diagnostic::error(
-                    "arity",
+                    Code::Arity,
                     format!("`Wait` takes 1 argument, found {}", call.args.len()),
                 )
                 .label(call.span, "expected `Wait(duration)`")
@@ -156,7 +156,7 @@ impl Resolver<'_, '_> {
         {
             self.err(
                 Diagnostic::error(
-                    "unknown-arg",
+                    Code::UnknownArg,
                     format!("`Wait` has no argument `{}`", n.text),
                 )
                 .label(n.span, "unknown argument")
@@ -169,7 +169,7 @@ impl Resolver<'_, '_> {
             && value < 0.0
         {
             self.err(
-                Diagnostic::error("impossible-value", "a negative duration")
+                Diagnostic::error(Code::ImpossibleValue, "a negative duration")
                     .label(arg.value.span(), "must be at least 0 s")
                     .help("Wait waits on simulated time; give how long, e.g. `5 s`"),
             );
@@ -197,7 +197,7 @@ impl Resolver<'_, '_> {
                 if !ok_shape {
                     self.err(
                         Diagnostic::error(
-                            "value-kind",
+                            Code::ValueKind,
                             format!(
                                 "expected {}, found {}",
                                 dim.describe(),
@@ -217,7 +217,7 @@ impl Resolver<'_, '_> {
                 {
                     self.err(
                         Diagnostic::error(
-                            "dimension",
+                            Code::Dimension,
                             format!("expected {}, found {}", dim.describe(), given.describe()),
                         )
                         .label(val.span(), format!("this is {}", given.describe()))
@@ -236,7 +236,7 @@ impl Resolver<'_, '_> {
                             let declared = params[i].span;
                             self.err(
                                 Diagnostic::error(
-                                    "dimension",
+                                    Code::Dimension,
                                     format!(
                                         "expected {}, but `{}` is {}",
                                         dim.describe(),
@@ -259,7 +259,7 @@ impl Resolver<'_, '_> {
                         };
                         self.err(
                             Diagnostic::error(
-                                "value-kind",
+                                Code::ValueKind,
                                 format!("expected {}, but `{}` is {what}", dim.describe(), id.text),
                             )
                             .label(id.span, format!("expected {}", dim.describe()))

@@ -13,7 +13,7 @@ impl Resolver<'_, '_> {
             "relation" => ("relation(dst, relation, src)", 3),
             _ => {
                 self.err(
-                    Diagnostic::error("unknown-condition", format!("unknown condition `{name}`"))
+                    Diagnostic::error(Code::UnknownCondition, format!("unknown condition `{name}`"))
                         .label(c.name.span, "not a condition")
                         .help(did_you_mean(name, CONDITIONS).unwrap_or_else(|| {
                             "the conditions are isType, isGrounded, hasProperty, property and relation".into()
@@ -25,7 +25,7 @@ impl Resolver<'_, '_> {
         if c.args.len() != arity {
             self.err(
                 Diagnostic::error(
-                    "arity",
+                    Code::Arity,
                     format!(
                         "`{name}` takes {arity} argument{}, found {}",
                         if arity == 1 { "" } else { "s" },
@@ -39,9 +39,12 @@ impl Resolver<'_, '_> {
         }
         let bad_arg = |this: &mut Self, arg: &ast::CondArg, expected: &str| {
             this.err(
-                Diagnostic::error("condition-arg", format!("`{name}` expects {expected} here"))
-                    .label(arg.span(), format!("expected {expected}"))
-                    .help(format!("write it as `{form}`")),
+                Diagnostic::error(
+                    Code::ConditionArg,
+                    format!("`{name}` expects {expected} here"),
+                )
+                .label(arg.span(), format!("expected {expected}"))
+                .help(format!("write it as `{form}`")),
             );
         };
         let a = &c.args;
@@ -112,7 +115,7 @@ impl Resolver<'_, '_> {
                 {
                     self.err(
                         Diagnostic::error(
-                            "dimension",
+                            Code::Dimension,
                             format!(
                                 "`{}` is {}, compared here with {}",
                                 property.text,
@@ -154,7 +157,7 @@ impl Resolver<'_, '_> {
                         .chain(["contain".into(), "hasA".into()])
                         .collect();
                     self.err(
-                        Diagnostic::error("unknown-relation", format!("unknown relation `{}`", rel.text))
+                        Diagnostic::error(Code::UnknownRelation, format!("unknown relation `{}`", rel.text))
                             .label(rel.span, "not a relation")
                             .help(did_you_mean(&rel.text, names.iter().map(String::as_str)).unwrap_or_else(|| {
                                 "a relation is `contain`, `hasA`, or an Allen relation \

@@ -8,11 +8,12 @@ impl Resolver<'_, '_> {
         for arg in &call.args {
             let Some(name) = &arg.name else {
                 self.err(
-                    Diagnostic::error("positional-config", "ConfigMotion takes named parameters")
-                        .label(arg.span, "which parameter does this set?")
-                        .help(
-                            "name the Table I parameter: `ConfigMotion(k.z: 0 N/m, c_F.z: -80 N)`",
-                        ),
+                    Diagnostic::error(
+                        Code::PositionalConfig,
+                        "ConfigMotion takes named parameters",
+                    )
+                    .label(arg.span, "which parameter does this set?")
+                    .help("name the Table I parameter: `ConfigMotion(k.z: 0 N/m, c_F.z: -80 N)`"),
                 );
                 continue;
             };
@@ -27,7 +28,7 @@ impl Resolver<'_, '_> {
                 };
                 self.err(
                     Diagnostic::error(
-                        "unknown-config",
+                        Code::UnknownConfig,
                         format!("ConfigMotion has no parameter `{base}`"),
                     )
                     .label(base_span, "not a motion generator parameter")
@@ -53,7 +54,7 @@ impl Resolver<'_, '_> {
                 Some(a) => {
                     if info.shape != ParamShape::PerAxis {
                         self.err(
-                            Diagnostic::error("no-axes", format!("`{base}` has no axes"))
+                            Diagnostic::error(Code::NoAxes, format!("`{base}` has no axes"))
                                 .label(name.span, "set per axis")
                                 .help(format!("set `{base}` as a whole: `{base}: ...`")),
                         );
@@ -63,7 +64,7 @@ impl Resolver<'_, '_> {
                         Some(i) => Some(i),
                         None => {
                             self.err(
-                                Diagnostic::error("unknown-axis", format!("unknown axis `{a}`"))
+                                Diagnostic::error(Code::UnknownAxis, format!("unknown axis `{a}`"))
                                     .label(name.span, "not an axis")
                                     .help(format!("the axes are x, y, z (or 1, 2, 3): `{base}.z`")),
                             );
@@ -81,7 +82,7 @@ impl Resolver<'_, '_> {
             if let Some(first) = clash {
                 let first = first.span;
                 self.err(
-                    Diagnostic::error("set-twice", format!("`{base}` is set twice in one ConfigMotion"))
+                    Diagnostic::error(Code::SetTwice, format!("`{base}` is set twice in one ConfigMotion"))
                         .label(arg.span, "set again here")
                         .label(first, "first set here")
                         .help("keep one; to combine motions, put them in separate ConfigMotion children of a Parallel"),
@@ -113,7 +114,7 @@ impl Resolver<'_, '_> {
                 _ => {
                     self.err(
                         Diagnostic::error(
-                            "value-kind",
+                            Code::ValueKind,
                             format!("`{}` is `true` or `false`", info.name),
                         )
                         .label(v.span(), "expected a boolean")
@@ -132,7 +133,7 @@ impl Resolver<'_, '_> {
                 return Some(Operand::Param(i));
             }
             self.err(
-                        Diagnostic::error("value-kind", format!("`{}` takes {}, not an object", info.name, info.dim.describe()))
+                        Diagnostic::error(Code::ValueKind, format!("`{}` takes {}, not an object", info.name, info.dim.describe()))
                             .label(id.span, "an object parameter")
                             .help("only `x_g` and `q_g` (whole, not per axis) take an object: its position or attitude"),
                     );
@@ -145,7 +146,7 @@ impl Resolver<'_, '_> {
         {
             self.err(
                 Diagnostic::error(
-                    "value-kind",
+                    Code::ValueKind,
                     format!("`{}` is an attitude: roll, pitch and yaw", info.name),
                 )
                 .label(v.span(), "expected a 3-vector of angles")
@@ -173,7 +174,7 @@ impl Resolver<'_, '_> {
             if let Some(why) = bad {
                 self.err(
                     Diagnostic::error(
-                        "impossible-value",
+                        Code::ImpossibleValue,
                         format!("{} `{}` {why}", info.meaning, info.name),
                     )
                     .label(v.span(), why)

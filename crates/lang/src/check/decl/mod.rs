@@ -3,6 +3,7 @@
 //! Every problem becomes a diagnostic and resolution goes on, so that one run
 //! reports everything; a broken part is left out of the resolved skill.
 
+use crate::Code;
 use std::collections::HashMap;
 
 use super::program::*;
@@ -130,7 +131,7 @@ pub(super) fn vector_dims_agree(v: &ast::Value, diags: &mut Vec<Diagnostic>) -> 
             Some(f) if f.dim != q.dim => {
                 diags.push(
                     Diagnostic::error(
-                        "mixed-units",
+                        Code::MixedUnits,
                         "the elements of this vector have different dimensions",
                     )
                     .label(q.span, q.dim.map(Dim::describe).unwrap_or_default().clone())
@@ -163,7 +164,7 @@ impl Resolver<'_, '_> {
                 let first = first.span;
                 self.err(
                     Diagnostic::error(
-                        "duplicate-param",
+                        Code::DuplicateParam,
                         format!("parameter `{}` is declared twice", p.name.text),
                     )
                     .label(p.name.span, "declared again here")
@@ -222,7 +223,7 @@ impl Resolver<'_, '_> {
         });
         self.err(
             Diagnostic::error(
-                "unknown-param",
+                Code::UnknownParam,
                 format!(
                     "`{}` is not a parameter of `{}`",
                     id.text, self.decl.name.text
@@ -241,7 +242,7 @@ impl Resolver<'_, '_> {
             let declared = params[i].span;
             self.err(
                 Diagnostic::error(
-                    "condition-on-value",
+                    Code::ConditionOnValue,
                     format!("conditions apply only to world objects, and `{}` is {}", id.text, describe_literal(v)),
                 )
                 .label(id.span, "not an object parameter")
@@ -260,7 +261,7 @@ impl Resolver<'_, '_> {
                 if let Some(exec) = &d.exec {
                     self.err(
                         Diagnostic::error(
-                            "exec-in-skill",
+                            Code::ExecInSkill,
                             format!("skill `{}` has an `exec`", d.name.text),
                         )
                         .label(exec.span, "only a primitive runs a built-in function")
@@ -283,7 +284,7 @@ impl Resolver<'_, '_> {
                         let at = other.as_ref().map(|_| d.name.span).unwrap_or(d.name.span);
                         self.err(
                             Diagnostic::error(
-                                "no-children",
+                                Code::NoChildren,
                                 format!("compound skill `{}` has no children", d.name.text),
                             )
                             .label(at, "a compound skill needs children to tick")
@@ -303,7 +304,7 @@ impl Resolver<'_, '_> {
                 if let Some(p) = &d.processor {
                     self.err(
                         Diagnostic::error(
-                            "primitive-field",
+                            Code::PrimitiveField,
                             format!("primitive `{}` has a processor", d.name.text),
                         )
                         .label(p.span, "primitives are leaves: they have no processor")
@@ -313,7 +314,7 @@ impl Resolver<'_, '_> {
                 if let Some(c) = d.children.as_ref().and_then(|c| c.first()) {
                     self.err(
                         Diagnostic::error(
-                            "primitive-field",
+                            Code::PrimitiveField,
                             format!("primitive `{}` has children", d.name.text),
                         )
                         .label(c.span, "primitives are leaves: they have no children")
@@ -324,7 +325,7 @@ impl Resolver<'_, '_> {
                     Some(call) => self.builtin_call(call, params),
                     None => {
                         self.err(
-                            Diagnostic::error("no-exec", format!("primitive `{}` has no `exec`", d.name.text))
+                            Diagnostic::error(Code::NoExec, format!("primitive `{}` has no `exec`", d.name.text))
                                 .label(d.name.span, "what should it run?")
                                 .help("add `exec: ConfigMotion(...)`, `exec: MotionCtrl` or `exec: Wait(...)`"),
                         );

@@ -9,7 +9,7 @@ impl Resolver<'_, '_> {
         let simple = |proc: Processor, this: &mut Self| {
             if let Some(a) = args {
                 this.err(
-                    Diagnostic::error("arity", format!("`{name}` takes no arguments"))
+                    Diagnostic::error(Code::Arity, format!("`{name}` takes no arguments"))
                         .label(p.span, "arguments given here")
                         .help(format!("write `processor: {name}`")),
                 );
@@ -38,7 +38,7 @@ impl Resolver<'_, '_> {
                 if a.len() != want {
                     self.err(
                         Diagnostic::error(
-                            "arity",
+                            Code::Arity,
                             format!(
                                 "`{name}` takes {want} argument{}, found {}",
                                 if want == 1 { "" } else { "s" },
@@ -57,7 +57,7 @@ impl Resolver<'_, '_> {
                     ast::ProcArg::Number { span, .. } => {
                         self.err(
                             Diagnostic::error(
-                                "processor-arg",
+                                Code::ProcessorArg,
                                 format!("`{name}` decorates a processor, not a number"),
                             )
                             .label(*span, "expected a processor")
@@ -82,7 +82,7 @@ impl Resolver<'_, '_> {
                         };
                         self.err(
                             Diagnostic::error(
-                                "retry-count",
+                                Code::RetryCount,
                                 "the number of tries must be a whole number of at least 1",
                             )
                             .label(span, "not a count of tries")
@@ -107,7 +107,7 @@ impl Resolver<'_, '_> {
                     _ => did_you_mean(name, PROCESSORS),
                 };
                 self.err(
-                    Diagnostic::error("unknown-processor", format!("unknown processor `{name}`"))
+                    Diagnostic::error(Code::UnknownProcessor, format!("unknown processor `{name}`"))
                         .label(p.name.span, "not a processor")
                         .help(hint.unwrap_or_else(|| {
                             "the processors are Serial, Serial*, Selector, Selector*, ParallelFf, ParallelFs, \
