@@ -197,7 +197,7 @@ fn cycles(p: &Program, diags: &mut Vec<Diagnostic>) {
                                 Diagnostic::error(Code::Cycle, format!("skill `{}` contains itself: {shown}", p.skills[v].name))
                                     .label(c.span(), "this child closes the cycle")
                                     .label(p.skills[v].span, "the cycle starts here")
-                                    .help("children must form a directed acyclic graph; to repeat, use `RetryOnFail` or a loop in the processor"),
+                                    .help("children must form a directed acyclic graph; to repeat children, give their parent the processor `RetryOnFail(p, n)`"),
                             );
                         }
                         Mark::Done => {}
