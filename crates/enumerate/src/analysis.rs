@@ -18,12 +18,12 @@ struct Family {
 
 /// The analysis of one tree.
 pub struct Analysis {
+    /// The decision diagram holding the families.
     pub zdd: Zdd,
     /// Every set that can be in force in one tick.
     pub all: Id,
+    /// Pairs of members that never run together, and why.
     pub pruned: Vec<Pruned>,
-    /// `ConfigMotion` instances by node index.
-    pub leaves: Vec<u32>,
 }
 
 fn may_fail(conds: &[Guard]) -> bool {
@@ -101,7 +101,6 @@ pub fn analyse(ex: &Executor, world: Option<&World>) -> Analysis {
         zdd: z,
         all,
         pruned,
-        leaves,
     }
 }
 

@@ -24,34 +24,34 @@ pub struct Combination {
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct MergedConfig {
     /// Goal position (m).
-    pub x_g: [f64; 3],
+    pub(crate) x_g: [f64; 3],
     /// Goal offset (m).
-    pub x_off: [f64; 3],
+    pub(crate) x_off: [f64; 3],
     /// Translational stiffness (N/m).
     pub k: [f64; 3],
     /// Rotational stiffness (N m/rad).
-    pub kappa: [f64; 3],
+    pub(crate) kappa: [f64; 3],
     /// Force weights.
     #[serde(rename = "F_w")]
-    pub f_w: [f64; 3],
+    pub(crate) f_w: [f64; 3],
     /// Constant force (N).
     #[serde(rename = "c_F")]
     pub c_f: [f64; 3],
     /// Constant torque (N m).
     #[serde(rename = "c_T")]
-    pub c_t: [f64; 3],
+    pub(crate) c_t: [f64; 3],
     /// The force excitation's terms.
     pub force_oscillations: Vec<OscillationReport>,
     /// How many torque excitation terms there are.
-    pub torque_oscillations: usize,
+    pub(crate) torque_oscillations: usize,
     /// Speed limit (m/s).
     pub v_max: f64,
     /// Acceleration limit (m/s^2).
     pub a_max: f64,
     /// Angular speed limit (rad/s).
-    pub omega_max: f64,
+    pub(crate) omega_max: f64,
     /// Angular acceleration limit (rad/s^2).
-    pub alpha_max: f64,
+    pub(crate) alpha_max: f64,
     /// Derived damping (N s/m).
     pub b: f64,
     /// Derived force limit (N).
@@ -65,13 +65,13 @@ pub struct MergedConfig {
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct OscillationReport {
     /// `x`, `y` or `z`.
-    pub axis: &'static str,
+    pub(crate) axis: &'static str,
     /// Amplitude (N).
-    pub amplitude: f64,
+    pub(crate) amplitude: f64,
     /// Frequency (Hz).
-    pub frequency: f64,
+    pub(crate) frequency: f64,
     /// Phase (rad).
-    pub phase: f64,
+    pub(crate) phase: f64,
 }
 
 /// A parameter that two or more members of a combination set.
@@ -82,7 +82,7 @@ pub struct Overlap {
     /// The members that set it, in tick order.
     pub set_by: Vec<String>,
     /// The member whose value is in force (none where the terms sum).
-    pub winner: Option<String>,
+    pub(crate) winner: Option<String>,
     /// How the values combine.
     pub rule: &'static str,
 }

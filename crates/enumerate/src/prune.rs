@@ -243,8 +243,11 @@ struct Geometry<'w> {
 /// Sets ruled out: those holding a leaf of `a` and a leaf of `b`, and why.
 #[derive(Clone, Debug)]
 pub struct Pruned {
+    /// The first member's nodes.
     pub a: Vec<u32>,
+    /// The second member's nodes.
     pub b: Vec<u32>,
+    /// Why their guards cannot hold together.
     pub why: String,
 }
 

@@ -44,22 +44,22 @@ impl Count {
 #[derive(Clone, Debug, Serialize)]
 pub struct CombinationReport {
     /// The members' paths.
-    pub active: Vec<String>,
+    pub(crate) active: Vec<String>,
     /// The merged configuration.
-    pub config: MergedConfig,
+    pub(crate) config: MergedConfig,
     /// Parameters set by two or more members.
-    pub overlaps: Vec<Overlap>,
+    pub(crate) overlaps: Vec<Overlap>,
     /// The set's verdict.
-    pub safety: SetSafety,
+    pub(crate) safety: SetSafety,
 }
 
 /// One set's verdict.
 #[derive(Clone, Debug, Serialize)]
 pub struct SetSafety {
     /// No violation.
-    pub ok: bool,
+    pub(crate) ok: bool,
     /// The violations.
-    pub violations: Vec<ViolationReport>,
+    pub(crate) violations: Vec<ViolationReport>,
 }
 
 impl From<&Combination> for CombinationReport {
@@ -85,9 +85,9 @@ impl From<&Combination> for CombinationReport {
 pub struct SafetyReport {
     /// How many sets are unsafe.
     #[serde(rename = "unsafe")]
-    pub unsafe_sets: u64,
+    pub(crate) unsafe_sets: u64,
     /// How many sets have each kind of violation.
-    pub by_kind: BTreeMap<String, u64>,
+    pub(crate) by_kind: BTreeMap<String, u64>,
 }
 
 impl From<&Summary> for SafetyReport {

@@ -21,9 +21,9 @@ const SLOTS: usize = 16;
 /// What one contribution sets of the safety-relevant parameters.
 #[derive(Clone, Debug, Default)]
 pub struct Delta {
-    pub sets: Vec<(usize, f64)>,
-    pub amp_f: [f64; 3],
-    pub amp_t: [f64; 3],
+    pub(crate) sets: Vec<(usize, f64)>,
+    pub(crate) amp_f: [f64; 3],
+    pub(crate) amp_t: [f64; 3],
 }
 
 /// The safety-relevant part of a merged configuration (values by their bits, so it hashes).
@@ -54,27 +54,45 @@ impl Merged {
     }
 }
 
+/// What makes a merged configuration unsafe.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Violation {
     /// `k >= b^2 / 4m`: the axis oscillates.
-    UnderDamped { what: String, k: f64, bound: f64 },
+    UnderDamped {
+        /// The stiffness, `k.x` ...
+        what: String,
+        /// Its value.
+        k: f64,
+        /// The critical stiffness b^2/4m.
+        bound: f64,
+    },
     /// Constant plus oscillation amplitudes exceed the saturation limit.
     Saturation {
+        /// The wrench component.
         what: &'static str,
+        /// Its peak: constant plus amplitudes.
         peak: f64,
+        /// The saturation limit.
         limit: f64,
     },
     /// Neither stiffness nor force on the axis.
-    FreeDrift { axis: &'static str },
+    FreeDrift {
+        /// The axis.
+        axis: &'static str,
+    },
     /// A limit set above the robot's.
     AboveRobot {
+        /// The limit parameter.
         what: &'static str,
+        /// Its value.
         value: f64,
+        /// The robot's.
         limit: f64,
     },
 }
 
 impl Violation {
+    /// The kind's name in reports: `under-damped`, `saturation`, ...
     pub fn kind(&self) -> &'static str {
         match self {
             Violation::UnderDamped { .. } => "under-damped",
@@ -84,6 +102,7 @@ impl Violation {
         }
     }
 
+    /// The verdict in one sentence.
     pub fn describe(&self) -> String {
         match self {
             Violation::UnderDamped { what, k, bound } => {
@@ -133,9 +152,9 @@ impl Violation {
 pub struct ViolationReport {
     /// The kind and the numbers compared.
     #[serde(flatten)]
-    pub detail: ViolationDetail,
+    pub(crate) detail: ViolationDetail,
     /// What [`Violation::describe`] says.
-    pub message: String,
+    pub(crate) message: String,
 }
 
 /// The numbers behind a violation, tagged by `kind`.
@@ -320,10 +339,10 @@ pub(crate) fn merge(set: &[u32], deltas: &HashMap<u32, Delta>) -> Merged {
 /// Counts over a whole family: how many sets are unsafe, by kind of violation.
 #[derive(Clone, Debug, Default)]
 pub struct Summary {
+    /// How many sets are unsafe.
     pub unsafe_sets: u128,
+    /// How many have each kind of violation, by kind.
     pub by_kind: Vec<(&'static str, u128)>,
-    /// Distinct abstract states the count needed.
-    pub states: usize,
 }
 
 /// Judges every set of `f` without listing them; `None` when more than `budget`
@@ -371,7 +390,6 @@ pub fn summarise(
         memo.insert(id, here);
     }
     let mut s = Summary {
-        states,
         ..Default::default()
     };
     let mut kinds: Vec<(&'static str, u128)> = Vec::new();

@@ -7,6 +7,7 @@
 
 use std::collections::HashMap;
 
+/// A node of a [`Zdd`]: [`EMPTY`], [`UNIT`] or an internal node's index.
 pub type Id = u32;
 pub(crate) const EMPTY: Id = 0;
 pub(crate) const UNIT: Id = 1;
@@ -18,6 +19,7 @@ struct Node {
     hi: Id,
 }
 
+/// A zero-suppressed decision diagram: families of sets of node indices, shared and canonical.
 #[derive(Default)]
 pub struct Zdd {
     nodes: Vec<Node>,
@@ -27,6 +29,7 @@ pub struct Zdd {
 }
 
 impl Zdd {
+    /// A diagram with only the two terminals.
     pub fn new() -> Zdd {
         let term = Node {
             var: u32::MAX,
@@ -58,6 +61,7 @@ impl Zdd {
         self.node(v, EMPTY, UNIT)
     }
 
+    /// The union of two families.
     pub fn union(&mut self, a: Id, b: Id) -> Id {
         if a == EMPTY || a == b {
             return b;
@@ -262,6 +266,7 @@ impl Zdd {
         })
     }
 
+    /// How many nodes the diagram holds.
     pub fn size(&self) -> usize {
         self.nodes.len()
     }

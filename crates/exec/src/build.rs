@@ -203,7 +203,6 @@ pub fn build(program: &Program, root: SkillId, world: &World) -> Result<Executor
         children: b.children,
         blackboard: b.blackboard,
         keys: b.key_names,
-        strings: b.strings,
         tick_count: 0,
         stopping: false,
         tolerance: world.robot.tolerance,

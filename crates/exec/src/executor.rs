@@ -12,8 +12,11 @@ use ebt_world::{State, World};
 /// What a node returns to its parent.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Status {
+    /// It did what it does.
     Success,
+    /// It could not.
     Failure,
+    /// It is still at work; tick it again.
     Running,
     /// The skill's pre-conditions did not hold when it was visited: it did nothing.
     Skipped,
@@ -22,9 +25,13 @@ pub enum Status {
 /// A blackboard slot.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum BlackboardValue {
+    /// No value yet.
     Unset,
+    /// A number (SI).
     Num(f64),
+    /// A 3-vector (SI).
     Vec3([f64; 3]),
+    /// A flag.
     Bool(bool),
     /// A string, by its index in the executor's string table.
     Str(u32),
@@ -35,27 +42,37 @@ pub enum BlackboardValue {
 /// A value a primitive reads: fixed, or a blackboard slot read at tick time.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Input {
+    /// A fixed number (SI).
     Num(f64),
+    /// A fixed 3-vector (SI).
     Vec3([f64; 3]),
+    /// A fixed flag.
     Bool(bool),
+    /// The blackboard slot to read at tick time.
     Slot(u32),
 }
 
 /// One Table I setting of a `ConfigMotion` instance.
 #[derive(Clone, Copy, Debug)]
 pub struct ResolvedSetting {
+    /// The Table I parameter.
     pub param: MgParam,
+    /// The axis (0, 1, 2), or none for the whole vector.
     pub axis: Option<u8>,
+    /// The value.
     pub value: Input,
 }
 
+/// What a node is.
 #[derive(Clone, Debug)]
 pub enum NodeKind {
     /// A compound skill: its processor (an index in [`Executor::procs`]) over its children.
     Compound(u32),
     /// A built-in `ConfigMotion`: its settings, in order.
     Config(Vec<ResolvedSetting>),
+    /// A built-in `MotionCtrl`.
     MotionCtrl,
+    /// A built-in `Wait`: its duration (s).
     Wait(Input),
 }
 
@@ -64,87 +81,113 @@ pub enum NodeKind {
 pub enum Test {
     /// A fact that cannot change during a run (type, grounding, static property, scene graph).
     Fixed(bool),
+    /// A sensed property compared with a value.
     Sensed {
+        /// The blackboard slot of the object.
         slot: u32,
+        /// The property.
         what: Sensed,
+        /// The comparison.
         op: Cmp,
+        /// The value compared with (SI).
         value: f64,
     },
+    /// An Allen relation on one axis between two objects' boxes.
     Allen {
+        /// The slot of the object the relation is stated of.
         dst: u32,
+        /// The relation.
         rel: Allen,
+        /// The axis.
         axis: Axis,
+        /// The slot of the object it is relative to.
         src: u32,
     },
     /// A fact of the grounding, by index, while the tree is built; replaced by `Fixed` before it runs.
     Pending(u32),
 }
 
+/// A pre- or post-condition of an instance.
 #[derive(Clone, Debug)]
 pub struct Guard {
+    /// What it tests.
     pub cond: Test,
+    /// Written with `!`.
     pub negated: bool,
 }
 
 /// A node of the instance tree.
 #[derive(Clone, Debug)]
 pub struct Node {
+    /// What the node is.
     pub kind: NodeKind,
     /// The node's path in the tree, for traces: `insert_piston/behaviours/shake/ConfigMotion`.
     pub path: String,
-    pub children: std::ops::Range<u32>,
+    pub(crate) children: std::ops::Range<u32>,
+    /// Its pre-conditions.
     pub pre: Vec<Guard>,
+    /// Its post-conditions.
     pub post: Vec<Guard>,
     /// Blackboard assignments made when the node is ticked: (slot, value).
-    pub assign: Vec<(u32, BlackboardValue)>,
+    pub(crate) assign: Vec<(u32, BlackboardValue)>,
     /// The node after this one's subtree in preorder.
-    pub end: u32,
+    pub(crate) end: u32,
 }
 
 /// Per-node state that changes as the tree runs.
 #[derive(Clone, Debug, Default)]
 pub struct NodeMemory {
+    /// Whether each node was running at the end of the last tick.
     pub running: Vec<bool>,
     /// The child a memory processor resumes at.
-    pub index: Vec<u32>,
+    pub(crate) index: Vec<u32>,
     /// Children of a `ParallelFf` that already succeeded.
-    pub done: Vec<bool>,
-    pub tries: Vec<u32>,
+    pub(crate) done: Vec<bool>,
+    pub(crate) tries: Vec<u32>,
     /// When each `Wait` started; when `MotionCtrl` settled (NaN: not settled).
-    pub started: Vec<f64>,
+    pub(crate) started: Vec<f64>,
     /// The last tick each `ConfigMotion` contributed in.
-    pub alive: Vec<u64>,
+    pub(crate) alive: Vec<u64>,
 }
 
 /// An expanded, grounded tree, ready to tick.
 #[derive(Clone, Debug)]
 pub struct Executor {
+    /// The instances, in preorder.
     pub nodes: Vec<Node>,
+    /// The processors of compound nodes, shared between runs of the same program.
     pub procs: std::rc::Rc<[Processor]>,
-    pub children: Vec<u32>,
+    pub(crate) children: Vec<u32>,
+    /// State that changes as the tree runs.
     pub mem: NodeMemory,
+    /// The blackboard, one slot per key.
     pub blackboard: Vec<BlackboardValue>,
     /// Blackboard keys, by slot.
     pub keys: Vec<String>,
-    pub strings: Vec<String>,
     /// `ConfigMotion` instances alive at the end of the last tick, in tick order.
     pub active: Vec<u32>,
+    /// Ticks so far.
     pub tick_count: u64,
     /// The configuration the motion generator ran during the last tick.
-    pub stopping: bool,
-    pub tolerance: f64,
+    pub(crate) stopping: bool,
+    pub(crate) tolerance: f64,
     /// How many times each node was ticked (for benchmarks and tests).
     pub counts: Vec<u64>,
 }
 
 /// What a tick needs from outside the tree.
 pub struct TickInput<'a> {
+    /// The world, for object facts.
     pub world: &'a World,
+    /// The sensed state and believed poses.
     pub state: &'a State,
+    /// The end effector's state.
     pub ee: &'a EeState,
     /// Simulated time at this tick.
     pub t: f64,
+    /// Seconds between ticks.
     pub tick_period: f64,
+    /// Speed below which the end effector counts as settled (m/s).
     pub settle_speed: f64,
     /// How long the end effector must stay below `settle_speed` to have settled (s).
     pub settle_time: f64,
@@ -177,6 +220,7 @@ impl Executor {
         }
     }
 
+    /// The children of node `n`, by index.
     pub fn children(&self, n: u32) -> &[u32] {
         let r = &self.nodes[n as usize].children;
         &self.children[r.start as usize..r.end as usize]

@@ -20,9 +20,9 @@ pub struct FileId(pub u32);
 /// is about structure only (the kdl-rs habit).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Span {
-    pub file: u32,
-    pub start: u32,
-    pub end: u32,
+    pub(crate) file: u32,
+    pub(crate) start: u32,
+    pub(crate) end: u32,
 }
 
 impl PartialEq for Span {
@@ -33,6 +33,7 @@ impl PartialEq for Span {
 impl Eq for Span {}
 
 impl Span {
+    /// The bytes `start..end` of `file`.
     pub fn new(file: FileId, start: usize, end: usize) -> Span {
         Span {
             file: file.0,
@@ -40,15 +41,19 @@ impl Span {
             end: end as u32,
         }
     }
+    /// The file it lies in.
     pub fn file(&self) -> FileId {
         FileId(self.file)
     }
+    /// Its byte range.
     pub fn range(&self) -> std::ops::Range<usize> {
         self.start as usize..self.end as usize
     }
+    /// Its length in bytes.
     pub fn len(&self) -> usize {
         (self.end - self.start) as usize
     }
+    /// Whether it covers no byte.
     pub fn is_empty(&self) -> bool {
         self.end == self.start
     }
@@ -57,12 +62,14 @@ impl Span {
 /// One loaded file: its name as the user gave it, its text and where its lines start.
 #[derive(Debug)]
 pub struct SourceFile {
-    pub name: String,
+    pub(crate) name: String,
+    /// The whole text.
     pub text: Arc<str>,
     line_starts: Vec<u32>,
 }
 
 impl SourceFile {
+    /// A file of this name and text; its line starts are indexed once.
     pub fn new(name: String, text: Arc<str>) -> SourceFile {
         let mut line_starts = vec![0];
         line_starts.extend(memchr_newlines(&text));
@@ -85,6 +92,7 @@ impl SourceFile {
         (line + 1, self.text[start..end].chars().count() + 1)
     }
 
+    /// The text a span covers.
     pub fn slice(&self, span: Span) -> &str {
         let r = span.range();
         self.text.get(r).unwrap_or("")
@@ -115,19 +123,24 @@ pub struct SourceMap {
 }
 
 impl SourceMap {
+    /// Registers a file and gives its id.
     pub fn add(&mut self, name: String, text: Arc<str>) -> FileId {
         self.files.push(SourceFile::new(name, text));
         FileId(self.files.len() as u32 - 1)
     }
+    /// The file with this id.
     pub fn get(&self, id: FileId) -> &SourceFile {
         &self.files[id.0 as usize]
     }
+    /// The text a span covers, in whichever file it lies.
     pub fn slice(&self, span: Span) -> &str {
         self.get(span.file()).slice(span)
     }
+    /// How many files are registered.
     pub fn len(&self) -> usize {
         self.files.len()
     }
+    /// Whether no file is registered.
     pub fn is_empty(&self) -> bool {
         self.files.is_empty()
     }
@@ -155,23 +168,25 @@ impl fmt::Display for Severity {
 /// A text pointed at by a diagnostic.
 #[derive(Clone, Debug)]
 pub struct Label {
-    pub span: Span,
-    pub message: String,
+    pub(crate) span: Span,
+    pub(crate) message: String,
 }
 
 /// An error or warning about the user's input.
 #[derive(Clone, Debug)]
 pub struct Diagnostic {
-    pub severity: Severity,
+    pub(crate) severity: Severity,
     /// A stable, kebab-case name of the problem (`unknown-child`), shown as `ebt::unknown-child`.
     pub code: Code,
+    /// The one-line message.
     pub message: String,
     /// The first label is the primary one; it decides the reported line and column.
-    pub labels: Vec<Label>,
-    pub help: Option<String>,
+    pub(crate) labels: Vec<Label>,
+    pub(crate) help: Option<String>,
 }
 
 impl Diagnostic {
+    /// An error: the input is refused.
     pub fn error(code: Code, message: impl Into<String>) -> Diagnostic {
         Diagnostic {
             severity: Severity::Error,
@@ -181,12 +196,14 @@ impl Diagnostic {
             help: None,
         }
     }
+    /// A warning: the input is accepted.
     pub fn warning(code: Code, message: impl Into<String>) -> Diagnostic {
         Diagnostic {
             severity: Severity::Warning,
             ..Diagnostic::error(code, message)
         }
     }
+    /// Adds a label at `span`; the first is the primary one.
     pub fn label(mut self, span: Span, message: impl Into<String>) -> Diagnostic {
         self.labels.push(Label {
             span,
@@ -194,17 +211,21 @@ impl Diagnostic {
         });
         self
     }
+    /// Sets the help line: the suggested fix.
     pub fn help(mut self, help: impl Into<String>) -> Diagnostic {
         self.help = Some(help.into());
         self
     }
+    /// Sets the help line, if there is one.
     pub fn help_opt(mut self, help: Option<String>) -> Diagnostic {
         self.help = help;
         self
     }
+    /// Whether it is an error.
     pub fn is_error(&self) -> bool {
         self.severity == Severity::Error
     }
+    /// The primary label: where the diagnostic points.
     pub fn primary(&self) -> Option<&Label> {
         self.labels.first()
     }
@@ -256,6 +277,7 @@ fn clip_quoted(text: &mut String) {
 /// How to draw diagnostics for people.
 #[derive(Clone, Copy, Debug)]
 pub struct Style {
+    /// Colours (only on a terminal, never with NO_COLOR).
     pub color: bool,
     /// Wrap width of the text; the default is wide enough that snapshots stay stable.
     pub width: usize,
@@ -465,19 +487,19 @@ impl miette::Diagnostic for MietteDiag {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Place {
     /// The file's name as given.
-    pub file: String,
+    pub(crate) file: String,
     /// 1-based line of the start.
-    pub line: usize,
+    pub(crate) line: usize,
     /// 1-based column (in characters) of the start.
-    pub column: usize,
+    pub(crate) column: usize,
     /// 1-based line of the end.
-    pub end_line: usize,
+    pub(crate) end_line: usize,
     /// 1-based column of the end.
-    pub end_column: usize,
+    pub(crate) end_column: usize,
     /// Byte offset of the start.
-    pub offset: u32,
+    pub(crate) offset: u32,
     /// Length in bytes.
-    pub length: usize,
+    pub(crate) length: usize,
 }
 
 impl Place {
@@ -502,9 +524,9 @@ impl Place {
 pub struct LabelReport {
     /// Where the label points.
     #[serde(flatten)]
-    pub place: Place,
+    pub(crate) place: Place,
     /// What it says there.
-    pub message: String,
+    pub(crate) message: String,
 }
 
 /// One diagnostic as tools read it (`--format json`): severity, code, message,
@@ -512,18 +534,18 @@ pub struct LabelReport {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct DiagnosticReport {
     /// `error` or `warning`.
-    pub severity: Severity,
+    pub(crate) severity: Severity,
     /// The code, `ebt::` and the diagnostic's own.
-    pub code: String,
+    pub(crate) code: String,
     /// The one-line message.
-    pub message: String,
+    pub(crate) message: String,
     /// The suggested fix, if any.
-    pub help: Option<String>,
+    pub(crate) help: Option<String>,
     /// Every label, the primary first.
-    pub labels: Vec<LabelReport>,
+    pub(crate) labels: Vec<LabelReport>,
     /// The primary label's position (absent for a diagnostic with no label).
     #[serde(flatten)]
-    pub place: Option<Place>,
+    pub(crate) place: Option<Place>,
 }
 
 impl DiagnosticReport {

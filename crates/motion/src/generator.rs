@@ -13,31 +13,50 @@ use ebt_world::Robot;
 /// A sinusoidal excitation on one axis: `A sin(2 pi f t + phi)`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Oscillation {
+    /// The axis: 0, 1, 2 for x, y, z.
     pub axis: usize,
+    /// Amplitude (N or N m).
     pub amplitude: f64,
+    /// Frequency (Hz).
     pub frequency: f64,
+    /// Phase (rad).
     pub phase: f64,
 }
 
 /// The Table I values in force for one tick: defaults plus the superposed contributions.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Config {
+    /// Goal position (m).
     pub x_g: Vector3<f64>,
+    /// Goal attitude.
     pub q_g: UnitQuaternion<f64>,
+    /// Offset over the goal position (m).
     pub x_off: Vector3<f64>,
+    /// Offset over the goal attitude.
     pub q_off: UnitQuaternion<f64>,
+    /// Translational stiffness (N/m).
     pub k: Vector3<f64>,
+    /// Rotational stiffness (N m/rad).
     pub kappa: Vector3<f64>,
+    /// Weight compensation (N).
     pub f_w: Vector3<f64>,
     /// Force excitations of every contribution: they sum.
     pub force_osc: Vec<Oscillation>,
+    /// The torque excitation's terms; they sum.
     pub torque_osc: Vec<Oscillation>,
+    /// Constant force (N).
     pub c_f: Vector3<f64>,
+    /// Constant torque (N m).
     pub c_t: Vector3<f64>,
+    /// Speed limit (m/s).
     pub v_max: f64,
+    /// Angular speed limit (rad/s).
     pub omega_max: f64,
+    /// Acceleration limit (m/s^2).
     pub a_max: f64,
+    /// Angular acceleration limit (rad/s^2).
     pub alpha_max: f64,
+    /// Stop at the goal: MotionCtrl succeeds once settled.
     pub stop: bool,
 }
 
@@ -122,6 +141,7 @@ impl Config {
         )
     }
 
+    /// The rotational damping and torque limit the angular limits imply: (beta, T_max).
     pub fn angular_damping(&self, robot: &Robot) -> (f64, f64) {
         (
             robot.inertia * self.alpha_max / (2.0 * self.omega_max),
@@ -133,9 +153,13 @@ impl Config {
 /// The end effector's state as the runtime reports it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EeState {
+    /// Position (m).
     pub x: Vector3<f64>,
+    /// Velocity (m/s).
     pub v: Vector3<f64>,
+    /// Attitude.
     pub q: UnitQuaternion<f64>,
+    /// Angular velocity (rad/s).
     pub w: Vector3<f64>,
 }
 
@@ -144,9 +168,11 @@ pub struct EeState {
 pub struct Command {
     /// `F_c` saturated to `F_max`, plus the weight compensation `F_w`.
     pub force: Vector3<f64>,
+    /// The commanded torque (N m).
     pub torque: Vector3<f64>,
     /// `b`, applied as `-b v` by the runtime.
     pub damping: f64,
+    /// The rotational damping it used (N m s/rad).
     pub angular_damping: f64,
 }
 

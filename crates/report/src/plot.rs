@@ -165,16 +165,23 @@ impl Recording {
 
 /// One sweep to draw: its label, the varied key, and its bins.
 pub struct Curve {
+    /// The legend's label.
     pub label: String,
+    /// The varied key, for the x axis.
     pub key: String,
+    /// The bins.
     pub bins: Vec<CurveBin>,
 }
 
 /// A bin of a sweep: its range, its success rate, each contact monitor's rate.
 pub struct CurveBin {
+    /// Lower edge.
     pub from: f64,
+    /// Upper edge.
     pub to: f64,
+    /// Success rate, 0 to 1.
     pub rate: f64,
+    /// Each contact monitor's rate, 0 to 1.
     pub contacts: Vec<(String, f64)>,
 }
 

@@ -23,9 +23,12 @@ struct JsonRow<'a> {
     active: &'a str,
 }
 
+/// How a trace is written.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum TraceFormat {
+    /// CSV with a header.
     Csv,
+    /// One JSON object per line.
     Jsonl,
 }
 
@@ -39,6 +42,7 @@ impl TraceFormat {
     }
 }
 
+/// The trace's columns, in order.
 pub const COLUMNS: [&str; 12] = [
     "t",
     "x",
@@ -62,6 +66,7 @@ pub struct Trace<W: Write> {
 }
 
 impl<W: Write> Trace<W> {
+    /// A trace into `out`; a CSV starts with its header.
     pub fn new(mut out: W, format: TraceFormat) -> std::io::Result<Trace<W>> {
         if format == TraceFormat::Csv {
             writeln!(out, "{}", COLUMNS.join(","))?;
@@ -73,6 +78,7 @@ impl<W: Write> Trace<W> {
         })
     }
 
+    /// Writes one row.
     pub fn row(&mut self, r: &Row) -> std::io::Result<()> {
         use std::fmt::Write as _;
         self.line.clear();
@@ -121,6 +127,7 @@ impl<W: Write> Trace<W> {
         self.out.write_all(self.line.as_bytes())
     }
 
+    /// Flushes what is buffered.
     pub fn finish(mut self) -> std::io::Result<()> {
         self.out.flush()
     }

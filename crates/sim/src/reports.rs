@@ -13,36 +13,36 @@ use crate::sweep::Bin;
 #[derive(Clone, Debug, Serialize)]
 pub struct RunSummary {
     /// `success`, `failure` or `timeout`.
-    pub outcome: Outcome,
+    pub(crate) outcome: Outcome,
     /// Why, in words.
-    pub reason: String,
+    pub(crate) reason: String,
     /// Simulated seconds.
-    pub sim_time: f64,
+    pub(crate) sim_time: f64,
     /// Ticks of the tree.
-    pub ticks: u64,
+    pub(crate) ticks: u64,
     /// The end effector's final position (m).
-    pub final_position: [f64; 3],
+    pub(crate) final_position: [f64; 3],
     /// The largest sensed force norm (N).
-    pub max_force: f64,
+    pub(crate) max_force: f64,
     /// The referee's measurement, where the world has a goal.
-    pub goal: Option<GoalSummary>,
+    pub(crate) goal: Option<GoalSummary>,
     /// Each contact monitor: when its pair first touched (s), or null.
-    pub contacts: BTreeMap<String, Option<f64>>,
+    pub(crate) contacts: BTreeMap<String, Option<f64>>,
     /// The runtime's name.
-    pub runtime: &'static str,
+    pub(crate) runtime: &'static str,
     /// The seed of the world's random values.
-    pub seed: u64,
+    pub(crate) seed: u64,
 }
 
 /// The goal's verdict in a [`RunSummary`].
 #[derive(Clone, Debug, Serialize)]
 pub struct GoalSummary {
     /// How deep the target went (m).
-    pub depth: f64,
+    pub(crate) depth: f64,
     /// How far off the axis (m).
-    pub radial: f64,
+    pub(crate) radial: f64,
     /// Whether both are within the goal's bounds.
-    pub met: bool,
+    pub(crate) met: bool,
 }
 
 impl RunSummary {
@@ -103,13 +103,13 @@ pub struct BinResult {
     pub successes: usize,
     /// Trials that timed out.
     #[serde(default)]
-    pub timeouts: usize,
+    pub(crate) timeouts: usize,
     /// Per contact monitor: trials in which the pair touched, and how many of those succeeded.
     #[serde(default)]
     pub contacts: BTreeMap<String, ContactCount>,
     /// The trials that did not succeed, replayable.
     #[serde(default)]
-    pub failures: Vec<FailureResult>,
+    pub(crate) failures: Vec<FailureResult>,
 }
 
 /// A contact monitor's counts in one bin.
@@ -118,20 +118,20 @@ pub struct ContactCount {
     /// Trials in which the pair touched.
     pub trials: usize,
     /// Of those, trials that succeeded.
-    pub successes: usize,
+    pub(crate) successes: usize,
 }
 
 /// A trial that did not succeed: `ebt run --seed SEED --set KEY=VALUE` replays it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct FailureResult {
     /// The varied value.
-    pub value: f64,
+    pub(crate) value: f64,
     /// The world's seed.
-    pub seed: u64,
+    pub(crate) seed: u64,
     /// `failure` or `timeout`.
-    pub outcome: Outcome,
+    pub(crate) outcome: Outcome,
     /// Why.
-    pub reason: String,
+    pub(crate) reason: String,
 }
 
 impl BinResult {

@@ -23,6 +23,7 @@ pub enum Outcome {
 }
 
 impl Outcome {
+    /// `success`, `failure` or `timeout`.
     pub fn name(self) -> &'static str {
         match self {
             Outcome::Success => "success",
@@ -35,11 +36,15 @@ impl Outcome {
 /// What a run ended with.
 #[derive(Clone, Debug)]
 pub struct Report {
+    /// How it ended.
     pub outcome: Outcome,
     /// Why, in words: which status the root returned, or the time limit.
     pub reason: String,
+    /// Simulated seconds.
     pub sim_time: f64,
+    /// Ticks of the tree.
     pub ticks: u64,
+    /// The end effector's final position (m).
     pub final_position: Vector3<f64>,
     /// The largest sensed force norm over every controller step (N).
     pub max_force: f64,
@@ -51,9 +56,13 @@ pub struct Report {
 
 /// One row of the trace: the state at a tick, and the contributions in force after it.
 pub struct Row<'a> {
+    /// Simulated time (s).
     pub t: f64,
+    /// The end effector's state.
     pub ee: &'a EeState,
+    /// The sensed force on it (N).
     pub force: &'a Vector3<f64>,
+    /// The paths of the contributions in force, joined by `;`.
     pub active: &'a str,
 }
 

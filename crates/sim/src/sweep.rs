@@ -12,45 +12,61 @@ use ebt_lang::{Diagnostic, FileId};
 use ebt_lang::{Program, SkillId};
 use ebt_world::random::{splitmix, unit};
 
+/// What a sweep runs: one tree, one world file, a varied key over bins, a seed.
 pub struct Plan<'a> {
+    /// The checked program.
     pub program: &'a Program,
+    /// Its root skill.
     pub root: SkillId,
     /// The world file's text and its id in the caller's source map.
     pub world_text: &'a str,
+    /// The world file's id in the caller's source map.
     pub world_file: FileId,
     /// Fixed overrides, applied before the varied one.
     pub sets: &'a [String],
+    /// The varied world key (as `--set` writes it).
     pub key: &'a str,
     /// Bin edges, increasing: bin i is [edges[i], edges[i+1]).
     pub edges: &'a [f64],
+    /// Trials per bin.
     pub trials: usize,
+    /// The sweep's seed: every trial's value and world seed derive from it.
     pub seed: u64,
+    /// What moves the end effector.
     pub runtime: RuntimeKind,
+    /// Simulated seconds before a trial times out (default: the world's).
     pub max_time: Option<f64>,
 }
 
+/// One bin's counts.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Bin {
+    /// Lower edge.
     pub from: f64,
+    /// Upper edge.
     pub to: f64,
+    /// Trials run.
     pub trials: usize,
+    /// Trials that succeeded.
     pub successes: usize,
+    /// Trials that timed out.
     pub timeouts: usize,
     /// Per contact monitor of the world: its name, the trials in which its pair
     /// touched, and how many of those succeeded.
     pub contacts: Vec<(String, usize, usize)>,
     /// The trials that did not succeed, to rerun one with
     /// `ebt run --seed SEED --set KEY=VALUE`.
-    pub failures: Vec<Failed>,
+    pub(crate) failures: Vec<Failed>,
 }
 
+/// A trial that did not succeed.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Failed {
-    pub value: f64,
+    pub(crate) value: f64,
     /// The seed the trial's world drew its random values from.
-    pub seed: u64,
-    pub outcome: Outcome,
-    pub reason: String,
+    pub(crate) seed: u64,
+    pub(crate) outcome: Outcome,
+    pub(crate) reason: String,
 }
 
 /// Why a sweep could not run its trials.

@@ -14,11 +14,14 @@ use ebt_lang::allen::{Allen, Axis};
 /// A pose relative to the parent's frame.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Pose {
+    /// Position in the parent's frame (m).
     pub position: Vector3<f64>,
+    /// Orientation in the parent's frame.
     pub orientation: UnitQuaternion<f64>,
 }
 
 impl Pose {
+    /// The pose as an isometry.
     pub fn iso(&self) -> Isometry3<f64> {
         Isometry3::from_parts(Translation3::from(self.position), self.orientation)
     }
@@ -33,24 +36,36 @@ pub enum Edge {
     HasA,
 }
 
+/// A value of a static property.
 #[derive(Clone, Debug, PartialEq)]
 pub enum PropValue {
+    /// A number (SI).
     Num(f64),
+    /// A flag.
     Bool(bool),
+    /// A word.
     Text(String),
 }
 
+/// How a body moves.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum BodyKind {
+    /// It never moves (the block, the deck).
     Fixed,
+    /// Contacts, gravity and joints move it (the rod).
     Dynamic,
 }
 
+/// A body's collision shape.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Shape {
+    /// A box of the object's size.
     Box,
+    /// A sphere.
     Sphere,
+    /// A cylinder standing on z.
     Cylinder,
+    /// A capsule standing on z.
     Capsule,
     /// A block with a cylindrical hole.
     Bore,
@@ -59,11 +74,17 @@ pub enum Shape {
 /// What the contact runtime simulates of an object; objects without one are regions.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Body {
+    /// Fixed or dynamic.
     pub kind: BodyKind,
+    /// Its shape.
     pub shape: Shape,
+    /// Mass (kg).
     pub mass: f64,
+    /// Friction coefficient.
     pub friction: f64,
+    /// Radius of a sphere, cylinder or capsule (m); default: half the smaller of x and y.
     pub radius: Option<f64>,
+    /// Height of a cylinder or capsule (m); default: the object's z size.
     pub height: Option<f64>,
     /// A bore's 45-degree chamfer at its rim (m).
     pub chamfer: Option<f64>,
@@ -73,15 +94,20 @@ pub struct Body {
     pub segments: Option<usize>,
 }
 
+/// One object of the scene graph.
 #[derive(Clone, Debug)]
 pub struct Object {
     /// The key in the world file; `--set` and `parent:` use it.
     pub name: String,
     /// -1 for an abstract object, 0 and more for an instantiated one.
     pub id: i64,
+    /// Its world type (`Cylinder`), which `isType` and grounding test.
     pub ty: String,
+    /// Its label, which a parameter's `Type("label")` asks for.
     pub label: String,
+    /// Its parent in the scene graph, by index.
     pub parent: Option<usize>,
+    /// How it hangs from its parent.
     pub edge: Edge,
     /// Believed pose relative to the parent.
     pub pose: Pose,
@@ -89,8 +115,11 @@ pub struct Object {
     pub error: Pose,
     /// Full extents of the object's cuboid, in its own frame.
     pub size: Vector3<f64>,
+    /// Its physical body, for the contact runtime.
     pub body: Option<Body>,
+    /// Its static properties.
     pub properties: Vec<(String, PropValue)>,
+    /// Where the file declares it.
     pub span: Option<Span>,
 }
 
@@ -101,9 +130,13 @@ pub struct Robot {
     pub mass: f64,
     /// Apparent rotational inertia (kg m^2), the rotational m.
     pub inertia: f64,
+    /// Speed limit (m/s).
     pub v_max: f64,
+    /// Acceleration limit (m/s^2).
     pub a_max: f64,
+    /// Angular speed limit (rad/s).
     pub omega_max: f64,
+    /// Angular acceleration limit (rad/s^2).
     pub alpha_max: f64,
     /// Default linear stiffness per axis (N/m).
     pub stiffness: Vector3<f64>,
@@ -148,26 +181,36 @@ impl Default for Robot {
 /// Something the world file scripts over time, for the contact-free runtime.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ScriptEvent {
+    /// When it starts (s).
     pub at: f64,
+    /// When it ends (s).
     pub until: f64,
+    /// What happens.
     pub what: ScriptKind,
 }
 
+/// What a script event does.
 #[derive(Clone, Debug, PartialEq)]
 pub enum ScriptKind {
     /// A disturbance wrench on the end effector (F_d in the MG's equation).
     Disturbance {
+        /// The force (N).
         force: Vector3<f64>,
+        /// The torque (N m).
         torque: Vector3<f64>,
     },
     /// A sensed property forced to a value.
     Sensed {
+        /// The object, by index.
         object: usize,
+        /// The property's name.
         property: String,
+        /// The value it reads (SI).
         value: f64,
     },
 }
 
+/// How a joint moves.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum JointKind {
     /// A hinge about `axis`.
@@ -179,8 +222,11 @@ pub enum JointKind {
 /// A joint between two bodies, for a swinging part such as a piston rod.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Joint {
+    /// Hinge or ball.
     pub kind: JointKind,
+    /// The parent body's object, by index.
     pub parent: usize,
+    /// The child body's object, by index.
     pub child: usize,
     /// The pivot, in the parent object's frame.
     pub anchor: Vector3<f64>,
@@ -191,6 +237,7 @@ pub struct Joint {
     /// Initial swing: the child oscillates as `swing cos(w t + phase)` about the
     /// pivot, `w` its natural frequency (rad).
     pub swing: f64,
+    /// Phase of the initial swing (rad).
     pub phase: f64,
 }
 
@@ -198,9 +245,10 @@ pub struct Joint {
 /// pose, within `depth` along the target's z and `radial` across it (m).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Goal {
+    /// The object the end effector must reach, by index.
     pub target: usize,
-    pub depth: f64,
-    pub radial: f64,
+    pub(crate) depth: f64,
+    pub(crate) radial: f64,
 }
 
 /// The referee's reading of a goal: how far the end effector truly is from it.
@@ -210,6 +258,7 @@ pub struct Verdict {
     pub depth: f64,
     /// Across the target's z axis (m).
     pub radial: f64,
+    /// Whether both `depth` and `radial` are within the goal's bounds.
     pub met: bool,
 }
 
@@ -245,29 +294,39 @@ impl Goal {
 /// A pair of bodies whose first contact a run records.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Monitor {
+    /// The monitor's name.
     pub name: String,
+    /// One object of the pair, by index.
     pub a: usize,
+    /// The other.
     pub b: usize,
 }
 
 /// A loaded, valid world.
 #[derive(Clone, Debug)]
 pub struct World {
+    /// The objects, in file order.
     pub objects: Vec<Object>,
+    /// The robot and its motion generator's limits.
     pub robot: Robot,
     /// The object the motion generator drives; its subtree moves with it.
     pub ee: Option<usize>,
+    /// The free runtime's script.
     pub script: Vec<ScriptEvent>,
     /// Named values for the physics (`misalignment`, ...).
-    pub values: Vec<(String, f64)>,
+    pub(crate) values: Vec<(String, f64)>,
+    /// Joints between bodies.
     pub joints: Vec<Joint>,
+    /// The referee of a run, if the world has one.
     pub goal: Option<Goal>,
+    /// Contact monitors: pairs whose first touch a run reports.
     pub monitors: Vec<Monitor>,
     /// Objects ordered parents first.
     order: Vec<usize>,
 }
 
 impl World {
+    /// A world of these objects; the scene graph's order and the value table are derived.
     pub fn new(
         objects: Vec<Object>,
         robot: Robot,
@@ -299,10 +358,12 @@ impl World {
         }
     }
 
+    /// The object with this name, by index.
     pub fn find(&self, name: &str) -> Option<usize> {
         self.objects.iter().position(|o| o.name == name)
     }
 
+    /// The value with this name (`values` and drawn `random` ones), in SI.
     pub fn value(&self, name: &str) -> Option<f64> {
         self.values.iter().find(|(k, _)| k == name).map(|(_, v)| *v)
     }
@@ -401,11 +462,15 @@ pub fn allen_holds(
 /// sensed values the runtime wrote. Only the end effector's subtree moves.
 #[derive(Clone, Debug)]
 pub struct State {
+    /// Believed pose of every object.
     pub poses: Vec<Isometry3<f64>>,
+    /// Believed axis-aligned box of every object.
     pub boxes: Vec<[(f64, f64); 3]>,
     /// Sensed contact force and torque on the end effector, and its velocity.
     pub force: Vector3<f64>,
+    /// Sensed torque on the end effector (N m).
     pub torque: Vector3<f64>,
+    /// The end effector's velocity (m/s).
     pub velocity: Vector3<f64>,
     /// Sensed values the script forces this tick: (object, property, value).
     pub forced: Vec<(usize, ebt_lang::sensed::Sensed, f64)>,
@@ -413,6 +478,7 @@ pub struct State {
 }
 
 impl State {
+    /// The state at the start of a run: the believed poses, nothing sensed.
     pub fn new(world: &World) -> State {
         let mut poses = Vec::new();
         world.poses(None, &mut poses);

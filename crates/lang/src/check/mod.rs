@@ -17,6 +17,7 @@ pub use report::{CheckReport, FileReport};
 use crate::diag::{Diagnostic, FileId};
 use crate::syntax::Loaded;
 
+/// What the checker is asked.
 #[derive(Debug, Default, Clone)]
 pub struct Options {
     /// The root skill to use; otherwise the entry file's only unused skill.
@@ -394,18 +395,24 @@ fn motion_without_ctrl(p: &Program, root: SkillId, reached: &[bool], diags: &mut
 /// A checked file: its sources (for rendering diagnostics), the program and the diagnostics.
 #[derive(Debug)]
 pub struct Checked {
+    /// The files read, for rendering diagnostics.
     pub sources: crate::diag::SourceMap,
+    /// The checked program (complete only without errors).
     pub program: Program,
+    /// Every diagnostic, in file order.
     pub diags: Vec<Diagnostic>,
 }
 
 impl Checked {
+    /// No error among the diagnostics.
     pub fn is_valid(&self) -> bool {
         !self.diags.iter().any(Diagnostic::is_error)
     }
+    /// How many errors.
     pub fn errors(&self) -> usize {
         self.diags.iter().filter(|d| d.is_error()).count()
     }
+    /// How many warnings.
     pub fn warnings(&self) -> usize {
         self.diags.len() - self.errors()
     }

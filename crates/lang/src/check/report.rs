@@ -9,34 +9,34 @@ use crate::diag::{DiagnosticReport, Severity};
 #[derive(Clone, Debug, Default, Serialize)]
 pub struct CheckReport {
     /// Every file is valid.
-    pub valid: bool,
+    pub(crate) valid: bool,
     /// Errors over all files.
-    pub errors: usize,
+    pub(crate) errors: usize,
     /// Warnings over all files.
-    pub warnings: usize,
+    pub(crate) warnings: usize,
     /// Each file's verdict.
-    pub files: Vec<FileReport>,
+    pub(crate) files: Vec<FileReport>,
     /// Every diagnostic, in file order.
-    pub diagnostics: Vec<DiagnosticReport>,
+    pub(crate) diagnostics: Vec<DiagnosticReport>,
 }
 
 /// One checked file.
 #[derive(Clone, Debug, Serialize)]
 pub struct FileReport {
     /// The file, as given.
-    pub file: String,
+    pub(crate) file: String,
     /// No error.
-    pub valid: bool,
+    pub(crate) valid: bool,
     /// Skills declared (in the file and those it uses).
-    pub skills: usize,
+    pub(crate) skills: usize,
     /// The root skill, if there is one.
-    pub root: Option<String>,
+    pub(crate) root: Option<String>,
     /// The file is a library: no root by design.
-    pub library: bool,
+    pub(crate) library: bool,
     /// Its errors.
-    pub errors: usize,
+    pub(crate) errors: usize,
     /// Its warnings.
-    pub warnings: usize,
+    pub(crate) warnings: usize,
 }
 
 impl CheckReport {

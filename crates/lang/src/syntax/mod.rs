@@ -20,9 +20,10 @@ use crate::read::ReadError;
 /// A skill file and every file it uses, parsed.
 #[derive(Debug, Default)]
 pub struct Loaded {
-    pub sources: SourceMap,
+    pub(crate) sources: SourceMap,
     /// In load order; the first is the entry file.
     pub files: Vec<(FileId, ast::File)>,
+    /// The syntax diagnostics.
     pub diags: Vec<Diagnostic>,
 }
 

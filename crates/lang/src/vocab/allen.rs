@@ -12,25 +12,33 @@ use std::cmp::Ordering;
 pub enum Allen {
     /// X precedes Y: X ends before Y starts.
     Precedes,
+    /// Y precedes X.
     PrecededBy,
     /// X meets Y: X ends where Y starts.
     Meets,
+    /// Y meets X.
     MetBy,
     /// X overlaps Y: X starts first and ends inside Y.
     Overlaps,
+    /// Y overlaps X.
     OverlappedBy,
     /// X starts Y: same start, X ends first.
     Starts,
+    /// Y starts X.
     StartedBy,
     /// X during Y: X lies strictly inside Y.
     During,
+    /// Y during X.
     Contains,
     /// X finishes Y: same end, X starts later.
     Finishes,
+    /// Y finishes X.
     FinishedBy,
+    /// Same start and end.
     Equals,
 }
 
+/// The 13 relations.
 pub const ALL: [Allen; 13] = [
     Allen::Precedes,
     Allen::PrecededBy,
@@ -67,6 +75,7 @@ impl Allen {
         }
     }
 
+    /// The relation's picture in words, for messages and hover text.
     pub fn describe(self) -> &'static str {
         match self {
             Allen::Precedes => "before",
@@ -145,16 +154,22 @@ impl Allen {
 /// A world axis.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Axis {
+    /// The x axis.
     X,
+    /// The y axis.
     Y,
+    /// The z axis.
     Z,
 }
 
 impl Axis {
+    /// The three axes.
     pub const ALL: [Axis; 3] = [Axis::X, Axis::Y, Axis::Z];
+    /// 0, 1, 2.
     pub fn index(self) -> usize {
         self as usize
     }
+    /// `x`, `y`, `z`.
     pub fn name(self) -> &'static str {
         ["x", "y", "z"][self as usize]
     }

@@ -5,25 +5,45 @@ use crate::units::Dim;
 /// One parameter of Table I (plus `stop`, which asks the MG to stop at its goal).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum MgParam {
+    /// `x_g`: the goal position.
     GoalPosition,
+    /// `q_g`: the goal attitude.
     GoalAttitude,
+    /// `x_off`: an offset over the goal position.
     Offset,
+    /// `q_off`: an offset over the goal attitude.
     AttitudeOffset,
+    /// `k`: translational stiffness.
     Stiffness,
+    /// `kappa`: rotational stiffness.
     AngularStiffness,
+    /// `F_w`: weight compensation.
     WeightCompensation,
+    /// `A_F`: amplitude of the force excitation.
     ForceAmplitude,
+    /// `f_F`: frequency of the force excitation.
     ForceFrequency,
+    /// `phi_F`: phase of the force excitation.
     ForcePhase,
+    /// `c_F`: constant force.
     ForceConstant,
+    /// `A_T`: amplitude of the torque excitation.
     TorqueAmplitude,
+    /// `f_T`: frequency of the torque excitation.
     TorqueFrequency,
+    /// `phi_T`: phase of the torque excitation.
     TorquePhase,
+    /// `c_T`: constant torque.
     TorqueConstant,
+    /// `v_max`: speed limit.
     MaxVelocity,
+    /// `omega_max`: angular speed limit.
     MaxAngularVelocity,
+    /// `a_max`: acceleration limit.
     MaxAcceleration,
+    /// `alpha_max`: angular acceleration limit.
     MaxAngularAcceleration,
+    /// `stop`: stop at the goal (MotionCtrl succeeds once settled).
     Stop,
 }
 
@@ -34,28 +54,35 @@ pub enum ParamShape {
     PerAxis,
     /// An attitude as roll, pitch, yaw; set whole.
     Attitude,
+    /// One number.
     Scalar,
+    /// `true` or `false`.
     Flag,
 }
 
 /// Which values make physical sense.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Bound {
+    /// Any value.
     Any,
+    /// At least zero.
     NonNegative,
+    /// Greater than zero.
     Positive,
 }
 
+/// What the checker knows of one parameter.
 pub struct ParamInfo {
-    pub param: MgParam,
+    pub(crate) param: MgParam,
     /// The name in skill files, after Table I (`c_F` for c_Fi).
     pub name: &'static str,
-    pub dim: Dim,
+    pub(crate) dim: Dim,
+    /// How its value is written.
     pub shape: ParamShape,
-    pub bound: Bound,
+    pub(crate) bound: Bound,
     /// Whether an object parameter may give the value (its position or attitude).
-    pub from_object: bool,
-    pub meaning: &'static str,
+    pub(crate) from_object: bool,
+    pub(crate) meaning: &'static str,
 }
 
 const fn p(
@@ -82,6 +109,7 @@ use Bound::*;
 use MgParam::*;
 use ParamShape::*;
 
+/// Table I, one row per parameter.
 pub const TABLE: &[ParamInfo] = &[
     p(
         GoalPosition,
@@ -265,6 +293,7 @@ pub const TABLE: &[ParamInfo] = &[
     ),
 ];
 
+/// The row of a parameter.
 pub fn info(param: MgParam) -> &'static ParamInfo {
     TABLE
         .iter()
@@ -272,6 +301,7 @@ pub fn info(param: MgParam) -> &'static ParamInfo {
         .expect("every MgParam has a row in TABLE")
 }
 
+/// The row of a parameter by its name in skill files (`k`, `c_F`), if any.
 pub fn by_name(name: &str) -> Option<&'static ParamInfo> {
     TABLE.iter().find(|i| i.name == name)
 }

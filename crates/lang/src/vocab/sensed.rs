@@ -46,6 +46,7 @@ pub const SENSED: &[(Sensed, &str, Dim, &str)] = &[
     ),
 ];
 
+/// The sensed property of this name, if any.
 pub fn parse(name: &str) -> Option<Sensed> {
     SENSED.iter().find(|s| s.1 == name).map(|s| s.0)
 }

@@ -10,20 +10,35 @@ use std::fmt;
 pub struct Dim(pub [i8; 4]);
 
 impl Dim {
+    /// A plain number.
     pub const NONE: Dim = Dim([0, 0, 0, 0]);
+    /// Metres.
     pub const LENGTH: Dim = Dim([1, 0, 0, 0]);
+    /// Kilograms.
     pub const MASS: Dim = Dim([0, 1, 0, 0]);
+    /// Seconds.
     pub const TIME: Dim = Dim([0, 0, 1, 0]);
+    /// Radians.
     pub const ANGLE: Dim = Dim([0, 0, 0, 1]);
+    /// Hertz.
     pub const FREQUENCY: Dim = Dim([0, 0, -1, 0]);
+    /// m/s.
     pub const VELOCITY: Dim = Dim([1, 0, -1, 0]);
+    /// m/s^2.
     pub const ACCELERATION: Dim = Dim([1, 0, -2, 0]);
+    /// rad/s.
     pub const ANGULAR_VELOCITY: Dim = Dim([0, 0, -1, 1]);
+    /// rad/s^2.
     pub const ANGULAR_ACCELERATION: Dim = Dim([0, 0, -2, 1]);
+    /// Newtons.
     pub const FORCE: Dim = Dim([1, 1, -2, 0]);
+    /// N m.
     pub const TORQUE: Dim = Dim([2, 1, -2, 0]);
+    /// N/m.
     pub const STIFFNESS: Dim = Dim([0, 1, -2, 0]);
+    /// N m/rad.
     pub const ANGULAR_STIFFNESS: Dim = Dim([2, 1, -2, -1]);
+    /// N s/m.
     pub const DAMPING: Dim = Dim([0, 1, -1, 0]);
 
     fn mul(self, other: Dim, sign: i8) -> Dim {
@@ -127,9 +142,10 @@ pub fn unit_names() -> impl Iterator<Item = &'static str> {
 /// A unit expression that could not be read: the offending word's byte range within it.
 #[derive(Debug, PartialEq)]
 pub struct UnknownUnit {
+    /// The word that is not a unit.
     pub word: String,
-    pub start: usize,
-    pub end: usize,
+    pub(crate) start: usize,
+    pub(crate) end: usize,
 }
 
 /// Reads a unit expression such as `N*m/rad` or `m/s^2` into (factor to SI, dimension).

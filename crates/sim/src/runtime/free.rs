@@ -7,6 +7,7 @@ use super::{Runtime, Sensing};
 use ebt_motion::{self, Command, EeState};
 use ebt_world::{Robot, World};
 
+/// The contact-free runtime: the motion generator integrated in free space, disturbances and sensed values from the world's script.
 pub struct Free {
     robot: Robot,
     state: EeState,

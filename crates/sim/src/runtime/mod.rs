@@ -23,10 +23,10 @@ use ebt_motion::{Command, EeState};
 /// What the robot senses after a step.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Sensing {
-    pub ee: EeState,
+    pub(crate) ee: EeState,
     /// The external (contact or disturbance) force and torque on the end effector.
-    pub force: Vector3<f64>,
-    pub torque: Vector3<f64>,
+    pub(crate) force: Vector3<f64>,
+    pub(crate) torque: Vector3<f64>,
 }
 
 /// What moves the end effector: a physics engine, free-space integration, or a robot.

@@ -25,6 +25,7 @@ const FORCE_WINDOW: usize = 50;
 /// A body others ride on: its handle, its kind (none for the end effector), its pose.
 type Carrier = (RigidBodyHandle, Option<BodyKind>, Isometry3<f64>);
 
+/// The contact runtime: a rapier3d-f64 scene of the world's bodies, the end effector driven by the motion generator's wrench.
 pub struct Rapier {
     world: PhysicsWorld,
     /// Each object's body and its pose in that body's frame (rigid parts ride on
