@@ -19,8 +19,9 @@ pub(crate) struct CheckArgs {
     /// Also ground every object parameter in this world file.
     #[arg(long, value_name = "WORLD")]
     world: Option<PathBuf>,
+    /// How results are printed on stdout: for people, or one JSON document.
     #[arg(long, value_enum, default_value_t = OutputFormat::Human)]
-    format: OutputFormat,
+    pub(crate) format: OutputFormat,
 }
 
 pub(crate) fn run(a: &CheckArgs) -> Outcome {
@@ -76,6 +77,6 @@ pub(crate) fn run(a: &CheckArgs) -> Outcome {
     if all_valid {
         Ok(Exit::Success)
     } else {
-        Err(Error::Reported)
+        Err(Error::reported())
     }
 }

@@ -33,8 +33,9 @@ pub(crate) struct EnumerateArgs {
     /// `unsafe`: exit 1 when a reachable combination is unsafe.
     #[arg(long, value_enum, value_name = "WHAT")]
     deny: Option<Deny>,
+    /// How results are printed on stdout: for people, or one JSON document.
     #[arg(long, value_enum, default_value_t = OutputFormat::Human)]
-    format: OutputFormat,
+    pub(crate) format: OutputFormat,
 }
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq)]
@@ -143,10 +144,13 @@ pub(crate) fn run(a: &EnumerateArgs) -> Outcome {
                 );
                 let cf = &c.config;
                 outln!(
-                    "    k {} N/m, c_F {} N, oscillations {}, v_max {} m/s, a_max {} m/s^2, b {:.1} N s/m, F_max {:.1} N{}",
+                    "    x_g {} m, x_off {} m, k {} N/m, c_F {} N, oscillations {} force + {} torque, v_max {} m/s, a_max {} m/s^2, b {:.1} N s/m, F_max {:.1} N{}",
+                    json(&cf.x_g),
+                    json(&cf.x_off),
                     json(&cf.k),
                     json(&cf.c_f),
                     cf.force_oscillations.len(),
+                    cf.torque_oscillations.len(),
                     json(&cf.v_max),
                     json(&cf.a_max),
                     cf.b,

@@ -2,6 +2,10 @@
 
 use std::fmt;
 
+use ebt_lang::{Checked, DiagnosticReport, RefusalReport};
+
+use super::output::{print_json, stderr_style};
+
 /// A command that ran to its end: it did what was asked, or the task did not succeed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Exit {
@@ -11,42 +15,92 @@ pub(crate) enum Exit {
     Failed,
 }
 
-/// A command refused: invalid input or usage, exit 2.
+/// A command refused its input or usage: exit 2, with the diagnostics that say why.
 #[derive(Debug)]
-pub(crate) enum Error {
-    /// Printed as `error: MESSAGE`, after any diagnostics.
-    Invalid(String),
-    /// The diagnostics already printed say everything.
-    Reported,
+pub(crate) struct Error {
+    /// The closing line, `error: MESSAGE`.
+    message: Option<String>,
+    /// The diagnostics, rendered for people.
+    human: String,
+    /// The same diagnostics, for `--format json`.
+    reports: Vec<DiagnosticReport>,
+    /// The command printed its own account already (`check --format json`).
+    printed: bool,
 }
 
 impl Error {
     pub(crate) fn invalid(message: impl Into<String>) -> Error {
-        Error::Invalid(message.into())
+        Error {
+            message: Some(message.into()),
+            human: String::new(),
+            reports: Vec::new(),
+            printed: false,
+        }
+    }
+
+    /// The diagnostics of `checked`, then `message` if there is one.
+    pub(crate) fn diagnosed(checked: &Checked, message: Option<String>) -> Error {
+        let style = stderr_style();
+        Error {
+            message,
+            human: checked
+                .diags
+                .iter()
+                .map(|d| ebt_lang::render_human(&checked.sources, d, style))
+                .collect(),
+            reports: checked
+                .diags
+                .iter()
+                .map(|d| DiagnosticReport::new(&checked.sources, d))
+                .collect(),
+            printed: false,
+        }
+    }
+
+    /// The command has said everything already.
+    pub(crate) fn reported() -> Error {
+        Error {
+            message: None,
+            human: String::new(),
+            reports: Vec::new(),
+            printed: true,
+        }
     }
 }
 
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Error::Invalid(m) => f.write_str(m),
-            Error::Reported => f.write_str("invalid input"),
-        }
+        f.write_str(self.message.as_deref().unwrap_or("invalid input"))
     }
 }
 
 /// What every command returns.
 pub(crate) type Outcome = Result<Exit, Error>;
 
-/// Exit codes: 0 success, 1 the task ran and did not succeed, 2 invalid input or usage.
-pub(crate) fn exit_code(outcome: Outcome) -> i32 {
+/// Exit codes: 0 success, 1 the task ran and did not succeed, 2 invalid input or
+/// usage. With `json`, a refusal is one JSON document on stdout too.
+pub(crate) fn exit_code(outcome: Outcome, json: bool) -> i32 {
     match outcome {
         Ok(Exit::Success) => 0,
         Ok(Exit::Failed) => 1,
-        Err(Error::Invalid(m)) => {
-            eprintln!("error: {m}");
+        Err(e) if e.printed => 2,
+        Err(e) if json => {
+            print_json(
+                &RefusalReport {
+                    valid: false,
+                    error: e.message,
+                    diagnostics: e.reports,
+                },
+                false,
+            );
             2
         }
-        Err(Error::Reported) => 2,
+        Err(e) => {
+            eprint!("{}", e.human);
+            if let Some(m) = e.message {
+                eprintln!("error: {m}");
+            }
+            2
+        }
     }
 }

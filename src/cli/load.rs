@@ -1,12 +1,12 @@
 //! The steps commands share: a checked file with a root, its world, its executor.
-//! Each prints what went wrong and returns [`Error::Reported`].
+//! Each returns an [`Error`] with the diagnostics that say what went wrong.
 
 use std::path::Path;
 
 use ebt_lang::{Checked, SkillId};
 
 use super::error::Error;
-use super::output::{plural, print_diagnostics};
+use super::output::plural;
 
 /// Checks a skill file and finds its root.
 pub(crate) fn checked_root(
@@ -20,13 +20,15 @@ pub(crate) fn checked_root(
         },
     );
     if !checked.is_valid() {
-        print_diagnostics(&checked);
-        return Err(Error::invalid(format!(
-            "{} is not valid: {}, {}",
-            file.display(),
-            plural(checked.errors(), "error"),
-            plural(checked.warnings(), "warning")
-        )));
+        return Err(Error::diagnosed(
+            &checked,
+            Some(format!(
+                "{} is not valid: {}, {}",
+                file.display(),
+                plural(checked.errors(), "error"),
+                plural(checked.warnings(), "warning")
+            )),
+        ));
     }
     match checked.program.root {
         Some(root) => Ok((checked, root)),
@@ -46,8 +48,10 @@ pub(crate) fn load_world(
 ) -> Result<ebt_world::World, Error> {
     ebt_world::load(path, sets, seed, &mut checked.sources).map_err(|d| {
         checked.diags = d;
-        print_diagnostics(checked);
-        Error::invalid(format!("the world {} is not valid", path.display()))
+        Error::diagnosed(
+            checked,
+            Some(format!("the world {} is not valid", path.display())),
+        )
     })
 }
 
@@ -59,7 +63,9 @@ pub(crate) fn build_exec(
 ) -> Result<ebt_exec::Executor, Error> {
     ebt_exec::build(&checked.program, root, world).map_err(|d| {
         checked.diags = d;
-        print_diagnostics(checked);
-        Error::invalid("the tree does not ground in the world")
+        Error::diagnosed(
+            checked,
+            Some("the tree does not ground in the world".into()),
+        )
     })
 }

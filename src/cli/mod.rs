@@ -49,6 +49,20 @@ enum Command {
     Curve(curve::CurveArgs),
 }
 
+impl Command {
+    /// The command prints JSON: a refusal is a JSON document too.
+    fn json(&self) -> bool {
+        let format = match self {
+            Command::Check(a) => a.format,
+            Command::Run(a) => a.format,
+            Command::Enumerate(a) => a.format,
+            Command::Sweep(a) => a.format,
+            Command::Tree(_) | Command::Curve(_) => return false,
+        };
+        format == OutputFormat::Json
+    }
+}
+
 /// How results are printed on stdout.
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq)]
 enum OutputFormat {
@@ -65,14 +79,16 @@ pub(crate) fn main(args: impl IntoIterator<Item = impl Into<OsString> + Clone>) 
             return e.exit_code();
         }
     };
-    exit_code(match cli.command {
+    let json = cli.command.json();
+    let outcome = match cli.command {
         Command::Check(a) => check::run(&a),
         Command::Run(a) => on_big_stack(move || run::run(&a)),
         Command::Enumerate(a) => on_big_stack(move || enumerate::run(&a)),
         Command::Sweep(a) => sweep::run(&a),
         Command::Tree(a) => tree::run(&a),
         Command::Curve(a) => curve::run(&a),
-    })
+    };
+    exit_code(outcome, json)
 }
 
 /// A `--max-time`: a non-negative time, in seconds or with a unit (`5s`, `500ms`).
@@ -95,7 +111,9 @@ fn seconds(text: &str) -> Result<f64, String> {
 /// trees are ticked and analysed recursively, and must not overflow the main stack.
 fn on_big_stack(f: impl FnOnce() -> Outcome + Send + 'static) -> Outcome {
     match std::thread::Builder::new().stack_size(512 << 20).spawn(f) {
-        Ok(h) => h.join().unwrap_or(Err(Error::Reported)),
+        Ok(h) => h
+            .join()
+            .unwrap_or_else(|_| Err(Error::invalid("the command stopped unexpectedly"))),
         Err(e) => Err(Error::invalid(format!("cannot start: {e}"))),
     }
 }

@@ -19,7 +19,7 @@ pub(crate) struct RunArgs {
     /// The root skill, when a file has several candidates.
     #[arg(long, value_name = "NAME")]
     skill: Option<String>,
-    /// Override a world value: `--set robot.mass=2`, `--set hole.error.position.x=1.5mm`.
+    /// Override a world value: `--set robot.mass=2`, `--set block.error.position.x=1.5mm`.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     sets: Vec<String>,
     /// Seed of the world's random values (the free runtime has none).
@@ -38,8 +38,9 @@ pub(crate) struct RunArgs {
     /// the goal's target and the force norm over time, the active primitives as bars.
     #[arg(long, value_name = "OUT.svg")]
     plot: Option<PathBuf>,
+    /// How results are printed on stdout: for people, or one JSON document.
     #[arg(long, value_enum, default_value_t = OutputFormat::Human)]
-    format: OutputFormat,
+    pub(crate) format: OutputFormat,
 }
 
 /// Opens the trace file in the format its extension names.

@@ -3,12 +3,12 @@
 use std::io::IsTerminal;
 use std::path::PathBuf;
 
-use ebt_sim::{BinResult, RuntimeKind, SweepResult};
+use ebt_sim::{RuntimeKind, SweepResult};
 
 use super::OutputFormat;
 use super::error::{Error, Exit, Outcome};
 use super::load::{checked_root, load_world};
-use super::output::{print_diagnostics, print_json};
+use super::output::print_json;
 
 #[derive(clap::Args, Debug)]
 pub(crate) struct SweepArgs {
@@ -44,8 +44,9 @@ pub(crate) struct SweepArgs {
     /// Simulated time before a trial times out, `40` or `40s` (default: the world's `robot.max_time`).
     #[arg(long, value_name = "SECONDS", allow_hyphen_values = true, value_parser = super::seconds)]
     max_time: Option<f64>,
+    /// How results are printed on stdout: for people, or one JSON document.
     #[arg(long, value_enum, default_value_t = OutputFormat::Human)]
-    format: OutputFormat,
+    pub(crate) format: OutputFormat,
 }
 
 /// The varied key, its range and the bin edges, from `--vary` and `--bins`.
@@ -128,8 +129,7 @@ pub(crate) fn run(a: &SweepArgs) -> Outcome {
             x.message = x.message.replacen(&as_set, &format!("--vary {key}"), 1);
         }
         checked.diags = d;
-        print_diagnostics(&checked);
-        return Err(Error::Reported);
+        return Err(Error::diagnosed(&checked, None));
     }
     let jobs = a
         .jobs
@@ -155,7 +155,7 @@ pub(crate) fn run(a: &SweepArgs) -> Outcome {
             );
             let names: Vec<&str> = bins
                 .first()
-                .map(|b| b.contacts.iter().map(|c| c.0.as_str()).collect())
+                .map(|b| b.contacts.keys().map(String::as_str).collect())
                 .unwrap_or_default();
             let mut head = format!(
                 "{:>12} {:>12} {:>7} {:>10} {:>6} {:>9}",
@@ -175,8 +175,8 @@ pub(crate) fn run(a: &SweepArgs) -> Outcome {
                     100.0 * b.successes as f64 / b.trials as f64,
                     b.timeouts
                 );
-                for (n, c) in names.iter().zip(&b.contacts) {
-                    line.push_str(&format!(" {:>w$}", c.1, w = n.len().max(12)));
+                for (n, c) in names.iter().zip(b.contacts.values()) {
+                    line.push_str(&format!(" {:>w$}", c.trials, w = n.len().max(12)));
                 }
                 outln!("{line}");
             }
@@ -193,7 +193,7 @@ pub(crate) fn run(a: &SweepArgs) -> Outcome {
                 world: a.world.display().to_string(),
                 seed: a.seed,
                 trials: a.trials,
-                bins: bins.iter().map(BinResult::new).collect(),
+                bins,
             },
             false,
         ),

@@ -14,6 +14,7 @@ pub(crate) struct TreeArgs {
     /// The root skill to draw from.
     #[arg(long, value_name = "NAME")]
     skill: Option<String>,
+    /// Text for a terminal, or Graphviz `dot`.
     #[arg(long, value_enum, default_value_t = TreeFormat::Ascii)]
     format: TreeFormat,
     /// Levels below this depth are summarised (text format only).

@@ -13,6 +13,7 @@ mod grammar;
 mod physics;
 mod piston;
 mod properties;
+mod rough_edges;
 mod semantics;
 mod sweep;
 mod world;

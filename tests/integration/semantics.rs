@@ -206,6 +206,37 @@ fn decorators_truth_table() {
     assert_eq!(t.count("root/F"), 3);
     let mut t = Tree::new("skill root { processor: RetryOnFail(Serial, 3) children { S } }");
     assert_eq!(t.tick(), S);
+    // Timeout(p, 0.1 s) at 20 Hz: running at 0 and 0.05 s, failed at 0.1 s, `p` not ticked then.
+    let mut t = Tree::new("skill root { processor: Timeout(Serial, 0.1 s) children { R } }");
+    assert_eq!([t.tick(), t.tick(), t.tick()], [R, R, F]);
+    assert_eq!(t.count("root/R"), 2, "the timed-out tick does not tick p");
+    assert!(t.active().is_empty());
+    for (inner, want) in [(S, S), (F, F)] {
+        let mut t = Tree::new(&format!(
+            "skill root {{ processor: Timeout(Serial, 0.1 s) children {{ {} }} }}",
+            leaf(inner)
+        ));
+        assert_eq!(t.tick(), want, "Timeout over {inner:?}");
+    }
+    // Each try of a retried Timeout gets its own clock.
+    let mut t = Tree::new(
+        "skill root { processor: RetryOnFail(Timeout(Serial, 0.1 s), 2) children { R } }",
+    );
+    let got: Vec<Status> = (0..6).map(|_| t.tick()).collect();
+    assert_eq!(got, [R, R, R, R, R, F]);
+}
+
+#[test]
+fn a_timed_out_child_takes_its_held_contributions_with_it() {
+    // Serial* holds the finished ConfigMotion while the Wait runs; the timeout ends both.
+    let mut t =
+        Tree::new("skill root { processor: Timeout(Serial*, 0.1 s) children { S, Wait(10 s) } }");
+    assert_eq!(t.tick(), R);
+    assert_eq!(t.active(), ["root/S/ConfigMotion"]);
+    assert_eq!(t.tick(), R);
+    assert_eq!(t.active(), ["root/S/ConfigMotion"]);
+    assert_eq!(t.tick(), F);
+    assert!(t.active().is_empty(), "{:?}", t.active());
 }
 
 #[test]

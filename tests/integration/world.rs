@@ -114,7 +114,7 @@ fn a_sweep_can_vary_a_random_value_and_counts_contacts() {
         "--world",
         "worlds/piston.yaml",
         "--seed",
-        &f["seed"].as_u64().unwrap().to_string(),
+        f["seed"].as_str().expect("a failure's seed is a string"),
         "--set",
         &format!("swing={}", f["value"].as_f64().unwrap()),
         "--max-time",

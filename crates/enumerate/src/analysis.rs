@@ -209,6 +209,15 @@ fn processor(z: &mut Zdd, p: &Processor, kids: &[Family]) -> Family {
                 skip: f.skip,
             }
         }
+        Processor::Timeout(inner, _) => {
+            // As `p`, and it may fail at any tick without ticking `p`: nothing in force then.
+            let f = processor(z, inner, kids);
+            Family {
+                ok: f.ok,
+                fail: z.union(f.fail, UNIT),
+                skip: f.skip,
+            }
+        }
     }
 }
 

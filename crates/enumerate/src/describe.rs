@@ -24,34 +24,34 @@ pub struct Combination {
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct MergedConfig {
     /// Goal position (m).
-    pub(crate) x_g: [f64; 3],
+    pub x_g: [f64; 3],
     /// Goal offset (m).
-    pub(crate) x_off: [f64; 3],
+    pub x_off: [f64; 3],
     /// Translational stiffness (N/m).
     pub k: [f64; 3],
     /// Rotational stiffness (N m/rad).
-    pub(crate) kappa: [f64; 3],
+    pub kappa: [f64; 3],
     /// Force weights.
     #[serde(rename = "F_w")]
-    pub(crate) f_w: [f64; 3],
+    pub f_w: [f64; 3],
     /// Constant force (N).
     #[serde(rename = "c_F")]
     pub c_f: [f64; 3],
     /// Constant torque (N m).
     #[serde(rename = "c_T")]
-    pub(crate) c_t: [f64; 3],
+    pub c_t: [f64; 3],
     /// The force excitation's terms.
     pub force_oscillations: Vec<OscillationReport>,
-    /// How many torque excitation terms there are.
-    pub(crate) torque_oscillations: usize,
+    /// The torque excitation's terms.
+    pub torque_oscillations: Vec<OscillationReport>,
     /// Speed limit (m/s).
     pub v_max: f64,
     /// Acceleration limit (m/s^2).
     pub a_max: f64,
     /// Angular speed limit (rad/s).
-    pub(crate) omega_max: f64,
+    pub omega_max: f64,
     /// Angular acceleration limit (rad/s^2).
-    pub(crate) alpha_max: f64,
+    pub alpha_max: f64,
     /// Derived damping (N s/m).
     pub b: f64,
     /// Derived force limit (N).
@@ -65,13 +65,13 @@ pub struct MergedConfig {
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct OscillationReport {
     /// `x`, `y` or `z`.
-    pub(crate) axis: &'static str,
+    pub axis: &'static str,
     /// Amplitude (N).
-    pub(crate) amplitude: f64,
+    pub amplitude: f64,
     /// Frequency (Hz).
-    pub(crate) frequency: f64,
+    pub frequency: f64,
     /// Phase (rad).
-    pub(crate) phase: f64,
+    pub phase: f64,
 }
 
 /// A parameter that two or more members of a combination set.
@@ -82,7 +82,7 @@ pub struct Overlap {
     /// The members that set it, in tick order.
     pub set_by: Vec<String>,
     /// The member whose value is in force (none where the terms sum).
-    pub(crate) winner: Option<String>,
+    pub winner: Option<String>,
     /// How the values combine.
     pub rule: &'static str,
 }
@@ -123,16 +123,16 @@ pub fn describe(
     ex.merge(&base, &ctx, &mut cfg);
     let (b, f_max) = cfg.damping(&world.robot);
     let v3 = |v: &nalgebra::Vector3<f64>| [v.x, v.y, v.z];
-    let force_oscillations = cfg
-        .force_osc
-        .iter()
-        .map(|o| OscillationReport {
-            axis: ["x", "y", "z"][o.axis],
-            amplitude: o.amplitude,
-            frequency: o.frequency,
-            phase: o.phase,
-        })
-        .collect();
+    let terms = |osc: &[ebt_motion::Oscillation]| {
+        osc.iter()
+            .map(|o| OscillationReport {
+                axis: ["x", "y", "z"][o.axis],
+                amplitude: o.amplitude,
+                frequency: o.frequency,
+                phase: o.phase,
+            })
+            .collect()
+    };
     let config = MergedConfig {
         x_g: v3(&cfg.x_g),
         x_off: v3(&cfg.x_off),
@@ -141,8 +141,8 @@ pub fn describe(
         f_w: v3(&cfg.f_w),
         c_f: v3(&cfg.c_f),
         c_t: v3(&cfg.c_t),
-        force_oscillations,
-        torque_oscillations: cfg.torque_osc.len(),
+        force_oscillations: terms(&cfg.force_osc),
+        torque_oscillations: terms(&cfg.torque_osc),
         v_max: cfg.v_max,
         a_max: cfg.a_max,
         omega_max: cfg.omega_max,

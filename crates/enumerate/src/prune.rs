@@ -274,7 +274,7 @@ pub(crate) fn can_run(ex: &Executor, n: usize, memo: &mut [Option<bool>]) -> boo
 pub(crate) fn holds(p: &Processor) -> bool {
     match p {
         Processor::Serial { memory: true } | Processor::ParallelFf => true,
-        Processor::NoFail(p) | Processor::RetryOnFail(p, _) => holds(p),
+        Processor::NoFail(p) | Processor::RetryOnFail(p, _) | Processor::Timeout(p, _) => holds(p),
         _ => false,
     }
 }

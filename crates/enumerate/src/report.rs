@@ -44,22 +44,22 @@ impl Count {
 #[derive(Clone, Debug, Serialize)]
 pub struct CombinationReport {
     /// The members' paths.
-    pub(crate) active: Vec<String>,
+    pub active: Vec<String>,
     /// The merged configuration.
-    pub(crate) config: MergedConfig,
+    pub config: MergedConfig,
     /// Parameters set by two or more members.
-    pub(crate) overlaps: Vec<Overlap>,
+    pub overlaps: Vec<Overlap>,
     /// The set's verdict.
-    pub(crate) safety: SetSafety,
+    pub safety: SetSafety,
 }
 
 /// One set's verdict.
 #[derive(Clone, Debug, Serialize)]
 pub struct SetSafety {
     /// No violation.
-    pub(crate) ok: bool,
+    pub ok: bool,
     /// The violations.
-    pub(crate) violations: Vec<ViolationReport>,
+    pub violations: Vec<ViolationReport>,
 }
 
 impl From<&Combination> for CombinationReport {
@@ -85,9 +85,9 @@ impl From<&Combination> for CombinationReport {
 pub struct SafetyReport {
     /// How many sets are unsafe.
     #[serde(rename = "unsafe")]
-    pub(crate) unsafe_sets: u64,
+    pub unsafe_sets: u64,
     /// How many sets have each kind of violation.
-    pub(crate) by_kind: BTreeMap<String, u64>,
+    pub by_kind: BTreeMap<String, u64>,
 }
 
 impl From<&Summary> for SafetyReport {

@@ -305,10 +305,27 @@ fn processor(ex: &mut Executor, n: u32, p: &Processor, ctx: &TickInput) -> Statu
                 }
                 ex.mem.index[i] = 0;
                 ex.mem.tries[i] = t;
+                // A Timeout it decorates starts its clock again with the new try.
+                ex.mem.started[i] = f64::NAN;
                 Status::Running
             }
             s => s,
         },
+        Processor::Timeout(inner, d) => {
+            if !ex.mem.running[i] || ex.mem.started[i].is_nan() {
+                ex.mem.started[i] = ctx.t;
+            }
+            // Fails on the first tick at which `d` has passed since it started, without
+            // ticking `p` again (BehaviorTree.CPP's Timeout): `p` ran for exactly `d`.
+            if ctx.t - ex.mem.started[i] >= d - 1e-9 {
+                for k in 0..count {
+                    halt(ex, child(ex, k));
+                }
+                Status::Failure
+            } else {
+                processor(ex, n, inner, ctx)
+            }
+        }
     }
 }
 

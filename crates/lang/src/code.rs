@@ -51,6 +51,8 @@ pub enum Code {
     DuplicateSkill,
     /// A world value declared twice.
     DuplicateValue,
+    /// A perception error on an object that has no body, carries none, and is not the goal's target.
+    ErrorMovesNothing,
     /// An `exec` field in a compound skill.
     ExecInSkill,
     /// A primitive whose `exec` is not a built-in.
@@ -111,6 +113,8 @@ pub enum Code {
     SeveralRoots,
     /// Text the grammar does not accept.
     Syntax,
+    /// A `Timeout` whose duration is missing, zero or negative.
+    TimeoutDuration,
     /// Brackets nested deeper than the parser allows.
     TooDeep,
     /// A file larger than the size limit.
@@ -178,6 +182,7 @@ impl Code {
             Code::DuplicateParam => "duplicate-param",
             Code::DuplicateSkill => "duplicate-skill",
             Code::DuplicateValue => "duplicate-value",
+            Code::ErrorMovesNothing => "error-moves-nothing",
             Code::ExecInSkill => "exec-in-skill",
             Code::ExecNotBuiltin => "exec-not-builtin",
             Code::Grounding => "grounding",
@@ -208,6 +213,7 @@ impl Code {
             Code::SetTwice => "set-twice",
             Code::SeveralRoots => "several-roots",
             Code::Syntax => "syntax",
+            Code::TimeoutDuration => "timeout-duration",
             Code::TooDeep => "too-deep",
             Code::TooLarge => "too-large",
             Code::UnitTwice => "unit-twice",

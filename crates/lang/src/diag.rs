@@ -487,19 +487,19 @@ impl miette::Diagnostic for MietteDiag {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Place {
     /// The file's name as given.
-    pub(crate) file: String,
+    pub file: String,
     /// 1-based line of the start.
-    pub(crate) line: usize,
+    pub line: usize,
     /// 1-based column (in characters) of the start.
-    pub(crate) column: usize,
+    pub column: usize,
     /// 1-based line of the end.
-    pub(crate) end_line: usize,
+    pub end_line: usize,
     /// 1-based column of the end.
-    pub(crate) end_column: usize,
+    pub end_column: usize,
     /// Byte offset of the start.
-    pub(crate) offset: u32,
+    pub offset: u32,
     /// Length in bytes.
-    pub(crate) length: usize,
+    pub length: usize,
 }
 
 impl Place {
@@ -524,9 +524,9 @@ impl Place {
 pub struct LabelReport {
     /// Where the label points.
     #[serde(flatten)]
-    pub(crate) place: Place,
+    pub place: Place,
     /// What it says there.
-    pub(crate) message: String,
+    pub message: String,
 }
 
 /// One diagnostic as tools read it (`--format json`): severity, code, message,
@@ -534,18 +534,18 @@ pub struct LabelReport {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct DiagnosticReport {
     /// `error` or `warning`.
-    pub(crate) severity: Severity,
+    pub severity: Severity,
     /// The code, `ebt::` and the diagnostic's own.
-    pub(crate) code: String,
+    pub code: String,
     /// The one-line message.
-    pub(crate) message: String,
+    pub message: String,
     /// The suggested fix, if any.
-    pub(crate) help: Option<String>,
+    pub help: Option<String>,
     /// Every label, the primary first.
-    pub(crate) labels: Vec<LabelReport>,
+    pub labels: Vec<LabelReport>,
     /// The primary label's position (absent for a diagnostic with no label).
     #[serde(flatten)]
-    pub(crate) place: Option<Place>,
+    pub place: Option<Place>,
 }
 
 impl DiagnosticReport {

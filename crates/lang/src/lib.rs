@@ -29,7 +29,9 @@ pub use check::program::{
     Binding, Builtin, BuiltinKind, Child, Cmp, CondKind, Condition, Literal, Operand, Param,
     ParamIdx, ParamType, Processor, Program, Relation, Setting, Skill, SkillBody, SkillId,
 };
-pub use check::{CheckReport, Checked, FileReport, Options, check, check_bytes, check_path};
+pub use check::{
+    CheckReport, Checked, FileReport, Options, RefusalReport, check, check_bytes, check_path,
+};
 pub use diag::{
     Code, Diagnostic, DiagnosticReport, FileId, Label, LabelReport, Place, Severity, SourceFile,
     SourceMap, Span, Style, render_human,

@@ -6,7 +6,7 @@
 //! | runtimes | the [`Runtime`] trait, [`Free`], [`Rapier`]; [`RuntimeKind`] picks one by name; [`SceneError`] |
 //! | one run | [`run`]: ticks, controller steps, the goal → [`Report`] with its [`Outcome`]; each tick a [`Row`] |
 //! | for tools | [`RunSummary`], [`SweepResult`] (`--format json`; `curve` reads the latter back) |
-//! | many runs | [`sweep`] over a [`Plan`] → [`Bin`]s with their [`Failed`] trials; [`trial_seed`]; [`template`] |
+//! | many runs | [`sweep`] over a [`Plan`] → [`BinResult`]s with their [`FailureResult`]s; [`trial_seed`]; [`template`] |
 
 mod reports;
 mod run;
@@ -16,4 +16,4 @@ mod sweep;
 pub use reports::{BinResult, ContactCount, FailureResult, GoalSummary, RunSummary, SweepResult};
 pub use run::{Outcome, Report, Row, run};
 pub use runtime::{Free, Rapier, Runtime, RuntimeKind, SceneError, Sensing};
-pub use sweep::{Bin, Failed, Plan, SweepError, sweep, template, trial_seed};
+pub use sweep::{Plan, SweepError, sweep, template, trial_seed};

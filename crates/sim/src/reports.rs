@@ -7,52 +7,54 @@ use serde::{Deserialize, Serialize};
 
 use crate::run::{Outcome, Report};
 use crate::runtime::RuntimeKind;
-use crate::sweep::Bin;
 
 /// One run, as `ebt run --format json` prints it.
 #[derive(Clone, Debug, Serialize)]
 pub struct RunSummary {
     /// `success`, `failure` or `timeout`.
-    pub(crate) outcome: Outcome,
+    pub outcome: Outcome,
     /// Why, in words.
-    pub(crate) reason: String,
+    pub reason: String,
     /// Simulated seconds.
-    pub(crate) sim_time: f64,
+    pub sim_time: f64,
     /// Ticks of the tree.
-    pub(crate) ticks: u64,
+    pub ticks: u64,
     /// The end effector's final position (m).
-    pub(crate) final_position: [f64; 3],
+    pub final_position: [f64; 3],
     /// The largest sensed force norm (N).
-    pub(crate) max_force: f64,
+    pub max_force: f64,
     /// The referee's measurement, where the world has a goal.
-    pub(crate) goal: Option<GoalSummary>,
+    pub goal: Option<GoalSummary>,
     /// Each contact monitor: when its pair first touched (s), or null.
-    pub(crate) contacts: BTreeMap<String, Option<f64>>,
+    pub contacts: BTreeMap<String, Option<f64>>,
     /// The runtime's name.
-    pub(crate) runtime: &'static str,
+    pub runtime: &'static str,
     /// The seed of the world's random values.
-    pub(crate) seed: u64,
+    pub seed: u64,
 }
 
 /// The goal's verdict in a [`RunSummary`].
 #[derive(Clone, Debug, Serialize)]
 pub struct GoalSummary {
     /// How deep the target went (m).
-    pub(crate) depth: f64,
+    pub depth: f64,
     /// How far off the axis (m).
-    pub(crate) radial: f64,
+    pub radial: f64,
     /// Whether both are within the goal's bounds.
-    pub(crate) met: bool,
+    pub met: bool,
 }
 
 impl RunSummary {
     /// Summarises `report` of a run on `runtime` with world seed `seed`.
     pub fn new(report: &Report, runtime: RuntimeKind, seed: u64) -> RunSummary {
         let p = report.final_position;
+        // Times are whole ticks or controller steps; nanoseconds drop the float noise
+        // (`6.6000000000000005`) without losing a step.
+        let time = |t: f64| (t * 1e9).round() / 1e9;
         RunSummary {
             outcome: report.outcome,
             reason: report.reason.clone(),
-            sim_time: report.sim_time,
+            sim_time: time(report.sim_time),
             ticks: report.ticks,
             final_position: [p.x, p.y, p.z],
             max_force: report.max_force,
@@ -61,7 +63,11 @@ impl RunSummary {
                 radial: v.radial,
                 met: v.met,
             }),
-            contacts: report.contacts.iter().cloned().collect(),
+            contacts: report
+                .contacts
+                .iter()
+                .map(|(n, t)| (n.clone(), t.map(time)))
+                .collect(),
             runtime: runtime.name(),
             seed,
         }
@@ -103,69 +109,59 @@ pub struct BinResult {
     pub successes: usize,
     /// Trials that timed out.
     #[serde(default)]
-    pub(crate) timeouts: usize,
+    pub timeouts: usize,
     /// Per contact monitor: trials in which the pair touched, and how many of those succeeded.
     #[serde(default)]
     pub contacts: BTreeMap<String, ContactCount>,
     /// The trials that did not succeed, replayable.
     #[serde(default)]
-    pub(crate) failures: Vec<FailureResult>,
+    pub failures: Vec<FailureResult>,
 }
 
 /// A contact monitor's counts in one bin.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct ContactCount {
     /// Trials in which the pair touched.
     pub trials: usize,
     /// Of those, trials that succeeded.
-    pub(crate) successes: usize,
+    pub successes: usize,
 }
 
 /// A trial that did not succeed: `ebt run --seed SEED --set KEY=VALUE` replays it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct FailureResult {
     /// The varied value.
-    pub(crate) value: f64,
-    /// The world's seed.
-    pub(crate) seed: u64,
+    pub value: f64,
+    /// The world's seed; a JSON string, since common JSON readers round integers above 2^53.
+    #[serde(with = "seed_text")]
+    pub seed: u64,
     /// `failure` or `timeout`.
-    pub(crate) outcome: Outcome,
+    pub outcome: Outcome,
     /// Why.
-    pub(crate) reason: String,
+    pub reason: String,
 }
 
-impl BinResult {
-    /// The result of a bin the sweep counted.
-    pub fn new(b: &Bin) -> BinResult {
-        BinResult {
-            from: b.from,
-            to: b.to,
-            trials: b.trials,
-            successes: b.successes,
-            timeouts: b.timeouts,
-            contacts: b
-                .contacts
-                .iter()
-                .map(|(n, touched, ok)| {
-                    (
-                        n.clone(),
-                        ContactCount {
-                            trials: *touched,
-                            successes: *ok,
-                        },
-                    )
-                })
-                .collect(),
-            failures: b
-                .failures
-                .iter()
-                .map(|f| FailureResult {
-                    value: f.value,
-                    seed: f.seed,
-                    outcome: f.outcome,
-                    reason: f.reason.clone(),
-                })
-                .collect(),
+/// A 64-bit seed as a JSON string (JavaScript, jq and Python's float-based readers
+/// round integers above 2^53, and a rounded seed replays another run); read back
+/// from a string or, as older files have it, a number.
+mod seed_text {
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    pub(super) fn serialize<S: Serializer>(seed: &u64, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_str(seed)
+    }
+
+    #[derive(Deserialize)]
+    #[serde(untagged)]
+    enum Written {
+        Number(u64),
+        Text(String),
+    }
+
+    pub(super) fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<u64, D::Error> {
+        match Written::deserialize(d)? {
+            Written::Number(n) => Ok(n),
+            Written::Text(t) => t.parse().map_err(serde::de::Error::custom),
         }
     }
 }

@@ -3,8 +3,11 @@
 //! seed: each trial's random numbers come from its own seed, derived from the
 //! sweep's seed and the trial's place, never from the order threads take them.
 
+use std::collections::BTreeMap;
+
 use rayon::prelude::*;
 
+use crate::reports::{BinResult, FailureResult};
 use crate::run::{self, Outcome};
 use crate::runtime::{RuntimeKind, SceneError};
 use ebt_exec::Executor;
@@ -36,37 +39,6 @@ pub struct Plan<'a> {
     pub runtime: RuntimeKind,
     /// Simulated seconds before a trial times out (default: the world's).
     pub max_time: Option<f64>,
-}
-
-/// One bin's counts.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Bin {
-    /// Lower edge.
-    pub from: f64,
-    /// Upper edge.
-    pub to: f64,
-    /// Trials run.
-    pub trials: usize,
-    /// Trials that succeeded.
-    pub successes: usize,
-    /// Trials that timed out.
-    pub timeouts: usize,
-    /// Per contact monitor of the world: its name, the trials in which its pair
-    /// touched, and how many of those succeeded.
-    pub contacts: Vec<(String, usize, usize)>,
-    /// The trials that did not succeed, to rerun one with
-    /// `ebt run --seed SEED --set KEY=VALUE`.
-    pub(crate) failures: Vec<Failed>,
-}
-
-/// A trial that did not succeed.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Failed {
-    pub(crate) value: f64,
-    /// The seed the trial's world drew its random values from.
-    pub(crate) seed: u64,
-    pub(crate) outcome: Outcome,
-    pub(crate) reason: String,
 }
 
 /// Why a sweep could not run its trials.
@@ -135,7 +107,7 @@ pub fn sweep(
     plan: &Plan,
     jobs: usize,
     progress: &(dyn Fn() + Sync),
-) -> Result<Vec<Bin>, SweepError> {
+) -> Result<Vec<BinResult>, SweepError> {
     template(plan).map_err(SweepError::world)?;
     let cells: Vec<(usize, usize)> = (0..plan.edges.len() - 1)
         .flat_map(|b| (0..plan.trials).map(move |t| (b, t)))
@@ -160,16 +132,16 @@ pub fn sweep(
             })
             .collect()
     });
-    let mut bins: Vec<Bin> = plan
+    let mut bins: Vec<BinResult> = plan
         .edges
         .windows(2)
-        .map(|w| Bin {
+        .map(|w| BinResult {
             from: w[0],
             to: w[1],
             trials: 0,
             successes: 0,
             timeouts: 0,
-            contacts: Vec::new(),
+            contacts: BTreeMap::new(),
             failures: Vec::new(),
         })
         .collect();
@@ -181,20 +153,18 @@ pub fn sweep(
         bin.successes += usize::from(ok);
         bin.timeouts += usize::from(r.outcome == Outcome::Timeout);
         if !ok {
-            bin.failures.push(Failed {
+            bin.failures.push(FailureResult {
                 value,
                 seed,
                 outcome: r.outcome,
                 reason: r.reason.clone(),
             });
         }
-        for (k, (name, when)) in r.contacts.iter().enumerate() {
-            if bin.contacts.len() <= k {
-                bin.contacts.push((name.clone(), 0, 0));
-            }
+        for (name, when) in &r.contacts {
+            let count = bin.contacts.entry(name.clone()).or_default();
             if when.is_some() {
-                bin.contacts[k].1 += 1;
-                bin.contacts[k].2 += usize::from(ok);
+                count.trials += 1;
+                count.successes += usize::from(ok);
             }
         }
     }

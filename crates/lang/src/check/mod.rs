@@ -12,7 +12,7 @@ use crate::Code;
 use std::collections::HashMap;
 
 pub(crate) use program::*;
-pub use report::{CheckReport, FileReport};
+pub use report::{CheckReport, FileReport, RefusalReport};
 
 use crate::diag::{Diagnostic, FileId};
 use crate::syntax::Loaded;

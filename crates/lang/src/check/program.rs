@@ -252,6 +252,8 @@ pub enum Processor {
     NoFail(Box<Processor>),
     /// `RetryOnFail(p, n)`: `p`, restarted after a failure, up to `n` tries.
     RetryOnFail(Box<Processor>, u32),
+    /// `Timeout(p, d)`: `p`, failed and halted once `d` seconds have passed since it started.
+    Timeout(Box<Processor>, f64),
 }
 
 impl Processor {
@@ -265,6 +267,7 @@ impl Processor {
             Processor::Parallel => "Parallel".into(),
             Processor::NoFail(p) => format!("NoFail({})", p.name()),
             Processor::RetryOnFail(p, n) => format!("RetryOnFail({}, {n})", p.name()),
+            Processor::Timeout(p, d) => format!("Timeout({}, {d} s)", p.name()),
         }
     }
 }

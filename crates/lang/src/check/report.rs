@@ -9,34 +9,34 @@ use crate::diag::{DiagnosticReport, Severity};
 #[derive(Clone, Debug, Default, Serialize)]
 pub struct CheckReport {
     /// Every file is valid.
-    pub(crate) valid: bool,
+    pub valid: bool,
     /// Errors over all files.
-    pub(crate) errors: usize,
+    pub errors: usize,
     /// Warnings over all files.
-    pub(crate) warnings: usize,
+    pub warnings: usize,
     /// Each file's verdict.
-    pub(crate) files: Vec<FileReport>,
+    pub files: Vec<FileReport>,
     /// Every diagnostic, in file order.
-    pub(crate) diagnostics: Vec<DiagnosticReport>,
+    pub diagnostics: Vec<DiagnosticReport>,
 }
 
 /// One checked file.
 #[derive(Clone, Debug, Serialize)]
 pub struct FileReport {
     /// The file, as given.
-    pub(crate) file: String,
+    pub file: String,
     /// No error.
-    pub(crate) valid: bool,
+    pub valid: bool,
     /// Skills declared (in the file and those it uses).
-    pub(crate) skills: usize,
+    pub skills: usize,
     /// The root skill, if there is one.
-    pub(crate) root: Option<String>,
+    pub root: Option<String>,
     /// The file is a library: no root by design.
-    pub(crate) library: bool,
+    pub library: bool,
     /// Its errors.
-    pub(crate) errors: usize,
+    pub errors: usize,
     /// Its warnings.
-    pub(crate) warnings: usize,
+    pub warnings: usize,
 }
 
 impl CheckReport {
@@ -69,4 +69,16 @@ impl CheckReport {
         self.warnings = self.diagnostics.len() - self.errors;
         self.valid = self.files.iter().all(|f| f.valid);
     }
+}
+
+/// What `--format json` prints when a command refuses its input (exit 2): why,
+/// and the diagnostics behind it.
+#[derive(Clone, Debug, Serialize)]
+pub struct RefusalReport {
+    /// Always false: the input was refused.
+    pub valid: bool,
+    /// The closing message, `error: ...` in human output.
+    pub error: Option<String>,
+    /// The diagnostics behind it, if any.
+    pub diagnostics: Vec<DiagnosticReport>,
 }

@@ -208,8 +208,10 @@ pub enum ProcArg {
     Proc(ProcExpr),
     /// A number (a retry count).
     Number {
-        /// The value.
+        /// The value, in SI.
         value: f64,
+        /// The dimension of its unit, if it had one (`5 s`).
+        dim: Option<Dim>,
         /// Where it was written.
         span: Span,
     },

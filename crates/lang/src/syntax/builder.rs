@@ -193,10 +193,13 @@ impl Builder<'_> {
         let mut args = Vec::new();
         for part in inner {
             match part.as_rule() {
-                Rule::number => {
-                    let span = self.span(&part);
-                    let value = self.build_number(part.as_str(), span);
-                    args.push(ProcArg::Number { value, span });
+                Rule::quantity => {
+                    let q = self.build_quantity(part);
+                    args.push(ProcArg::Number {
+                        value: q.value,
+                        dim: q.dim,
+                        span: q.span,
+                    });
                 }
                 Rule::proc_expr => args.push(ProcArg::Proc(self.build_proc_expr(part))),
                 _ => unreachable!("processor arguments"),

@@ -11,7 +11,7 @@ pub(crate) const CONDITIONS: [&str; 5] = [
     "relation",
 ];
 /// The processors a compound skill may name (`->` and `?` are Serial and Selector).
-pub(crate) const PROCESSORS: [&str; 11] = [
+pub(crate) const PROCESSORS: [&str; 12] = [
     "Serial",
     "Serial*",
     "Selector",
@@ -21,6 +21,7 @@ pub(crate) const PROCESSORS: [&str; 11] = [
     "Parallel",
     "NoFail",
     "RetryOnFail",
+    "Timeout",
     "->",
     "?",
 ];

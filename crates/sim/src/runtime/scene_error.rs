@@ -34,6 +34,13 @@ pub enum SceneError {
         /// The object.
         object: String,
     },
+    /// A part the end effector holds starts inside another body.
+    StartsInside {
+        /// The held part.
+        part: String,
+        /// The body it starts in.
+        body: String,
+    },
     /// A joint whose two objects do not both have bodies.
     JointNeedsBodies {
         /// The joint's parent object.
@@ -70,6 +77,10 @@ impl fmt::Display for SceneError {
             SceneError::DegenerateWedge { object } => {
                 write!(f, "`{object}`'s bore wedge is degenerate")
             }
+            SceneError::StartsInside { part, body } => write!(
+                f,
+                "`{part}` starts inside `{body}`: move the end effector's start (`robot.ee`'s position) clear of it"
+            ),
             SceneError::JointNeedsBodies { parent, child } => {
                 write!(
                     f,

@@ -9,7 +9,7 @@ pub(super) fn apply_set(raw: &mut WorldFile, set: &str) -> Result<(), Diagnostic
         |why: String| Diagnostic::error(Code::BadSet, format!("cannot apply `--set {set}`: {why}"));
     let (key, value) = set.split_once('=').ok_or_else(|| {
         bad("expected KEY=VALUE".into())
-            .help("e.g. `--set robot.mass=2` or `--set hole.error.position.x=1.5mm`")
+            .help("e.g. `--set robot.mass=2` or `--set block.error.position.x=1.5mm`")
     })?;
     let value = RawNum::Text(value.trim().to_string());
     let parts: Vec<&str> = key.trim().split('.').collect();

@@ -151,6 +151,9 @@ impl Validator<'_> {
                 monitors.push(m);
             }
         }
+        if self.diags.is_empty() {
+            self.errors_move_something(&raw, &objects, goal.as_ref());
+        }
         let values = self
             .values
             .iter()
@@ -161,5 +164,57 @@ impl Validator<'_> {
         world.goal = goal;
         world.monitors = monitors;
         world
+    }
+
+    /// A perception error moves only what the physics or the referee reads: a body
+    /// at or below the object, or the goal's target. Anywhere else (`--set
+    /// hole.error.position.x=1mm` on a frame without a body) it would change nothing.
+    fn errors_move_something(&mut self, raw: &WorldFile, objects: &[Object], goal: Option<&Goal>) {
+        // What an error moves: an object that is, or contains, a body or the goal's target.
+        let mut carries = vec![false; objects.len()];
+        for (i, o) in objects.iter().enumerate() {
+            if o.body.is_some() || goal.is_some_and(|g| g.target == i) {
+                let mut at = Some(i);
+                // Parents form a tree here (cycles were refused): at most n steps.
+                for _ in 0..objects.len() {
+                    let Some(a) = at else { break };
+                    carries[a] = true;
+                    at = objects[a].parent;
+                }
+            }
+        }
+        for (i, o) in objects.iter().enumerate() {
+            let moved = o.error.position.norm() > 0.0 || o.error.orientation.angle() > 0.0;
+            if !moved || carries[i] {
+                continue;
+            }
+            let def = &raw.objects[i];
+            let loc = def
+                .value
+                .error
+                .as_ref()
+                .and_then(|e| e.position.as_ref().or(e.orientation.as_ref()))
+                .map_or(def.referenced, |v| v.referenced);
+            // The nearest ancestor with a body is where the error was likely meant.
+            let mut at = o.parent;
+            let mut near = String::new();
+            for _ in 0..objects.len() {
+                let Some(a) = at else { break };
+                if objects[a].body.is_some() {
+                    near = format!("; e.g. on `{}`, which contains it", objects[a].name);
+                    break;
+                }
+                at = objects[a].parent;
+            }
+            self.err(
+                &loc,
+                Code::ErrorMovesNothing,
+                format!(
+                    "`{}`'s perception error moves nothing: neither it nor anything it contains has a body or is the goal's target",
+                    o.name
+                ),
+                &format!("put the error on an object whose body the physics moves{near}"),
+            );
+        }
     }
 }

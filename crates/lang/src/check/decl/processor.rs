@@ -27,11 +27,11 @@ impl Resolver<'_, '_> {
             "ParallelFf" => simple(Processor::ParallelFf, self),
             "ParallelFs" => simple(Processor::ParallelFs, self),
             "Parallel" => simple(Processor::Parallel, self),
-            "NoFail" | "RetryOnFail" => {
-                let form = if name == "NoFail" {
-                    "NoFail(Serial)"
-                } else {
-                    "RetryOnFail(Serial, 3)"
+            "NoFail" | "RetryOnFail" | "Timeout" => {
+                let form = match name {
+                    "NoFail" => "NoFail(Serial)",
+                    "RetryOnFail" => "RetryOnFail(Serial, 3)",
+                    _ => "Timeout(Serial, 5 s)",
                 };
                 let want = if name == "NoFail" { 1 } else { 2 };
                 let a = args.unwrap_or(&[]);
@@ -69,16 +69,19 @@ impl Resolver<'_, '_> {
                 if name == "NoFail" {
                     return Some(Processor::NoFail(Box::new(inner)));
                 }
+                if name == "Timeout" {
+                    return self.timeout(inner, &a[1]);
+                }
                 match &a[1] {
-                    ast::ProcArg::Number { value, .. }
-                        if *value >= 1.0 && value.fract() == 0.0 && *value <= u32::MAX as f64 =>
-                    {
+                    ast::ProcArg::Number {
+                        value, dim: None, ..
+                    } if *value >= 1.0 && value.fract() == 0.0 && *value <= u32::MAX as f64 => {
                         Some(Processor::RetryOnFail(Box::new(inner), *value as u32))
                     }
                     other => {
-                        let span = match other {
-                            ast::ProcArg::Number { span, .. } => *span,
-                            ast::ProcArg::Proc(e) => e.span,
+                        let (span, timed) = match other {
+                            ast::ProcArg::Number { span, dim, .. } => (*span, dim.is_some()),
+                            ast::ProcArg::Proc(e) => (e.span, false),
                         };
                         self.err(
                             Diagnostic::error(
@@ -86,7 +89,11 @@ impl Resolver<'_, '_> {
                                 "the number of tries must be a whole number of at least 1",
                             )
                             .label(span, "not a count of tries")
-                            .help("write `RetryOnFail(Serial, 3)` to try up to 3 times"),
+                            .help(if timed {
+                                "a count has no unit; to bound the time, use `Timeout(Serial, 3 s)`"
+                            } else {
+                                "write `RetryOnFail(Serial, 3)` to try up to 3 times"
+                            }),
                         );
                         None
                     }
@@ -111,12 +118,50 @@ impl Resolver<'_, '_> {
                         .label(p.name.span, "not a processor")
                         .help(hint.unwrap_or_else(|| {
                             "the processors are Serial, Serial*, Selector, Selector*, ParallelFf, ParallelFs, \
-                             Parallel, NoFail(p) and RetryOnFail(p, n)"
+                             Parallel, NoFail(p), RetryOnFail(p, n) and Timeout(p, d)"
                                 .into()
                         })),
                 );
                 None
             }
         }
+    }
+
+    /// `Timeout(p, d)`'s duration: a time (a bare number is seconds), finite and positive.
+    fn timeout(&mut self, inner: Processor, d: &ast::ProcArg) -> Option<Processor> {
+        let (value, dim, span) = match d {
+            ast::ProcArg::Number { value, dim, span } => (*value, *dim, *span),
+            ast::ProcArg::Proc(e) => {
+                self.err(
+                    Diagnostic::error(Code::TimeoutDuration, "`Timeout` needs a duration")
+                        .label(e.span, "a processor, not a duration")
+                        .help("write `Timeout(Serial, 5 s)`: fail the children after 5 s"),
+                );
+                return None;
+            }
+        };
+        if let Some(d) = dim.filter(|d| *d != Dim::TIME) {
+            self.err(
+                Diagnostic::error(
+                    Code::Dimension,
+                    format!("`Timeout`'s duration is a time, given {}", d.describe()),
+                )
+                .label(span, "not a time")
+                .help("write seconds: `5 s`, `500 ms`"),
+            );
+            return None;
+        }
+        if !(value.is_finite() && value > 0.0) {
+            self.err(
+                Diagnostic::error(
+                    Code::TimeoutDuration,
+                    format!("a timeout must be longer than 0 s, not {value} s"),
+                )
+                .label(span, "not a positive duration")
+                .help("a Timeout of 0 s would fail before its children run"),
+            );
+            return None;
+        }
+        Some(Processor::Timeout(Box::new(inner), value))
     }
 }
