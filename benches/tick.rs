@@ -74,6 +74,7 @@ fn load(skills: &str, skill: Option<&str>) -> (Executor, World) {
         skills.as_bytes(),
         &ebt_lang::Options {
             skill: skill.map(String::from),
+            ..Default::default()
         },
     );
     assert!(

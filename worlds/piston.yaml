@@ -81,6 +81,13 @@ objects:
     position: [0, 0, 0.54]
     size: [0.6, 0.6, 0.8]
 
+  clear_zone:                # Withdrawal (skills/withdrawal.skill): 9 to 13 cm above the target
+    id: -1
+    type: Region
+    parent: hole
+    position: [0, 0, 0.11]
+    size: [0.2, 0.2, 0.04]
+
   robot:
     id: 4
     type: Robot

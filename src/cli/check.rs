@@ -24,16 +24,17 @@ pub(crate) struct CheckArgs {
     pub(crate) format: OutputFormat,
 }
 
-pub(crate) fn run(a: &CheckArgs) -> Outcome {
+pub(crate) fn run(a: &CheckArgs, limit: u64) -> Outcome {
     let opts = ebt_lang::Options {
         skill: a.skill.clone(),
+        max_file_bytes: limit,
     };
     let mut report = CheckReport::default();
     let mut all_valid = true;
     for file in &a.files {
         let mut checked = ebt_lang::check_path(file, &opts);
         if let (Some(w), true) = (&a.world, checked.is_valid()) {
-            match ebt_world::load(w, &[], 0, &mut checked.sources) {
+            match ebt_world::load(w, &[], 0, limit, &mut checked.sources) {
                 Ok(world) => checked
                     .diags
                     .extend(ebt_exec::ground_check(&checked.program, &world)),

@@ -20,11 +20,10 @@ pub(crate) struct CurveArgs {
 }
 
 /// Reads a sweep result back with the types `ebt sweep` wrote it with.
-fn read(path: &Path) -> Result<SweepResult, Error> {
+fn read(path: &Path, limit: u64) -> Result<SweepResult, Error> {
     let bad =
         |why: String| Error::invalid(format!("`{}` is not a sweep result: {why}", path.display()));
-    let bytes =
-        ebt_lang::read_file(path, ebt_lang::MAX_FILE_BYTES).map_err(|e| bad(e.to_string()))?;
+    let bytes = ebt_lang::read_file(path, limit).map_err(|e| bad(e.to_string()))?;
     let sweep: SweepResult = serde_json::from_slice(&bytes)
         .map_err(|e| bad(format!("{e} (write it with `ebt sweep --format json`)")))?;
     if sweep.bins.is_empty() {
@@ -43,10 +42,10 @@ fn read(path: &Path) -> Result<SweepResult, Error> {
     Ok(sweep)
 }
 
-pub(crate) fn run(a: &CurveArgs) -> Outcome {
+pub(crate) fn run(a: &CurveArgs, limit: u64) -> Outcome {
     let mut curves = Vec::new();
     for path in &a.sweeps {
-        let sweep = read(path)?;
+        let sweep = read(path, limit)?;
         let bins = sweep
             .bins
             .iter()

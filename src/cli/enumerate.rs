@@ -51,10 +51,10 @@ fn json(v: &impl serde::Serialize) -> String {
     serde_json::to_string(v).expect("numbers serialise")
 }
 
-pub(crate) fn run(a: &EnumerateArgs) -> Outcome {
-    let (mut checked, root) = checked_root(&a.file, &a.skill)?;
+pub(crate) fn run(a: &EnumerateArgs, limit: u64) -> Outcome {
+    let (mut checked, root) = checked_root(&a.file, &a.skill, limit)?;
     let world = match &a.world {
-        Some(w) => Some(load_world(w, &[], 0, &mut checked)?),
+        Some(w) => Some(load_world(w, &[], 0, limit, &mut checked)?),
         None => None,
     };
     let stand_in = ebt_enumerate::stand_in_world(&checked.program);

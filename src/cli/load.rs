@@ -12,11 +12,13 @@ use super::output::plural;
 pub(crate) fn checked_root(
     file: &Path,
     skill: &Option<String>,
+    limit: u64,
 ) -> Result<(Checked, SkillId), Error> {
     let checked = ebt_lang::check_path(
         file,
         &ebt_lang::Options {
             skill: skill.clone(),
+            max_file_bytes: limit,
         },
     );
     if !checked.is_valid() {
@@ -44,9 +46,10 @@ pub(crate) fn load_world(
     path: &Path,
     sets: &[String],
     seed: u64,
+    limit: u64,
     checked: &mut Checked,
 ) -> Result<ebt_world::World, Error> {
-    ebt_world::load(path, sets, seed, &mut checked.sources).map_err(|d| {
+    ebt_world::load(path, sets, seed, limit, &mut checked.sources).map_err(|d| {
         checked.diags = d;
         Error::diagnosed(
             checked,

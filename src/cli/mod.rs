@@ -31,6 +31,10 @@ use error::{Error, Outcome, exit_code};
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// The largest input file read (skill files, the files they use, worlds, sweep
+    /// results), in bytes or with KiB, MiB, GiB: `512MiB`.
+    #[arg(long, global = true, value_name = "SIZE", default_value = "256MiB", value_parser = file_size)]
+    max_file_size: u64,
 }
 
 #[derive(Subcommand, Debug)]
@@ -80,15 +84,39 @@ pub(crate) fn main(args: impl IntoIterator<Item = impl Into<OsString> + Clone>) 
         }
     };
     let json = cli.command.json();
+    let limit = cli.max_file_size;
     let outcome = match cli.command {
-        Command::Check(a) => check::run(&a),
-        Command::Run(a) => on_big_stack(move || run::run(&a)),
-        Command::Enumerate(a) => on_big_stack(move || enumerate::run(&a)),
-        Command::Sweep(a) => sweep::run(&a),
-        Command::Tree(a) => tree::run(&a),
-        Command::Curve(a) => curve::run(&a),
+        Command::Check(a) => check::run(&a, limit),
+        Command::Run(a) => on_big_stack(move || run::run(&a, limit)),
+        Command::Enumerate(a) => on_big_stack(move || enumerate::run(&a, limit)),
+        Command::Sweep(a) => sweep::run(&a, limit),
+        Command::Tree(a) => tree::run(&a, limit),
+        Command::Curve(a) => curve::run(&a, limit),
     };
     exit_code(outcome, json)
+}
+
+/// A `--max-file-size`: bytes, or a number with KiB, MiB or GiB.
+fn file_size(text: &str) -> Result<u64, String> {
+    let t = text.trim();
+    let (digits, unit) = t.split_at(t.find(|c: char| !c.is_ascii_digit()).unwrap_or(t.len()));
+    let factor: u64 = match unit.trim() {
+        "" | "B" => 1,
+        "KiB" => 1 << 10,
+        "MiB" => 1 << 20,
+        "GiB" => 1 << 30,
+        other => {
+            return Err(format!(
+                "unknown size unit `{other}`; write bytes, KiB, MiB or GiB"
+            ));
+        }
+    };
+    digits
+        .parse::<u64>()
+        .ok()
+        .and_then(|n| n.checked_mul(factor))
+        .filter(|n| *n > 0)
+        .ok_or_else(|| format!("`{text}` is not a size: write `256MiB` or a number of bytes"))
 }
 
 /// A `--max-time`: a non-negative time, in seconds or with a unit (`5s`, `500ms`).

@@ -58,9 +58,9 @@ fn open_trace(
     .map_err(cannot)
 }
 
-pub(crate) fn run(a: &RunArgs) -> Outcome {
-    let (mut checked, root) = checked_root(&a.file, &a.skill)?;
-    let world = load_world(&a.world, &a.sets, a.seed, &mut checked)?;
+pub(crate) fn run(a: &RunArgs, limit: u64) -> Outcome {
+    let (mut checked, root) = checked_root(&a.file, &a.skill, limit)?;
+    let world = load_world(&a.world, &a.sets, a.seed, limit, &mut checked)?;
     let mut exec = build_exec(&mut checked, root, &world)?;
     let max_time = a.max_time.unwrap_or(world.robot.max_time);
     let mut runtime = a

@@ -99,14 +99,14 @@ fn bins(a: &SweepArgs) -> Result<(&str, Vec<f64>), Error> {
     Ok((key, edges))
 }
 
-pub(crate) fn run(a: &SweepArgs) -> Outcome {
+pub(crate) fn run(a: &SweepArgs, limit: u64) -> Outcome {
     let (key, edges) = bins(a)?;
     if a.trials == 0 {
         return Err(Error::invalid("--trials must be at least 1"));
     }
-    let (mut checked, root) = checked_root(&a.file, &a.skill)?;
+    let (mut checked, root) = checked_root(&a.file, &a.skill, limit)?;
     // Load once to report a broken world with positions; trials re-parse the same text.
-    load_world(&a.world, &a.sets, a.seed, &mut checked)?;
+    load_world(&a.world, &a.sets, a.seed, limit, &mut checked)?;
     let file = ebt_lang::FileId(checked.sources.len() as u32 - 1);
     let text = checked.sources.get(file).text.clone();
     let plan = ebt_sim::Plan {

@@ -28,8 +28,8 @@ enum TreeFormat {
     Dot,
 }
 
-pub(crate) fn run(a: &TreeArgs) -> Outcome {
-    let (checked, root) = checked_root(&a.file, &a.skill)?;
+pub(crate) fn run(a: &TreeArgs, limit: u64) -> Outcome {
+    let (checked, root) = checked_root(&a.file, &a.skill, limit)?;
     let text = match a.format {
         TreeFormat::Ascii => {
             ebt_report::tree_text(&checked.program, &checked.sources, root, a.max_depth)

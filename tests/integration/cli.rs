@@ -240,3 +240,28 @@ fn every_shipped_skill_runs_on_the_block_world() {
         }
     }
 }
+
+#[test]
+fn every_shipped_skill_runs_on_every_shipped_world() {
+    // Every file of skills/ with a root grounds and runs in every world of worlds/;
+    // the libraries (no root) are refused as such.
+    let mut worlds: Vec<String> = std::fs::read_dir(root().join("worlds"))
+        .unwrap()
+        .map(|e| format!("worlds/{}", e.unwrap().file_name().to_string_lossy()))
+        .collect();
+    worlds.sort();
+    assert!(worlds.len() >= 2);
+    for w in &worlds {
+        for f in shipped_skills() {
+            let r = ebt(&["run", &f, "--world", w, "--max-time", "0.1"]);
+            if r.stderr.contains("is a library and has no root") {
+                assert!(
+                    ["skills/insertion.skill", "skills/motions.skill"].contains(&f.as_str()),
+                    "{f}"
+                );
+                continue;
+            }
+            assert_ne!(r.code, 2, "{f} on {w}:\n{}", r.stderr);
+        }
+    }
+}

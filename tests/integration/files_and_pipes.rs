@@ -153,3 +153,35 @@ fn a_full_disk_is_one_line_and_exit_2() {
     assert_eq!(err.lines().count(), 1, "{err}");
     assert!(err.starts_with("error: cannot write the output"), "{err}");
 }
+
+#[test]
+fn the_size_limit_is_a_flag() {
+    let dir = tempdir();
+    let f = dir.join("big.skill");
+    let mut text = String::from("skill a { children { MotionCtrl } }\n");
+    while text.len() < 4096 {
+        text.push_str("# a comment that makes the file larger than the limit below\n");
+    }
+    std::fs::write(&f, &text).unwrap();
+    let f = f.to_str().unwrap();
+    let (code, err) = ebt_bounded(&["check", f]);
+    assert_eq!(code, 0, "{err}");
+    let (code, err) = ebt_bounded(&["check", f, "--max-file-size", "1KiB"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("more than the 1024") && err.contains("--max-file-size"),
+        "{err}"
+    );
+    let (code, err) = ebt_bounded(&[
+        "--max-file-size",
+        "1",
+        "run",
+        "skills/insert.skill",
+        "--world",
+        "worlds/block.yaml",
+    ]);
+    assert_eq!(code, 2, "{err}");
+    let (code, err) = ebt_bounded(&["check", f, "--max-file-size", "1PiB"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("unknown size unit"), "{err}");
+}

@@ -273,7 +273,7 @@ fn failure_seeds_are_strings_that_replay() {
 #[test]
 fn help_describes_every_argument() {
     for cmd in ["check", "tree", "run", "enumerate", "sweep", "curve"] {
-        let r = ebt(&[cmd, "--help"]);
+        let r = ebt(&[cmd, "-h"]);
         assert_eq!(r.code, 0);
         // clap prints an argument without a description as its name alone on a line.
         for line in r.stdout.lines() {

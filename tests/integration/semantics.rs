@@ -37,6 +37,7 @@ impl Tree {
             src.as_bytes(),
             &ebt_lang::Options {
                 skill: Some("root".into()),
+                ..Default::default()
             },
         );
         let errors: Vec<_> = checked

@@ -38,5 +38,5 @@ pub use diag::{
 };
 pub use read::{MAX_FILE_BYTES, ReadError, read_file};
 pub use suggest::{closest, did_you_mean};
-pub use syntax::{Loaded, ast, load, load_str};
+pub use syntax::{Loaded, ast, load, load_limited, load_str};
 pub use vocab::{allen, params, sensed, units};

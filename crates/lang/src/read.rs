@@ -34,10 +34,14 @@ impl fmt::Display for ReadError {
             ReadError::NotRegular => {
                 f.write_str("it is not a regular file (a device, a FIFO or a socket)")
             }
+            ReadError::TooLarge { bytes, limit } if limit % (1 << 20) == 0 => write!(
+                f,
+                "it has {bytes} bytes, more than the {} MiB an input file may have (`--max-file-size`)",
+                limit >> 20
+            ),
             ReadError::TooLarge { bytes, limit } => write!(
                 f,
-                "it has {bytes} bytes, more than the {} MiB an input file may have",
-                limit >> 20
+                "it has {bytes} bytes, more than the {limit} bytes an input file may have (`--max-file-size`)"
             ),
         }
     }

@@ -18,10 +18,21 @@ use crate::diag::{Diagnostic, FileId};
 use crate::syntax::Loaded;
 
 /// What the checker is asked.
-#[derive(Debug, Default, Clone)]
+#[derive(Debug, Clone)]
 pub struct Options {
     /// The root skill to use; otherwise the entry file's only unused skill.
     pub skill: Option<String>,
+    /// The largest file `check_path` reads, the entry file and every file it uses.
+    pub max_file_bytes: u64,
+}
+
+impl Default for Options {
+    fn default() -> Options {
+        Options {
+            skill: None,
+            max_file_bytes: crate::read::MAX_FILE_BYTES,
+        }
+    }
 }
 
 /// Checks loaded files. The program is complete only when no diagnostic is an error.
@@ -420,7 +431,7 @@ impl Checked {
 
 /// Loads a skill file with the files it uses, and checks it.
 pub fn check_path(path: &std::path::Path, opts: &Options) -> Checked {
-    check(crate::syntax::load(path), opts)
+    check(crate::syntax::load_limited(path, opts.max_file_bytes), opts)
 }
 
 /// Checks text that is not in a file; `use` is not followed.

@@ -29,6 +29,11 @@ pub struct Loaded {
 
 /// Loads `path` and, transitively, every file named by a `use`; each file once.
 pub fn load(path: &Path) -> Loaded {
+    load_limited(path, crate::read::MAX_FILE_BYTES)
+}
+
+/// [`load`], refusing any file larger than `max_bytes`.
+pub fn load_limited(path: &Path, max_bytes: u64) -> Loaded {
     let mut loaded = Loaded::default();
     let mut seen: Vec<PathBuf> = Vec::new();
     let mut queue: Vec<(PathBuf, String, Option<Span>)> =
@@ -39,7 +44,7 @@ pub fn load(path: &Path) -> Loaded {
             continue;
         }
         seen.push(key);
-        let text = match crate::read::read_file(&path, crate::read::MAX_FILE_BYTES) {
+        let text = match crate::read::read_file(&path, max_bytes) {
             Ok(bytes) => bytes,
             Err(why) => {
                 let mut d =

@@ -39,10 +39,11 @@ pub fn load(
     path: &std::path::Path,
     sets: &[String],
     seed: u64,
+    max_bytes: u64,
     sources: &mut SourceMap,
 ) -> Result<World, Vec<Diagnostic>> {
     let name = path.display().to_string();
-    let bytes = match ebt_lang::read_file(path, ebt_lang::MAX_FILE_BYTES) {
+    let bytes = match ebt_lang::read_file(path, max_bytes) {
         Ok(b) => b,
         Err(e) => {
             return Err(vec![Diagnostic::error(
