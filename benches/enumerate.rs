@@ -1,6 +1,7 @@
 //! `ebt enumerate` at scale, whole process (what a user waits for): `--count` with
-//! the safety summary on 40 optional branches (2^40 sets), and `--limit 100` on a
-//! 10,000-instance tree. Medians of 5 runs; run with `cargo bench --bench enumerate`.
+//! the safety summary on 40 optional branches (2^40 sets) setting one shared
+//! parameter, 40 different ones, or a mix, and `--limit 100` on a 10,000-instance
+//! tree. Medians of 5 runs; run with `cargo bench --bench enumerate`.
 
 use std::process::Command;
 use std::time::Instant;
@@ -41,6 +42,24 @@ fn main() {
         "40 optional branches, --count and safety summary: median {t:.3} s: {}",
         out.trim()
     );
+    for (name, text) in [
+        (
+            "40 optional branches on 40 different parameters",
+            branches::distinct_branches(),
+        ),
+        (
+            "40 optional branches mixing shared and distinct parameters",
+            branches::mixed_branches(),
+        ),
+    ] {
+        let f = dir.join("branches.skill");
+        std::fs::write(&f, text).unwrap();
+        let (t, out) = time(&["enumerate", f.to_str().unwrap(), "--count"]);
+        println!(
+            "{name}, --count and safety summary: median {t:.3} s: {}",
+            out.trim()
+        );
+    }
     let (t, out) = time(&["enumerate", wide.to_str().unwrap(), "--limit", "100"]);
     println!(
         "10,000 instances, --limit 100: median {t:.3} s: {}",

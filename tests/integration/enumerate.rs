@@ -243,3 +243,89 @@ fn a_limit_streams_the_first_sets_of_a_huge_tree() {
     assert!(human.stdout.starts_with("about 2^"), "{}", human.stdout);
     assert!(human.stdout.contains("more (raise --limit)"));
 }
+
+#[test]
+fn independent_branches_are_judged_in_closed_form() {
+    // 40 optional branches: k.z = 0 (Z), c_F.z = -5 N (C), two 60 N oscillations on x
+    // (A1, A2; together 120 N > F_max = 100 N), and 36 on goals, offsets and
+    // frequencies that no verdict reads. Free drift on z: Z and not C, 2^38 sets;
+    // saturation: A1 and A2, 2^38; both: 2^36.
+    let mut settings = vec![
+        "k.z: 0 N/m".to_string(),
+        "c_F.z: -5 N".to_string(),
+        "A_F.x: 60 N".to_string(),
+        "A_F.x: 60 N, f_F.x: 2 Hz".to_string(),
+    ];
+    let irrelevant = ["x_g.x", "x_g.y", "x_off.z", "f_F.y", "phi_F.z", "F_w.x"];
+    for i in 0..36 {
+        let p = irrelevant[i % irrelevant.len()];
+        let unit = if p.starts_with("f_") {
+            "Hz"
+        } else if p.starts_with("phi") {
+            "deg"
+        } else if p.starts_with("F_w") {
+            "N"
+        } else {
+            "cm"
+        };
+        settings.push(format!("{p}: {} {unit}", i + 1));
+    }
+    let mut s = String::from("skill root { params { g: Gripper } processor: Parallel children { ");
+    for i in 0..40 {
+        s.push_str(&format!("b{i}, "));
+    }
+    s.push_str("MotionCtrl } }\n");
+    for (i, set) in settings.iter().enumerate() {
+        s.push_str(&format!(
+            "skill b{i} {{ params {{ g: Gripper }} pre {{ property(> g[ForceNorm] {i} N) }} children {{ ConfigMotion({set}) }} }}\n"
+        ));
+    }
+    let dir = tempdir();
+    let f = dir.join("closed_form.skill");
+    std::fs::write(&f, s).unwrap();
+    let r = ebt(&[
+        "enumerate",
+        f.to_str().unwrap(),
+        "--count",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let doc: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+    let (fd, sat, both) = (1u64 << 38, 1u64 << 38, 1u64 << 36);
+    assert_eq!(
+        doc["safety"]["by_kind"]["free-drift"].as_u64(),
+        Some(fd),
+        "{doc}"
+    );
+    assert_eq!(
+        doc["safety"]["by_kind"]["saturation"].as_u64(),
+        Some(sat),
+        "{doc}"
+    );
+    assert_eq!(
+        doc["safety"]["unsafe"].as_u64(),
+        Some(fd + sat - both),
+        "{doc}"
+    );
+}
+
+#[test]
+fn forty_branches_on_different_parameters_are_summarised() {
+    for (name, text) in [
+        ("distinct", branches::distinct_branches()),
+        ("mixed", branches::mixed_branches()),
+    ] {
+        let dir = tempdir();
+        let f = dir.join(format!("{name}.skill"));
+        std::fs::write(&f, text).unwrap();
+        let r = ebt(&["enumerate", f.to_str().unwrap(), "--count"]);
+        assert_eq!(r.code, 0, "{}", r.stderr);
+        assert!(
+            r.stdout.starts_with("1099511627776 combinations: ") && r.stdout.contains(" unsafe ("),
+            "{name}: {}",
+            r.stdout
+        );
+        assert!(!r.stdout.contains("not summarised"), "{name}: {}", r.stdout);
+    }
+}

@@ -16,6 +16,7 @@
 
 mod analysis;
 mod describe;
+mod factored;
 mod prune;
 mod report;
 mod safety;

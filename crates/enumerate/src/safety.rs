@@ -9,7 +9,9 @@ use std::collections::HashMap;
 
 use serde::Serialize;
 
-use super::zdd::{EMPTY, Id, UNIT, Zdd};
+#[cfg(test)]
+use super::zdd::{EMPTY, UNIT};
+use super::zdd::{Id, Zdd};
 use ebt_exec::{BlackboardValue, Executor, Input, NodeKind};
 use ebt_lang::params::MgParam;
 use ebt_world::Robot;
@@ -45,6 +47,26 @@ impl Merged {
         for a in 0..3 {
             m.amp_f[a] = (f64::from_bits(m.amp_f[a]) + d.amp_f[a]).to_bits();
             m.amp_t[a] = (f64::from_bits(m.amp_t[a]) + d.amp_t[a]).to_bits();
+        }
+        m
+    }
+
+    /// This state with `other`'s values on the dimensions of `mask` (slots 0-15,
+    /// force amplitudes 16-18, torque amplitudes 19-21).
+    pub(crate) fn overlay(&self, other: &Merged, mask: u32) -> Merged {
+        let mut m = self.clone();
+        for s in 0..SLOTS {
+            if mask & 1 << s != 0 {
+                m.slots[s] = other.slots[s];
+            }
+        }
+        for a in 0..3 {
+            if mask & 1 << (16 + a) != 0 {
+                m.amp_f[a] = other.amp_f[a];
+            }
+            if mask & 1 << (19 + a) != 0 {
+                m.amp_t[a] = other.amp_t[a];
+            }
         }
         m
     }
@@ -346,8 +368,22 @@ pub struct Summary {
 }
 
 /// Judges every set of `f` without listing them; `None` when more than `budget`
-/// abstract states would be needed.
+/// states would be needed. The distribution is kept in product form
+/// (`factored.rs`), so independent branches cost their sum, not their product.
 pub fn summarise(
+    z: &Zdd,
+    f: Id,
+    deltas: &HashMap<u32, Delta>,
+    robot: &Robot,
+    budget: usize,
+) -> Option<Summary> {
+    crate::factored::summarise(z, f, deltas, robot, budget)
+}
+
+/// The same count over the joint distribution, state by state: the reference the
+/// factored count is tested against.
+#[cfg(test)]
+pub(crate) fn summarise_joint(
     z: &Zdd,
     f: Id,
     deltas: &HashMap<u32, Delta>,
