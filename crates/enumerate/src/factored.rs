@@ -305,7 +305,7 @@ fn distribution(
 
 /// Judges every set of `f` without listing them; `None` when more than `budget`
 /// states would be needed.
-pub(crate) fn summarise(
+pub fn summarise(
     z: &Zdd,
     f: Id,
     deltas: &HashMap<u32, Delta>,

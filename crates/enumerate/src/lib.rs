@@ -24,9 +24,10 @@ mod zdd;
 
 pub use analysis::{Analysis, analyse, stand_in_world};
 pub use describe::{Combination, MergedConfig, OscillationReport, Overlap, describe};
+pub use factored::summarise;
 pub use prune::Pruned;
 pub use report::{
     CombinationReport, Count, EnumerationReport, PrunedReport, SafetyReport, SetSafety,
 };
-pub use safety::{Delta, Summary, Violation, ViolationDetail, ViolationReport, deltas, summarise};
+pub use safety::{Delta, Summary, Violation, ViolationDetail, ViolationReport, deltas};
 pub use zdd::{Id, Zdd};

@@ -367,19 +367,6 @@ pub struct Summary {
     pub by_kind: Vec<(&'static str, u128)>,
 }
 
-/// Judges every set of `f` without listing them; `None` when more than `budget`
-/// states would be needed. The distribution is kept in product form
-/// (`factored.rs`), so independent branches cost their sum, not their product.
-pub fn summarise(
-    z: &Zdd,
-    f: Id,
-    deltas: &HashMap<u32, Delta>,
-    robot: &Robot,
-    budget: usize,
-) -> Option<Summary> {
-    crate::factored::summarise(z, f, deltas, robot, budget)
-}
-
 /// The same count over the joint distribution, state by state: the reference the
 /// factored count is tested against.
 #[cfg(test)]
