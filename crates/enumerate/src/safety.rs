@@ -10,8 +10,7 @@ use std::collections::HashMap;
 use serde::Serialize;
 
 #[cfg(test)]
-use super::zdd::{EMPTY, UNIT};
-use super::zdd::{Id, Zdd};
+use super::zdd::{EMPTY, Id, UNIT, Zdd};
 use ebt_exec::{BlackboardValue, Executor, Input, NodeKind};
 use ebt_lang::params::MgParam;
 use ebt_world::Robot;
