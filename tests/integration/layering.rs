@@ -6,7 +6,7 @@ use std::collections::{BTreeMap, BTreeSet};
 
 use crate::binary::root;
 
-/// The layers, bottom first: a crate may depend only on crates before it.
+/// The layer crates, bottom first.
 const LAYERS: [&str; 7] = [
     "lang",
     "world",
@@ -17,9 +17,20 @@ const LAYERS: [&str; 7] = [
     "report",
 ];
 
+/// What each crate may depend on: the crates drawn below it in docs/architecture.md.
+const BELOW: [(&str, &[&str]); 7] = [
+    ("lang", &[]),
+    ("world", &["lang"]),
+    ("motion", &["lang", "world"]),
+    ("exec", &["lang", "world", "motion"]),
+    ("sim", &["lang", "world", "motion", "exec"]),
+    ("enumerate", &["lang", "world", "motion", "exec"]),
+    ("report", &["lang", "world", "motion", "exec", "sim"]),
+];
+
 #[test]
 fn crates_depend_only_on_lower_layers() {
-    for (rank, name) in LAYERS.iter().enumerate() {
+    for (name, below) in BELOW {
         let manifest =
             std::fs::read_to_string(root().join(format!("crates/{name}/Cargo.toml"))).unwrap();
         for line in manifest.lines() {
@@ -27,13 +38,9 @@ fn crates_depend_only_on_lower_layers() {
                 continue;
             };
             let dep = dep.split(['.', ' ', '=']).next().unwrap();
-            let below = LAYERS
-                .iter()
-                .position(|l| *l == dep)
-                .expect("a known layer");
             assert!(
-                below < rank,
-                "ebt-{name} depends on ebt-{dep}, a layer at or above it"
+                below.contains(&dep),
+                "ebt-{name} depends on ebt-{dep}, which is not drawn below it"
             );
         }
     }
