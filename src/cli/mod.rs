@@ -12,6 +12,7 @@ mod curve;
 mod enumerate;
 mod error;
 mod load;
+mod merge;
 mod run;
 mod sweep;
 mod tree;
@@ -49,6 +50,8 @@ enum Command {
     Sweep(sweep::SweepArgs),
     /// Draw the tree of a skill file (the paper's Fig. 6 as text or Graphviz).
     Tree(tree::TreeArgs),
+    /// Put the shards of a sweep (`sweep --shard I/N`) back together: the whole sweep's result.
+    Merge(merge::MergeArgs),
     /// Draw the success rates of sweeps (`ebt sweep --format json` outputs) as curves in an SVG.
     Curve(curve::CurveArgs),
 }
@@ -61,7 +64,7 @@ impl Command {
             Command::Run(a) => a.format,
             Command::Enumerate(a) => a.format,
             Command::Sweep(a) => a.format,
-            Command::Tree(_) | Command::Curve(_) => return false,
+            Command::Tree(_) | Command::Curve(_) | Command::Merge(_) => return false,
         };
         format == OutputFormat::Json
     }
@@ -92,6 +95,7 @@ pub(crate) fn main(args: impl IntoIterator<Item = impl Into<OsString> + Clone>) 
         Command::Sweep(a) => sweep::run(&a, limit),
         Command::Tree(a) => tree::run(&a, limit),
         Command::Curve(a) => curve::run(&a, limit),
+        Command::Merge(a) => merge::run(&a, limit),
     };
     exit_code(outcome, json)
 }

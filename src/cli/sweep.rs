@@ -3,7 +3,7 @@
 use std::io::IsTerminal;
 use std::path::PathBuf;
 
-use ebt_sim::{RuntimeKind, SweepResult};
+use ebt_sim::{RuntimeKind, Shard, SweepResult};
 
 use super::OutputFormat;
 use super::error::{Error, Exit, Outcome};
@@ -41,6 +41,23 @@ pub(crate) struct SweepArgs {
     /// What moves the end effector.
     #[arg(long, value_enum, default_value_t = RuntimeKind::Rapier)]
     runtime: RuntimeKind,
+    /// Run only shard I of N (`3/8`): the trials whose global index k has k mod N = I,
+    /// with their seeds of the whole sweep; prints a partial result for `ebt merge`.
+    /// `auto` reads SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT, or
+    /// JOB_COMPLETION_INDEX with `--shards N` (Kubernetes Indexed Jobs).
+    #[arg(long, value_name = "I/N|auto")]
+    shard: Option<String>,
+    /// With `--shard auto` under JOB_COMPLETION_INDEX: how many shards there are.
+    #[arg(long, value_name = "N")]
+    shards: Option<u64>,
+    /// Write the JSON result to this file; a shard keeps it up to date while it runs
+    /// (every second), so that `--resume` can finish an interrupted shard.
+    #[arg(long, short, value_name = "OUT.json")]
+    out: Option<PathBuf>,
+    /// Finish an interrupted shard from its file: only the trials it lacks run, and the
+    /// file is brought up to date (unless `--out` names another).
+    #[arg(long, value_name = "PARTIAL.json")]
+    resume: Option<PathBuf>,
     /// Simulated time before a trial times out, `40` or `40s` (default: the world's `robot.max_time`).
     #[arg(long, value_name = "SECONDS", allow_hyphen_values = true, value_parser = super::seconds)]
     max_time: Option<f64>,
@@ -99,8 +116,63 @@ fn bins(a: &SweepArgs) -> Result<(&str, Vec<f64>), Error> {
     Ok((key, edges))
 }
 
+/// The shard to run, from `--shard` and, for `auto`, the scheduler's environment.
+fn shard(a: &SweepArgs) -> Result<Option<Shard>, Error> {
+    let Some(text) = a.shard.as_deref() else {
+        return Ok(None);
+    };
+    let var = |name: &str| {
+        std::env::var(name)
+            .ok()
+            .and_then(|v| v.trim().parse::<u64>().ok())
+    };
+    let (index, count) = if text == "auto" {
+        match (
+            var("SLURM_ARRAY_TASK_ID"),
+            var("SLURM_ARRAY_TASK_COUNT"),
+            var("JOB_COMPLETION_INDEX"),
+        ) {
+            (Some(id), Some(count), _) => {
+                (id - var("SLURM_ARRAY_TASK_MIN").unwrap_or(0).min(id), count)
+            }
+            (_, _, Some(index)) => match a.shards {
+                Some(count) => (index, count),
+                None => {
+                    return Err(Error::invalid(
+                        "--shard auto under JOB_COMPLETION_INDEX needs --shards N",
+                    ));
+                }
+            },
+            _ => {
+                return Err(Error::invalid(
+                    "--shard auto needs SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT (a Slurm array job) or JOB_COMPLETION_INDEX (a Kubernetes Indexed Job)",
+                ));
+            }
+        }
+    } else {
+        let parsed = text.split_once('/').and_then(|(i, n)| {
+            Some((i.trim().parse::<u64>().ok()?, n.trim().parse::<u64>().ok()?))
+        });
+        match parsed {
+            Some(p) => p,
+            None => {
+                return Err(Error::invalid(format!(
+                    "--shard takes I/N (`0/4`) or `auto`, not `{text}`"
+                )));
+            }
+        }
+    };
+    if count == 0 || index >= count {
+        return Err(Error::invalid(format!(
+            "--shard {index}/{count}: the index must be below the count, which must be at least 1"
+        )));
+    }
+    Ok(Some(Shard { index, count }))
+}
+
 pub(crate) fn run(a: &SweepArgs, limit: u64) -> Outcome {
     let (key, edges) = bins(a)?;
+    let shard = shard(a)?;
     if a.trials == 0 {
         return Err(Error::invalid("--trials must be at least 1"));
     }
@@ -120,6 +192,7 @@ pub(crate) fn run(a: &SweepArgs, limit: u64) -> Outcome {
         trials: a.trials,
         seed: a.seed,
         runtime: a.runtime,
+        shard,
         max_time: a.max_time,
     };
     if let Err(mut d) = ebt_sim::template(&plan) {
@@ -135,21 +208,81 @@ pub(crate) fn run(a: &SweepArgs, limit: u64) -> Outcome {
         .jobs
         .or_else(|| std::thread::available_parallelism().ok())
         .map_or(1, std::num::NonZero::get);
-    let total = (edges.len() - 1) * a.trials;
+    let total = shard
+        .unwrap_or(Shard::WHOLE)
+        .len((edges.len() as u64 - 1).saturating_mul(a.trials as u64));
     let bar = if std::io::stderr().is_terminal() {
-        indicatif::ProgressBar::new(total as u64)
+        indicatif::ProgressBar::new(total)
     } else {
         indicatif::ProgressBar::hidden()
     };
+    // The sweep a partial result belongs to: the skill files (every source but the
+    // world, loaded last), the world and its overrides.
+    let skills = (0..checked.sources.len() - 1)
+        .map(|i| &*checked.sources.get(ebt_lang::FileId(i as u32)).text);
+    let file_hash = ebt_sim::content_hash(skills);
+    let world_hash =
+        ebt_sim::content_hash(std::iter::once(&*text).chain(a.sets.iter().map(String::as_str)));
+    let result = |progress: &ebt_sim::Progress| SweepResult {
+        key: key.to_string(),
+        file: a.file.display().to_string(),
+        world: a.world.display().to_string(),
+        seed: a.seed,
+        trials: a.trials,
+        bins: progress.bins.clone(),
+        shard: shard.map(|shard| {
+            ebt_sim::shard_info(shard, file_hash.clone(), world_hash.clone(), &progress.done)
+        }),
+    };
+    let resume = match (&a.resume, shard) {
+        (None, _) => None,
+        (Some(path), Some(shard)) => {
+            let this = result(&ebt_sim::Progress {
+                bins: Vec::new(),
+                done: ebt_sim::Done::default(),
+            });
+            Some(checkpoint(path, limit, &this, shard, &edges)?)
+        }
+        (Some(_), None) => {
+            return Err(Error::invalid(
+                "--resume continues a shard: give its --shard I/N",
+            ));
+        }
+    };
+    if let Some(p) = &resume {
+        bar.inc(p.done.len());
+    }
+    let out = a.out.as_ref().or(a.resume.as_ref());
+    // A shard written to a file keeps it up to date: the file is its checkpoint.
+    let save = |p: &ebt_sim::Progress| {
+        if let Some(path) = out {
+            let _ = write_json(path, &result(p));
+        }
+    };
+    let every = std::time::Duration::from_secs(1);
     let started = std::time::Instant::now();
-    let bins = ebt_sim::sweep(&plan, jobs, &|| bar.inc(1))
-        .map_err(|why| Error::invalid(format!("a trial could not run: {why}")))?;
+    let progress = ebt_sim::sweep(
+        &plan,
+        jobs,
+        resume,
+        &|| bar.inc(1),
+        (shard.is_some() && out.is_some())
+            .then_some((&save as &(dyn Fn(&ebt_sim::Progress) + Sync), every)),
+    )
+    .map_err(|why| Error::invalid(format!("a trial could not run: {why}")))?;
     bar.finish_and_clear();
     let wall = started.elapsed().as_secs_f64();
+    if let Some(path) = out {
+        write_json(path, &result(&progress))
+            .map_err(|e| Error::invalid(format!("cannot write `{}`: {e}", path.display())))?;
+    }
+    let bins = &progress.bins;
     match a.format {
         OutputFormat::Human => {
+            let part =
+                shard.map_or_else(String::new, |s| format!(" (shard {}/{})", s.index, s.count));
             outln!(
-                "{key}: {} trials per bin, seed {}, {jobs} jobs, {wall:.1} s",
+                "{key}: {} trials per bin{part}, seed {}, {jobs} jobs, {wall:.1} s",
                 a.trials,
                 a.seed
             );
@@ -165,7 +298,7 @@ pub(crate) fn run(a: &SweepArgs, limit: u64) -> Outcome {
                 head.push_str(&format!(" {n:>w$}", w = n.len().max(12)));
             }
             outln!("{head}");
-            for b in &bins {
+            for b in bins {
                 let mut line = format!(
                     "{:>12} {:>12} {:>7} {:>10} {:>5.0}% {:>9}",
                     format!("{}", b.from),
@@ -186,17 +319,62 @@ pub(crate) fn run(a: &SweepArgs, limit: u64) -> Outcome {
                 );
             }
         }
-        OutputFormat::Json => print_json(
-            &SweepResult {
-                key: key.to_string(),
-                file: a.file.display().to_string(),
-                world: a.world.display().to_string(),
-                seed: a.seed,
-                trials: a.trials,
-                bins,
-            },
-            false,
-        ),
+        OutputFormat::Json if out.is_none() => print_json(&result(&progress), false),
+        OutputFormat::Json => {}
     }
     Ok(Exit::Success)
+}
+
+/// Writes a sweep result as `ebt sweep --format json` prints it, atomically: a
+/// reader (or a resumed shard) never sees half a file.
+fn write_json(path: &std::path::Path, result: &SweepResult) -> std::io::Result<()> {
+    let value = serde_json::to_value(result).expect("typed reports always serialise");
+    let tmp = path.with_extension("json.part");
+    std::fs::write(&tmp, format!("{value}\n"))?;
+    std::fs::rename(&tmp, path)
+}
+
+/// A shard's checkpoint to resume: it must be this very shard of this very sweep.
+fn checkpoint(
+    path: &std::path::Path,
+    limit: u64,
+    this: &SweepResult,
+    shard: Shard,
+    edges: &[f64],
+) -> Result<ebt_sim::Progress, Error> {
+    let name = path.display();
+    let bad = |why: String| Error::invalid(format!("cannot resume from `{name}`: {why}"));
+    let bytes = ebt_lang::read_file(path, limit).map_err(|e| bad(e.to_string()))?;
+    let part: SweepResult = serde_json::from_slice(&bytes).map_err(|e| bad(e.to_string()))?;
+    let Some(info) = &part.shard else {
+        return Err(bad("it is not a shard's result".into()));
+    };
+    let mine = this.shard.as_ref().expect("a shard");
+    let same = info.index == shard.index
+        && info.count == shard.count
+        && info.file_hash == mine.file_hash
+        && info.world_hash == mine.world_hash
+        && part.key == this.key
+        && part.seed == this.seed
+        && part.trials == this.trials
+        && part.bins.len() + 1 == edges.len()
+        && part
+            .bins
+            .iter()
+            .zip(edges.windows(2))
+            .all(|(b, w)| b.from == w[0] && b.to == w[1])
+        && part.file == this.file
+        && part.world == this.world;
+    if !same {
+        return Err(bad(format!(
+            "it is a checkpoint of another sweep or shard (shard {}/{}, seed {}, key `{}`)",
+            info.index, info.count, part.seed, part.key
+        )));
+    }
+    let done = ebt_sim::Done::from_ranges(info.done.clone())
+        .ok_or_else(|| bad("its `done` ranges overlap".into()))?;
+    Ok(ebt_sim::Progress {
+        bins: part.bins,
+        done,
+    })
 }

@@ -16,5 +16,6 @@ mod piston;
 mod properties;
 mod rough_edges;
 mod semantics;
+mod shards;
 mod sweep;
 mod world;

@@ -6,14 +6,23 @@
 //! | runtimes | the [`Runtime`] trait, [`Free`], [`Rapier`]; [`RuntimeKind`] picks one by name; [`SceneError`] |
 //! | one run | [`run`]: ticks, controller steps, the goal → [`Report`] with its [`Outcome`]; each tick a [`Row`] |
 //! | for tools | [`RunSummary`], [`SweepResult`] (`--format json`; `curve` reads the latter back) |
+//! | many processes | a [`Shard`] of a sweep, [`merge`] of the shards' results ([`MergeError`]), [`content_hash`] |
 //! | many runs | [`sweep`] over a [`Plan`] → [`BinResult`]s with their [`FailureResult`]s; [`trial_seed`]; [`template`] |
 
+mod done;
 mod reports;
 mod run;
 mod runtime;
+mod shard;
 mod sweep;
+mod tally;
 
-pub use reports::{BinResult, ContactCount, FailureResult, GoalSummary, RunSummary, SweepResult};
+pub use done::Done;
+pub use reports::{
+    BinResult, ContactCount, FailureResult, GoalSummary, RunSummary, ShardInfo, SweepResult,
+};
 pub use run::{Outcome, Report, Row, run};
 pub use runtime::{Free, Rapier, Runtime, RuntimeKind, SceneError, Sensing};
-pub use sweep::{Plan, SweepError, sweep, template, trial_seed};
+pub use shard::{MergeError, Shard, content_hash, merge, shard_info};
+pub use sweep::{Plan, Progress, SweepError, sweep, template, trial_seed};
+pub use tally::FAILURES_KEPT;

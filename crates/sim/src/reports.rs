@@ -94,6 +94,26 @@ pub struct SweepResult {
     pub trials: usize,
     /// The bins, in order.
     pub bins: Vec<BinResult>,
+    /// In a shard's partial result: which shard, of which sweep.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shard: Option<ShardInfo>,
+}
+
+/// Which part of which sweep a partial result holds (`ebt sweep --shard I/N`).
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct ShardInfo {
+    /// This shard: it ran the trials whose global index k has k mod `count` = `index`.
+    pub index: u64,
+    /// How many shards the sweep has.
+    pub count: u64,
+    /// A hash of the skill files' contents (the entry file and those it uses).
+    pub file_hash: String,
+    /// A hash of the world file's contents and the overrides.
+    pub world_hash: String,
+    /// The shard-local trial indices done, as `[from, to)` ranges: all of them once the
+    /// shard has finished, fewer in a checkpoint of an interrupted one.
+    #[serde(default)]
+    pub done: Vec<[u64; 2]>,
 }
 
 /// One bin of a [`SweepResult`].
@@ -113,9 +133,13 @@ pub struct BinResult {
     /// Per contact monitor: trials in which the pair touched, and how many of those succeeded.
     #[serde(default)]
     pub contacts: BTreeMap<String, ContactCount>,
-    /// The trials that did not succeed, replayable.
+    /// The trials that did not succeed, replayable: those with the lowest trial
+    /// indices, at most 1000.
     #[serde(default)]
     pub failures: Vec<FailureResult>,
+    /// Failures left out of `failures`.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub failures_omitted: usize,
 }
 
 /// A contact monitor's counts in one bin.
@@ -139,6 +163,14 @@ pub struct FailureResult {
     pub outcome: Outcome,
     /// Why.
     pub reason: String,
+    /// Its global trial index (bin * trials + index in the bin), in a shard's
+    /// partial result only: merging orders failures by it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub trial: Option<u64>,
+}
+
+fn is_zero(n: &usize) -> bool {
+    *n == 0
 }
 
 /// A 64-bit seed as a JSON string (JavaScript, jq and Python's float-based readers

@@ -3,13 +3,17 @@
 //! seed: each trial's random numbers come from its own seed, derived from the
 //! sweep's seed and the trial's place, never from the order threads take them.
 
-use std::collections::BTreeMap;
+use std::sync::{Mutex, PoisonError};
+use std::time::{Duration, Instant};
 
 use rayon::prelude::*;
 
-use crate::reports::{BinResult, FailureResult};
-use crate::run::{self, Outcome};
+use crate::done::Done;
+use crate::reports::BinResult;
+use crate::run;
 use crate::runtime::{RuntimeKind, SceneError};
+use crate::shard::Shard;
+use crate::tally::{Tally, Trial};
 use ebt_exec::Executor;
 use ebt_lang::{Diagnostic, FileId};
 use ebt_lang::{Program, SkillId};
@@ -37,6 +41,9 @@ pub struct Plan<'a> {
     pub seed: u64,
     /// What moves the end effector.
     pub runtime: RuntimeKind,
+    /// Which trials to run: all (`None`), or one shard's, whose result keeps each
+    /// failure's trial index for `merge`.
+    pub shard: Option<Shard>,
     /// Simulated seconds before a trial times out (default: the world's).
     pub max_time: Option<f64>,
 }
@@ -93,7 +100,7 @@ fn trial(plan: &Plan, value: f64, seed: u64) -> Result<run::Report, SweepError> 
     let mut exec = ebt_exec::build(plan.program, plan.root, &world).map_err(SweepError::world)?;
     let mut runtime = plan.runtime.build(&world).map_err(SweepError::Scene)?;
     let max_time = plan.max_time.unwrap_or(world.robot.max_time);
-    Ok(run::run(
+    Ok(run(
         &mut exec,
         &world,
         runtime.as_mut(),
@@ -102,73 +109,87 @@ fn trial(plan: &Plan, value: f64, seed: u64) -> Result<run::Report, SweepError> 
     ))
 }
 
-/// Runs every trial on `jobs` threads; `progress` is called once per finished trial.
+/// A sweep's state while it runs, and what a checkpoint holds: the bins counted so
+/// far (failures with their trial indices) and the shard-local trials done.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Progress {
+    /// The bins as counted so far.
+    pub bins: Vec<BinResult>,
+    /// The trials counted.
+    pub done: Done,
+}
+
+/// Runs the trials of `plan.shard` on `jobs` threads, skipping those `resume` has
+/// done and counting on from its bins. `tick` is called once per finished trial;
+/// `save`, if given, with the progress at most every `every` (a checkpoint). The
+/// trials stream: memory holds the counts, the failures kept and the trials in
+/// flight, whatever the trial count.
 pub fn sweep(
     plan: &Plan,
     jobs: usize,
-    progress: &(dyn Fn() + Sync),
-) -> Result<Vec<BinResult>, SweepError> {
+    resume: Option<Progress>,
+    tick: &(dyn Fn() + Sync),
+    save: Option<(&(dyn Fn(&Progress) + Sync), Duration)>,
+) -> Result<Progress, SweepError> {
     template(plan).map_err(SweepError::world)?;
-    let cells: Vec<(usize, usize)> = (0..plan.edges.len() - 1)
-        .flat_map(|b| (0..plan.trials).map(move |t| (b, t)))
-        .collect();
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(jobs.max(1))
         .build()
         .map_err(SweepError::Threads)?;
-    let outcomes: Vec<Result<(f64, u64, run::Report), SweepError>> = pool.install(|| {
-        cells
-            .par_iter()
+    let per_bin = plan.trials as u64;
+    let total = (plan.edges.len() as u64 - 1).saturating_mul(per_bin);
+    let shard = plan.shard.unwrap_or(Shard::WHOLE);
+    let (tally, done) = match resume {
+        Some(p) => (Tally::resume(p.bins), p.done),
+        None => (Tally::new(plan.edges), Done::default()),
+    };
+    let skip = done.clone();
+    let state = Mutex::new((tally, done, Instant::now()));
+    pool.install(|| {
+        // A range of indices, split lazily: no list of trials is ever made.
+        (0..usize::try_from(shard.len(total)).unwrap_or(usize::MAX))
+            .into_par_iter()
             .with_max_len(1)
-            .map(|&(b, t)| {
+            .filter(|&j| !skip.contains(j as u64))
+            .try_for_each(|j| {
+                let k = shard.nth(j as u64);
+                let (b, t) = ((k / per_bin) as usize, (k % per_bin) as usize);
                 let (lo, hi) = (plan.edges[b], plan.edges[b + 1]);
                 let seed = trial_seed(plan.seed, b, t);
                 let value = lo + (hi - lo) * unit(seed);
                 // The world's own random values draw from a seed of their own.
                 let world_seed = splitmix(seed);
-                let r = trial(plan, value, world_seed).map(|r| (value, world_seed, r));
-                progress();
-                r
+                let report = trial(plan, value, world_seed)?;
+                let mut s = state.lock().unwrap_or_else(PoisonError::into_inner);
+                let (tally, done, saved) = &mut *s;
+                tally.add(&Trial {
+                    index: k,
+                    bin: b,
+                    value,
+                    seed: world_seed,
+                    report: &report,
+                });
+                done.insert(j as u64);
+                if let Some((save, every)) = save
+                    && saved.elapsed() >= every
+                {
+                    // Written under the lock: checkpoints reach the file in order.
+                    save(&Progress {
+                        bins: tally.snapshot(),
+                        done: done.clone(),
+                    });
+                    *saved = Instant::now();
+                }
+                drop(s);
+                tick();
+                Ok::<(), SweepError>(())
             })
-            .collect()
-    });
-    let mut bins: Vec<BinResult> = plan
-        .edges
-        .windows(2)
-        .map(|w| BinResult {
-            from: w[0],
-            to: w[1],
-            trials: 0,
-            successes: 0,
-            timeouts: 0,
-            contacts: BTreeMap::new(),
-            failures: Vec::new(),
-        })
-        .collect();
-    for (&(b, _), r) in cells.iter().zip(outcomes) {
-        let (value, seed, r) = r?;
-        let bin = &mut bins[b];
-        let ok = r.outcome == Outcome::Success;
-        bin.trials += 1;
-        bin.successes += usize::from(ok);
-        bin.timeouts += usize::from(r.outcome == Outcome::Timeout);
-        if !ok {
-            bin.failures.push(FailureResult {
-                value,
-                seed,
-                outcome: r.outcome,
-                reason: r.reason.clone(),
-            });
-        }
-        for (name, when) in &r.contacts {
-            let count = bin.contacts.entry(name.clone()).or_default();
-            if when.is_some() {
-                count.trials += 1;
-                count.successes += usize::from(ok);
-            }
-        }
-    }
-    Ok(bins)
+    })?;
+    let (tally, done, _) = state.into_inner().unwrap_or_else(PoisonError::into_inner);
+    Ok(Progress {
+        bins: tally.finish(plan.shard.is_some()),
+        done,
+    })
 }
 
 #[cfg(test)]
