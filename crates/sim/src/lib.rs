@@ -24,5 +24,5 @@ pub use reports::{
 pub use run::{Outcome, Report, Row, run};
 pub use runtime::{Free, Rapier, Runtime, RuntimeKind, SceneError, Sensing};
 pub use shard::{MergeError, Shard, content_hash, merge, shard_info};
-pub use sweep::{Plan, Progress, SweepError, sweep, template, trial_seed};
+pub use sweep::{Checkpoints, Plan, Progress, SweepError, sweep, template, trial_seed};
 pub use tally::FAILURES_KEPT;

@@ -119,9 +119,18 @@ pub struct Progress {
     pub done: Done,
 }
 
+/// Where a running sweep saves its progress, and how often.
+#[derive(Clone, Copy)]
+pub struct Checkpoints<'a> {
+    /// Called with the progress so far.
+    pub save: &'a (dyn Fn(&Progress) + Sync),
+    /// At most this often.
+    pub every: Duration,
+}
+
 /// Runs the trials of `plan.shard` on `jobs` threads, skipping those `resume` has
-/// done and counting on from its bins. `tick` is called once per finished trial;
-/// `save`, if given, with the progress at most every `every` (a checkpoint). The
+/// done and counting on from its bins. `tick` is called once per finished trial,
+/// `checkpoints.save` with the progress at most every `checkpoints.every`. The
 /// trials stream: memory holds the counts, the failures kept and the trials in
 /// flight, whatever the trial count.
 pub fn sweep(
@@ -129,7 +138,7 @@ pub fn sweep(
     jobs: usize,
     resume: Option<Progress>,
     tick: &(dyn Fn() + Sync),
-    save: Option<(&(dyn Fn(&Progress) + Sync), Duration)>,
+    checkpoints: Option<Checkpoints>,
 ) -> Result<Progress, SweepError> {
     template(plan).map_err(SweepError::world)?;
     let pool = rayon::ThreadPoolBuilder::new()
@@ -170,11 +179,11 @@ pub fn sweep(
                     report: &report,
                 });
                 done.insert(j as u64);
-                if let Some((save, every)) = save
-                    && saved.elapsed() >= every
+                if let Some(c) = checkpoints
+                    && saved.elapsed() >= c.every
                 {
                     // Written under the lock: checkpoints reach the file in order.
-                    save(&Progress {
+                    (c.save)(&Progress {
                         bins: tally.snapshot(),
                         done: done.clone(),
                     });
