@@ -266,8 +266,7 @@ pub(crate) fn run(a: &SweepArgs, limit: u64) -> Outcome {
         jobs,
         resume,
         &|| bar.inc(1),
-        (shard.is_some() && out.is_some())
-            .then_some((&save as &(dyn Fn(&ebt_sim::Progress) + Sync), every)),
+        (shard.is_some() && out.is_some()).then_some(ebt_sim::Checkpoints { save: &save, every }),
     )
     .map_err(|why| Error::invalid(format!("a trial could not run: {why}")))?;
     bar.finish_and_clear();
