@@ -241,7 +241,13 @@ pub(crate) fn run(a: &SweepArgs, limit: u64) -> Outcome {
                 bins: Vec::new(),
                 done: ebt_sim::Done::default(),
             });
-            Some(checkpoint(path, limit, &this, shard, &edges)?)
+            let mine = ebt_sim::shard_info(
+                shard,
+                file_hash.clone(),
+                world_hash.clone(),
+                &ebt_sim::Done::default(),
+            );
+            Some(checkpoint(path, limit, &this, &mine, &edges)?)
         }
         (Some(_), None) => {
             return Err(Error::invalid(
@@ -338,7 +344,7 @@ fn checkpoint(
     path: &std::path::Path,
     limit: u64,
     this: &SweepResult,
-    shard: Shard,
+    mine: &ebt_sim::ShardInfo,
     edges: &[f64],
 ) -> Result<ebt_sim::Progress, Error> {
     let name = path.display();
@@ -348,9 +354,8 @@ fn checkpoint(
     let Some(info) = &part.shard else {
         return Err(bad("it is not a shard's result".into()));
     };
-    let mine = this.shard.as_ref().expect("a shard");
-    let same = info.index == shard.index
-        && info.count == shard.count
+    let same = info.index == mine.index
+        && info.count == mine.count
         && info.file_hash == mine.file_hash
         && info.world_hash == mine.world_hash
         && part.key == this.key

@@ -229,18 +229,22 @@ fn group_of(v: &Violation) -> Mask {
     }
 }
 
+/// A violation's kind as its bit of a verdict: its index in [`KINDS`].
+fn kind_bit(v: &Violation) -> u8 {
+    match v {
+        Violation::AboveRobot { .. } => 1 << 0,
+        Violation::FreeDrift { .. } => 1 << 1,
+        Violation::Saturation { .. } => 1 << 2,
+        Violation::UnderDamped { .. } => 1 << 3,
+    }
+}
+
 /// The kinds of the violations of `m` that belong to the groups in `groups`.
 fn verdict(m: &Merged, robot: &Robot, groups: Mask) -> u8 {
     check(m, robot)
         .iter()
         .filter(|v| group_of(v) & groups != 0)
-        .fold(0, |bits, v| {
-            bits | 1
-                << KINDS
-                    .iter()
-                    .position(|k| *k == v.kind())
-                    .expect("a known kind")
-        })
+        .fold(0, |bits, v| bits | kind_bit(v))
 }
 
 /// How many states of `f` (over `groups`, on top of `base`) have each verdict.
@@ -431,6 +435,32 @@ mod tests {
         "x_g.x: 1 m",
         "c_F.x: 80 N, kappa.z: 0.1 N*m/rad",
     ];
+
+    #[test]
+    fn each_kind_has_its_bit() {
+        let all = [
+            Violation::AboveRobot {
+                what: "v_max",
+                value: 1.0,
+                limit: 0.5,
+            },
+            Violation::FreeDrift { axis: "z" },
+            Violation::Saturation {
+                what: "force",
+                peak: 2.0,
+                limit: 1.0,
+            },
+            Violation::UnderDamped {
+                what: "k.z".into(),
+                k: 2.0,
+                bound: 1.0,
+            },
+        ];
+        for v in &all {
+            let bit = kind_bit(v).trailing_zeros() as usize;
+            assert_eq!(KINDS[bit], v.kind());
+        }
+    }
 
     #[test]
     fn the_factored_count_is_the_state_by_state_count() {

@@ -284,8 +284,7 @@ fn merge_one(
             }
         };
         match s.param {
-            MgParam::GoalPosition if s.axis.is_none() && object(s.value, bb).is_some() => {
-                let o = object(s.value, bb).expect("checked above");
+            MgParam::GoalPosition if let (None, Some(o)) = (s.axis, object(s.value, bb)) => {
                 out.x_g = ctx.state.poses[o].translation.vector;
             }
             MgParam::GoalAttitude => match object(s.value, bb) {

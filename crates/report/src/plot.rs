@@ -36,9 +36,9 @@ impl Recording {
     /// Draws the panels into an SVG file; `of` names what the error is measured
     /// from ("target", or "origin" when there is no reference).
     pub fn svg(&self, path: &std::path::Path, title: &str, of: &str) -> Result<(), PlotError> {
-        if self.t.is_empty() {
+        let Some(&last) = self.t.last() else {
             return Err(PlotError::NoTicks);
-        }
+        };
         let lanes = self.lanes.len().max(1);
         let height = 760 + 24 * lanes as u32;
         let root = SVGBackend::new(path, (960, height)).into_drawing_area();
@@ -48,7 +48,7 @@ impl Recording {
         let (z_area, rest) = root.split_vertically(220);
         let (xy_area, rest) = rest.split_vertically(200);
         let (middle, bottom) = rest.split_vertically(200);
-        let t_end = *self.t.last().expect("non-empty") + 1e-9;
+        let t_end = last + 1e-9;
         let mm: Vec<[f64; 3]> = self
             .error
             .iter()

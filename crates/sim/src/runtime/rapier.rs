@@ -171,9 +171,8 @@ fn collider(
     at: &Isometry3<f64>,
     friction: f64,
 ) -> ColliderBuilder {
-    let c = if parts.len() == 1 {
-        let (p, s) = parts.into_iter().next().expect("one part");
-        ColliderBuilder::new(s).position(convert::pose(&(at * p)))
+    let c = if let [(p, s)] = parts.as_slice() {
+        ColliderBuilder::new(s.clone()).position(convert::pose(&(at * p)))
     } else {
         ColliderBuilder::compound(
             parts

@@ -112,15 +112,15 @@ impl Validator<'_> {
                 BodyKind::Fixed
             }
         };
-        let shape = match b.shape.as_ref().map(|s| s.value.as_str()) {
-            None | Some("box") => Shape::Box,
-            Some("sphere") => Shape::Sphere,
-            Some("cylinder") => Shape::Cylinder,
-            Some("capsule") => Shape::Capsule,
-            Some("bore") => Shape::Bore,
-            Some(other) => {
+        let shape = match b.shape.as_ref().map(|s| (s.value.as_str(), s.referenced)) {
+            None | Some(("box", _)) => Shape::Box,
+            Some(("sphere", _)) => Shape::Sphere,
+            Some(("cylinder", _)) => Shape::Cylinder,
+            Some(("capsule", _)) => Shape::Capsule,
+            Some(("bore", _)) => Shape::Bore,
+            Some((other, at)) => {
                 self.err(
-                    &b.shape.as_ref().unwrap().referenced,
+                    &at,
                     Code::BadShape,
                     format!("`{name}`'s shape `{other}` is unknown"),
                     "shapes: box, sphere, cylinder, capsule, bore",

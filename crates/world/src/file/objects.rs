@@ -58,13 +58,14 @@ impl Validator<'_> {
                     }
                 },
             };
-            let edge = match o.relation.as_ref().map(|r| r.value.as_str()) {
-                None | Some("contain") => Edge::Contain,
-                Some("hasA") => Edge::HasA,
-                Some(other) => {
-                    let loc = o.relation.as_ref().unwrap().referenced;
+            let edge = match &o.relation {
+                None => Edge::Contain,
+                Some(r) if r.value == "contain" => Edge::Contain,
+                Some(r) if r.value == "hasA" => Edge::HasA,
+                Some(r) => {
+                    let other = r.value.as_str();
                     self.err(
-                        &loc,
+                        &r.referenced,
                         Code::BadRelation,
                         format!("`{other}` is not a scene-graph relation"),
                         "write `contain` or `hasA`",
