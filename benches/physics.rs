@@ -18,6 +18,9 @@ impl<R: Runtime> Runtime for Recorder<R> {
     fn start(&self) -> EeState {
         self.inner.start()
     }
+    fn at_rest(&self) -> bool {
+        self.inner.at_rest()
+    }
     fn step(&mut self, cmd: &Command, f_d: &Vector3<f64>, t_d: &Vector3<f64>, dt: f64) -> Sensing {
         self.commands.push((*cmd, *f_d, *t_d, dt));
         self.inner.step(cmd, f_d, t_d, dt)
@@ -91,7 +94,7 @@ fn measure(s: &Scenario) {
         let mut ex = ebt_exec::build(&checked.program, root, &world).expect("grounds");
         let mut rt = ebt_sim::Rapier::new(&world).expect("simulable");
         let t = Instant::now();
-        let r = ebt_sim::run(&mut ex, &world, &mut rt, s.max_time, &mut |_| {});
+        let r = ebt_sim::run(&mut ex, &world, &mut rt, s.max_time, false, &mut |_| {});
         full.push(t.elapsed().as_secs_f64());
         assert_eq!(r.outcome, s.outcome, "{}: {}", s.name, r.reason);
         // Record the commands of one run, then replay them on a fresh scene: the same
@@ -101,7 +104,7 @@ fn measure(s: &Scenario) {
             commands: Vec::new(),
         };
         let mut ex = ebt_exec::build(&checked.program, root, &world).expect("grounds");
-        ebt_sim::run(&mut ex, &world, &mut rec, s.max_time, &mut |_| {});
+        ebt_sim::run(&mut ex, &world, &mut rec, s.max_time, false, &mut |_| {});
         let mut rt = ebt_sim::Rapier::new(&world).expect("simulable");
         let t = Instant::now();
         for (cmd, f, tq, dt) in &rec.commands {

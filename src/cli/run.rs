@@ -76,16 +76,23 @@ pub(crate) fn run(a: &RunArgs, limit: u64) -> Outcome {
         poses[g.target].translation.vector
     });
     let mut recording = a.plot.as_ref().map(|_| ebt_report::Recording::default());
-    let report = ebt_sim::run(&mut exec, &world, runtime.as_mut(), max_time, &mut |row| {
-        if let Some(t) = &mut trace
-            && let Err(e) = t.row(row)
-        {
-            write_error.get_or_insert(e);
-        }
-        if let Some(r) = &mut recording {
-            r.push(row, &reference);
-        }
-    });
+    let report = ebt_sim::run(
+        &mut exec,
+        &world,
+        runtime.as_mut(),
+        max_time,
+        false,
+        &mut |row| {
+            if let Some(t) = &mut trace
+                && let Err(e) = t.row(row)
+            {
+                write_error.get_or_insert(e);
+            }
+            if let Some(r) = &mut recording {
+                r.push(row, &reference);
+            }
+        },
+    );
     if let (Some(path), Some(r)) = (&a.plot, &recording) {
         let title = format!(
             "{} on {}: {} after {:.2} s",

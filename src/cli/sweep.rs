@@ -61,6 +61,11 @@ pub(crate) struct SweepArgs {
     /// Simulated time before a trial times out, `40` or `40s` (default: the world's `robot.max_time`).
     #[arg(long, value_name = "SECONDS", allow_hyphen_values = true, value_parser = super::seconds)]
     max_time: Option<f64>,
+    /// Simulate every trial to its end. By default a trial that has come to a fixed
+    /// point (every body at rest for 1 s, nothing that changes with time alone) ends
+    /// there as the time-out it would become (docs/cli.md).
+    #[arg(long)]
+    no_early_end: bool,
     /// How results are printed on stdout: for people, or one JSON document.
     #[arg(long, value_enum, default_value_t = OutputFormat::Human)]
     pub(crate) format: OutputFormat,
@@ -194,6 +199,7 @@ pub(crate) fn run(a: &SweepArgs, limit: u64) -> Outcome {
         runtime: a.runtime,
         shard,
         max_time: a.max_time,
+        early_end: !a.no_early_end,
     };
     if let Err(mut d) = ebt_sim::template(&plan) {
         // The varied key is applied as a `--set`; say it is `--vary`'s.

@@ -47,3 +47,12 @@ pub(crate) fn ebt_json(args: &[&str]) -> (i32, serde_json::Value) {
         .unwrap_or_else(|e| panic!("ebt {}: {e}\n{}", args.join(" "), r.stdout));
     (r.code, doc)
 }
+
+/// A diagnostic's text as one line: the wrapping and miette's margins undone, so a
+/// test can look for a phrase that a long path pushed over a line break.
+pub(crate) fn unwrapped(text: &str) -> String {
+    text.split_whitespace()
+        .filter(|w| *w != "│")
+        .collect::<Vec<_>>()
+        .join(" ")
+}

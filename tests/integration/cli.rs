@@ -189,7 +189,8 @@ pub(crate) fn tempdir() -> std::path::PathBuf {
     use std::sync::atomic::{AtomicUsize, Ordering};
     static N: AtomicUsize = AtomicUsize::new(0);
     let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!(
-        "t{}-{}",
+        // No hyphen: the diagnostics' wrapping may break a path at one.
+        "t{}_{}",
         std::process::id(),
         N.fetch_add(1, Ordering::Relaxed)
     ));
@@ -243,8 +244,10 @@ fn every_shipped_skill_runs_on_the_block_world() {
 
 #[test]
 fn every_shipped_skill_runs_on_every_shipped_world() {
-    // Every file of skills/ with a root grounds and runs in every world of worlds/;
-    // the libraries (no root) are refused as such.
+    // Every file of skills/ with a root grounds and runs in every world of worlds/
+    // but the free-space one, which has no task objects to bind: there a skill with
+    // params is refused by a grounding diagnostic. The libraries (no root) are
+    // refused as such.
     let mut worlds: Vec<String> = std::fs::read_dir(root().join("worlds"))
         .unwrap()
         .map(|e| format!("worlds/{}", e.unwrap().file_name().to_string_lossy()))
@@ -258,6 +261,14 @@ fn every_shipped_skill_runs_on_every_shipped_world() {
                 assert!(
                     ["skills/insertion.skill", "skills/motions.skill"].contains(&f.as_str()),
                     "{f}"
+                );
+                continue;
+            }
+            if w == "worlds/free_space.yaml" && r.code == 2 {
+                assert!(
+                    r.stderr.contains("ebt::grounding"),
+                    "{f} on {w}:\n{}",
+                    r.stderr
                 );
                 continue;
             }

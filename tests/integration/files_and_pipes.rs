@@ -6,7 +6,7 @@ use std::io::Read;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-use crate::binary::root;
+use crate::binary::{root, unwrapped};
 use crate::cli::tempdir;
 
 /// Runs `ebt ARGS`, killing it after 10 s: a hang fails the test instead of stalling the suite.
@@ -169,7 +169,7 @@ fn the_size_limit_is_a_flag() {
     let (code, err) = ebt_bounded(&["check", f, "--max-file-size", "1KiB"]);
     assert_eq!(code, 2, "{err}");
     assert!(
-        err.contains("more than the 1024") && err.contains("--max-file-size"),
+        unwrapped(&err).contains("more than the 1024") && err.contains("--max-file-size"),
         "{err}"
     );
     let (code, err) = ebt_bounded(&[

@@ -11,6 +11,7 @@ mod fig6;
 mod files_and_pipes;
 mod grammar;
 mod layering;
+mod one_model;
 mod physics;
 mod piston;
 mod properties;

@@ -77,3 +77,53 @@ fn bad_sweeps_are_usage_errors() {
     ]);
     assert_eq!(r.code, 2, "an unknown key: {}", r.stderr);
 }
+
+/// A trial that has come to rest ends there as the time-out it would become: the
+/// same sample of the piston's row A (stuck trials among them) both ways.
+#[test]
+fn ending_trials_at_rest_changes_no_outcome() {
+    let args = [
+        "sweep",
+        "skills/insert_a.skill",
+        "--world",
+        "worlds/piston.yaml",
+        "--vary",
+        "misalignment=0..5mm",
+        "--bins",
+        "0,1mm,2mm,5mm",
+        "--trials",
+        "2",
+        "--seed",
+        "3",
+        "--max-time",
+        "15",
+        "--format",
+        "json",
+    ];
+    let early = ebt(&args);
+    assert_eq!(early.code, 0, "{}", early.stderr);
+    let mut early: serde_json::Value = serde_json::from_str(&early.stdout).unwrap();
+    let full = ebt(&[&args[..], &["--no-early-end"]].concat());
+    assert_eq!(full.code, 0, "{}", full.stderr);
+    let full: serde_json::Value = serde_json::from_str(&full.stdout).unwrap();
+    let mut rested = 0;
+    for bin in early["bins"].as_array_mut().unwrap() {
+        let n = bin["at_rest"].as_u64().unwrap_or(0);
+        assert!(n <= bin["timeouts"].as_u64().unwrap(), "{bin}");
+        rested += n;
+        bin.as_object_mut().unwrap().remove("at_rest");
+    }
+    assert!(
+        rested >= 2,
+        "too few trials came to rest to compare: {early}"
+    );
+    assert!(
+        full["bins"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .all(|b| b.get("at_rest").is_none()),
+        "{full}"
+    );
+    assert_eq!(early, full, "ending at rest changed an outcome");
+}

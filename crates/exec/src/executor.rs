@@ -220,6 +220,25 @@ impl Executor {
         }
     }
 
+    /// Whether a status may change with time alone: a running `Wait` or `Timeout`, or
+    /// a `MotionCtrl` counting its settle time. Without one, a tree whose inputs stay
+    /// the same gives the same statuses tick after tick.
+    pub fn clocked(&self) -> bool {
+        fn timed(p: &Processor) -> bool {
+            match p {
+                Processor::Timeout(..) => true,
+                Processor::NoFail(inner) | Processor::RetryOnFail(inner, _) => timed(inner),
+                _ => false,
+            }
+        }
+        self.nodes.iter().enumerate().any(|(i, n)| match &n.kind {
+            NodeKind::Wait(_) => self.mem.running[i],
+            NodeKind::MotionCtrl => !self.mem.started[i].is_nan(),
+            NodeKind::Compound(p) => self.mem.running[i] && timed(&self.procs[*p as usize]),
+            _ => false,
+        })
+    }
+
     /// The children of node `n`, by index.
     pub fn children(&self, n: u32) -> &[u32] {
         let r = &self.nodes[n as usize].children;

@@ -130,6 +130,9 @@ pub struct BinResult {
     /// Trials that timed out.
     #[serde(default)]
     pub timeouts: usize,
+    /// Of the time-outs, those that ended early at a fixed point (`ebt_sim::run`).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub at_rest: usize,
     /// Per contact monitor: trials in which the pair touched, and how many of those succeeded.
     #[serde(default)]
     pub contacts: BTreeMap<String, ContactCount>,

@@ -52,7 +52,17 @@ pub struct Report {
     pub goal: Option<Verdict>,
     /// Each contact monitor of the world, and when its pair first touched.
     pub contacts: Vec<(String, Option<f64>)>,
+    /// When the run came to the fixed point it then held until its time-out, if it
+    /// ended early there instead of simulating the rest (see [`run`]).
+    pub at_rest_from: Option<f64>,
 }
+
+/// How long a run must hold still before it may end early (s).
+const REST_WINDOW: f64 = 1.0;
+/// How far the end effector may drift over that window and still be at rest (m): above
+/// the creep of rapier's soft contacts under static friction (about 3 um/s on the
+/// piston world's deck), a solver artifact that a held part does not physically have.
+const REST_DRIFT: f64 = 1e-5;
 
 /// One row of the trace: the state at a tick, and the contributions in force after it.
 pub struct Row<'a> {
@@ -67,11 +77,19 @@ pub struct Row<'a> {
 }
 
 /// Runs the tree until it succeeds, fails, or `max_time` passes; `trace` sees every tick.
+///
+/// With `early_end`, a run that has reached a fixed point ends there as the time-out
+/// it would become: for `REST_WINDOW` every body at rest (`Runtime::at_rest`), the
+/// end effector within `REST_DRIFT` of where it was, the same contributions alive,
+/// and nothing that changes with time alone (no excitation, no running `Wait` or
+/// `Timeout`, no settle clock, no scripted event to come). Its inputs then stay as
+/// they are, so every later tick would return what this one did.
 pub fn run(
     exec: &mut Executor,
     world: &World,
     runtime: &mut dyn Runtime,
     max_time: f64,
+    early_end: bool,
     trace: &mut dyn FnMut(&Row),
 ) -> Report {
     let robot = &world.robot;
@@ -87,6 +105,8 @@ pub fn run(
     let mut max_force: f64 = 0.0;
     let mut paths = String::new();
     let mut step: u64 = 0;
+    // Since when the run has held still: the tick's time, what was alive, where the EE was.
+    let mut still: Option<(f64, String, Vector3<f64>)> = None;
     loop {
         let t = step as f64 * dt;
         state.force = force;
@@ -140,6 +160,7 @@ pub fn run(
                 .enumerate()
                 .map(|(k, m)| (m.name.clone(), runtime.touched().get(k).copied().flatten()))
                 .collect(),
+            at_rest_from: None,
         };
         match status {
             Status::Success => {
@@ -164,6 +185,34 @@ pub fn run(
                 );
             }
             Status::Running => {}
+        }
+        if early_end {
+            let holds = !exec.clocked()
+                && cfg.force_osc.is_empty()
+                && cfg.torque_osc.is_empty()
+                && world.script.iter().all(|e| e.until <= t)
+                && runtime.at_rest();
+            match &still {
+                Some((since, alive, x))
+                    if holds && *alive == paths && (ee.x - x).norm() < REST_DRIFT =>
+                {
+                    if t - since >= REST_WINDOW - 1e-9 && t < max_time - 1e-9 {
+                        let since = *since;
+                        let (ticks, at) = last_tick(step / steps, steps, dt, max_time);
+                        let mut r = end(
+                            Outcome::Timeout,
+                            format!("the time limit of {max_time} s passed"),
+                            judge(),
+                        );
+                        r.ticks += ticks - step / steps;
+                        r.sim_time = at;
+                        r.at_rest_from = Some(since);
+                        return r;
+                    }
+                }
+                _ if holds => still = Some((t, paths.clone(), ee.x)),
+                _ => still = None,
+            }
         }
         if t >= max_time - 1e-9 {
             return end(
@@ -194,6 +243,20 @@ pub fn run(
         }
         state.move_ee(world, pose(&ee));
     }
+}
+
+/// The index and time of the tick at which a run ticking every `steps` controller
+/// steps of `dt` from tick `now` on reaches `max_time`, computed as the loop does.
+fn last_tick(now: u64, steps: u64, dt: f64, max_time: f64) -> (u64, f64) {
+    let at = |n: u64| (n * steps) as f64 * dt;
+    let mut n = now.max(((max_time - 1e-9) / (steps as f64 * dt)).ceil().max(0.0) as u64);
+    while n > now && at(n - 1) >= max_time - 1e-9 {
+        n -= 1;
+    }
+    while at(n) < max_time - 1e-9 {
+        n += 1;
+    }
+    (n, at(n))
 }
 
 fn pose(ee: &EeState) -> Isometry3<f64> {

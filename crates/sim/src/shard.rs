@@ -151,6 +151,7 @@ pub fn merge(parts: &[(String, SweepResult)]) -> Result<SweepResult, MergeError>
             trials: 0,
             successes: 0,
             timeouts: 0,
+            at_rest: 0,
             contacts: Default::default(),
             failures: Vec::new(),
             failures_omitted: 0,
@@ -220,6 +221,7 @@ pub fn merge(parts: &[(String, SweepResult)]) -> Result<SweepResult, MergeError>
             a.trials += b.trials;
             a.successes += b.successes;
             a.timeouts += b.timeouts;
+            a.at_rest += b.at_rest;
             for (n, c) in &b.contacts {
                 let e = a.contacts.entry(n.clone()).or_default();
                 e.trials += c.trials;

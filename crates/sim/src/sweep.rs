@@ -46,6 +46,8 @@ pub struct Plan<'a> {
     pub shard: Option<Shard>,
     /// Simulated seconds before a trial times out (default: the world's).
     pub max_time: Option<f64>,
+    /// End a trial at a fixed point as the time-out it would become (see [`run`]).
+    pub early_end: bool,
 }
 
 /// Why a sweep could not run its trials.
@@ -105,6 +107,7 @@ fn trial(plan: &Plan, value: f64, seed: u64) -> Result<run::Report, SweepError> 
         &world,
         runtime.as_mut(),
         max_time,
+        plan.early_end,
         &mut |_| {},
     ))
 }

@@ -38,6 +38,7 @@ impl Tally {
                     trials: 0,
                     successes: 0,
                     timeouts: 0,
+                    at_rest: 0,
                     contacts: BTreeMap::new(),
                     failures: Vec::new(),
                     failures_omitted: 0,
@@ -63,6 +64,7 @@ impl Tally {
         bin.trials += 1;
         bin.successes += usize::from(ok);
         bin.timeouts += usize::from(r.outcome == Outcome::Timeout);
+        bin.at_rest += usize::from(r.at_rest_from.is_some());
         if !ok {
             bin.failures.push(FailureResult {
                 value: t.value,

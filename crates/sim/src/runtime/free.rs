@@ -39,6 +39,10 @@ impl Runtime for Free {
         self.state
     }
 
+    fn at_rest(&self) -> bool {
+        self.state.v.norm() < super::REST_SPEED && self.state.w.norm() < super::REST_SPIN
+    }
+
     fn step(&mut self, cmd: &Command, f_d: &Vector3<f64>, t_d: &Vector3<f64>, dt: f64) -> Sensing {
         ebt_motion::integrate(&mut self.state, cmd, &self.robot, f_d, t_d, dt);
         Sensing {

@@ -36,11 +36,19 @@ pub trait Runtime {
     /// Advances one controller step of `dt` seconds under `cmd`, with the scripted
     /// disturbance wrench `(f_d, t_d)` acting on the end effector.
     fn step(&mut self, cmd: &Command, f_d: &Vector3<f64>, t_d: &Vector3<f64>, dt: f64) -> Sensing;
+    /// Whether every moving body is at rest: the end effector and, with physics, every
+    /// dynamic body, below `REST_SPEED` and `REST_SPIN`.
+    fn at_rest(&self) -> bool;
     /// When each of the world's contact monitors first touched (none without contacts).
     fn touched(&self) -> &[Option<f64>] {
         &[]
     }
 }
+
+/// Below this speed a body is at rest (m/s).
+const REST_SPEED: f64 = 1e-5;
+/// Below this angular speed a body is at rest (rad/s).
+const REST_SPIN: f64 = 1e-4;
 
 /// The runtimes a run may choose: one name per runtime, for the command line and sweeps.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

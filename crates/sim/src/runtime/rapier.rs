@@ -4,11 +4,19 @@
 //!
 //! Only this module reads the world's truth (`World::true_poses`). The sensed
 //! force is the full external force on the end effector, recovered from its
-//! motion (`m dv/dt + b v - F_cmd`), which counts every contact, friction
+//! motion (`m dv/dt + b dx/dt - F_cmd`), which counts every contact, friction
 //! included, and nothing stale; it is averaged over 50 ms as a force sensor
 //! with a low-pass filter would be.
+//!
+//! The MG's damping `-b v` is a velocity motor (target 0, force-based, factor `b`)
+//! on a joint with every axis free between the ground and the end effector, so the
+//! solver applies it implicitly in every substep, together with the contacts.
+//! Rapier's own `linear_damping` would not do: it scales the velocity once, after
+//! the substeps have integrated the positions with the undamped velocities, so the
+//! body moved `1 + 0.625 b dt / m` times as far as its velocity said (+31 % at
+//! b = 1000 N s/m, m = 2 kg, dt = 1 ms) and crept under `v_max -> 0`.
 
-use nalgebra::{Isometry3, Vector3};
+use nalgebra::{Isometry3, UnitQuaternion, Vector3};
 use rapier3d_f64::prelude::*;
 
 use super::convert;
@@ -32,9 +40,15 @@ pub struct Rapier {
     /// their carrier's body), for objects with a body.
     bodies: Vec<Option<(RigidBodyHandle, Isometry3<f64>)>>,
     ee: RigidBodyHandle,
+    /// The joint whose velocity motors are the MG's damping.
+    damper: ImpulseJointHandle,
+    /// The damping the motors apply now: (b, beta); none before the first step.
+    damping: Option<(f64, f64)>,
     robot: Robot,
     v_prev: Vector3<f64>,
     w_prev: Vector3<f64>,
+    x_prev: Vector3<f64>,
+    q_prev: UnitQuaternion<f64>,
     window: Vec<(Vector3<f64>, Vector3<f64>)>,
     next: usize,
     /// The robot's payload compensation: the weight of what swings on the end effector's
@@ -327,13 +341,20 @@ impl Rapier {
         if let Some((part, body)) = start_overlap(&pw, world, &colliders, &handles, &held) {
             return Err(SceneError::StartsInside { part, body });
         }
+        let ground = pw.insert_body(RigidBodyBuilder::fixed());
+        let com = pw.bodies[ee].mass_properties().local_mprops.local_com;
+        let damper = pw.insert_impulse_joint(ground, ee, damper(com));
         Ok(Rapier {
             world: pw,
             bodies: handles,
             ee,
+            damper,
+            damping: None,
             robot,
             v_prev: Vector3::zeros(),
             w_prev: Vector3::zeros(),
+            x_prev: ee_pose.translation.vector,
+            q_prev: ee_pose.rotation,
             window: vec![(Vector3::zeros(), Vector3::zeros()); FORCE_WINDOW],
             next: 0,
             payload: Vector3::new(0.0, 0.0, payload * 9.81),
@@ -344,6 +365,31 @@ impl Rapier {
         })
     }
 }
+
+/// The MG's damper: a joint from the ground to the end effector's centre of mass with
+/// every axis free and a force-based velocity motor (target 0) on each, whose factor
+/// `step` sets to `b` and `beta`: the motor's force is `-b v`, solved implicitly.
+fn damper(com: Vector) -> GenericJoint {
+    let mut joint = GenericJointBuilder::new(JointAxesMask::empty())
+        .local_anchor2(com)
+        .contacts_enabled(false)
+        .build();
+    for axis in AXES {
+        joint.set_motor_model(axis, MotorModel::ForceBased);
+        joint.set_motor_velocity(axis, 0.0, 0.0);
+    }
+    joint
+}
+
+/// The damper's axes: three linear, then three angular.
+const AXES: [JointAxis; 6] = [
+    JointAxis::LinX,
+    JointAxis::LinY,
+    JointAxis::LinZ,
+    JointAxis::AngX,
+    JointAxis::AngY,
+    JointAxis::AngZ,
+];
 
 /// Sets a jointed body swinging as `swing cos(w t + phase)` about the pivot, `w` the
 /// natural frequency of the physical pendulum its mass properties make.
@@ -369,8 +415,7 @@ fn start_swing(
     let lever = (perp.cross(&g)).norm() / 9.81;
     let w = (mp.mass() * 9.81 * lever / i_pivot.max(1e-12)).sqrt();
     let (theta, omega) = (swing * phase.cos(), -swing * w * phase.sin());
-    let turn =
-        nalgebra::UnitQuaternion::from_axis_angle(&nalgebra::Unit::new_normalize(*axis), theta);
+    let turn = UnitQuaternion::from_axis_angle(&nalgebra::Unit::new_normalize(*axis), theta);
     let about = nalgebra::Translation3::from(*pivot);
     let pose = about
         * Isometry3::from_parts(nalgebra::Translation3::identity(), turn)
@@ -397,6 +442,14 @@ impl Runtime for Rapier {
         &self.touched
     }
 
+    fn at_rest(&self) -> bool {
+        self.world.bodies.iter().all(|(_, b)| {
+            !b.is_dynamic()
+                || (b.linvel().length() < super::REST_SPEED
+                    && b.angvel().length() < super::REST_SPIN)
+        })
+    }
+
     fn start(&self) -> EeState {
         let b = &self.world.bodies[self.ee];
         EeState {
@@ -417,9 +470,17 @@ impl Runtime for Rapier {
             b.reset_torques(true);
             b.add_force(convert::vec(&(applied + self.payload)), true);
             b.add_torque(convert::vec(&torque), true);
-            // Rapier's damping is implicit, v /= 1 + dt c: with c = b/m it is the MG's b v.
-            b.set_linear_damping(cmd.damping / m);
-            b.set_angular_damping(cmd.angular_damping / inertia);
+        }
+        let damping = (cmd.damping, cmd.angular_damping);
+        // Touching a joint rebuilds the solver's joint graph: only when the damping changes.
+        if self.damping != Some(damping)
+            && let Some(joint) = self.world.impulse_joints.get_mut(self.damper, true)
+        {
+            for (i, axis) in AXES.into_iter().enumerate() {
+                let factor = if i < 3 { damping.0 } else { damping.1 };
+                joint.data.set_motor_velocity(axis, 0.0, factor);
+            }
+            self.damping = Some(damping);
         }
         self.world.integration_parameters.dt = dt;
         self.world.step();
@@ -438,11 +499,21 @@ impl Runtime for Rapier {
         let b = &self.world.bodies[self.ee];
         let v = convert::na_vec(b.linvel());
         let w = convert::na_vec(b.angvel());
-        // The external wrench that made the motion differ from the commanded one.
-        let force = m * (v - self.v_prev) / dt + cmd.damping * v - applied + f_d;
-        let tau = inertia * (w - self.w_prev) / dt + cmd.angular_damping * w - torque + t_d;
+        let (x, q) = (
+            convert::na_vec(b.translation()),
+            convert::na_rot(b.rotation()),
+        );
+        // The external wrench that made the motion differ from the commanded one. The
+        // damper's impulse over the step is b times the displacement, since each
+        // substep moves the body by its damped velocity.
+        let moved = (x - self.x_prev) / dt;
+        let turned = (q * self.q_prev.inverse()).scaled_axis() / dt;
+        let force = m * (v - self.v_prev) / dt + cmd.damping * moved - applied + f_d;
+        let tau = inertia * (w - self.w_prev) / dt + cmd.angular_damping * turned - torque + t_d;
         self.v_prev = v;
         self.w_prev = w;
+        self.x_prev = x;
+        self.q_prev = q;
         self.window[self.next] = (force, tau);
         self.next = (self.next + 1) % FORCE_WINDOW;
         let n = FORCE_WINDOW as f64;
@@ -453,12 +524,7 @@ impl Runtime for Rapier {
                 (a + f, b + t)
             });
         Sensing {
-            ee: EeState {
-                x: convert::na_vec(b.translation()),
-                v,
-                q: convert::na_rot(b.rotation()),
-                w,
-            },
+            ee: EeState { x, v, q, w },
             force: sf / n,
             torque: st / n,
         }

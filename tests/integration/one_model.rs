@@ -1,0 +1,253 @@
+//! One motion-generator model, both runtimes: on `worlds/free_space.yaml` (the end
+//! effector alone) the rapier runtime must move as `m dv/dt = F_c - b v` says, as the
+//! free runtime does; each test runs the same tree in both and checks the closed form.
+
+use crate::binary::ebt;
+use crate::cli::tempdir;
+
+const RUNTIMES: [&str; 2] = ["free", "rapier"];
+/// The free-space world's end effector: its mass and its start.
+const M: f64 = 2.0;
+const START: [f64; 3] = [0.0, 0.0, 0.5];
+
+/// One trace row: t, position, velocity, sensed force, force norm.
+struct Row {
+    t: f64,
+    x: [f64; 3],
+    v: [f64; 3],
+    force: f64,
+}
+
+/// Runs an inline skill on `world` in `runtime` and returns its trace.
+fn traced(skill: &str, world: &str, runtime: &str, sets: &[&str], max_time: &str) -> Vec<Row> {
+    let dir = tempdir();
+    let (file, trace) = (dir.join("s.skill"), dir.join("t.csv"));
+    std::fs::write(&file, skill).unwrap();
+    let mut args = vec![
+        "run",
+        file.to_str().unwrap(),
+        "--world",
+        world,
+        "--runtime",
+        runtime,
+        "--max-time",
+        max_time,
+        "--trace",
+        trace.to_str().unwrap(),
+    ];
+    for s in sets {
+        args.extend_from_slice(&["--set", s]);
+    }
+    let r = ebt(&args);
+    assert_ne!(r.code, 2, "{}", r.stderr);
+    let text = std::fs::read_to_string(&trace).unwrap();
+    text.lines()
+        .skip(1)
+        .map(|l| {
+            let f: Vec<f64> = l.split(',').take(11).map(|x| x.parse().unwrap()).collect();
+            Row {
+                t: f[0],
+                x: [f[1], f[2], f[3]],
+                v: [f[4], f[5], f[6]],
+                force: f[10],
+            }
+        })
+        .collect()
+}
+
+fn free_space(skill: &str, runtime: &str, sets: &[&str], max_time: &str) -> Vec<Row> {
+    traced(skill, "worlds/free_space.yaml", runtime, sets, max_time)
+}
+
+/// `m x'' + b x' + k x = k x_g` from rest at 0, over-damped.
+fn step_response(m: f64, b: f64, k: f64, x_g: f64, t: f64) -> f64 {
+    let disc = (b * b - 4.0 * m * k).sqrt();
+    let (r1, r2) = ((-b + disc) / (2.0 * m), (-b - disc) / (2.0 * m));
+    x_g * (1.0 + (r2 * (r1 * t).exp() - r1 * (r2 * t).exp()) / (r1 - r2))
+}
+
+#[test]
+fn a_five_centimetre_step_is_the_closed_form() {
+    // b = m a_max / (2 v_max) = 1000 N s/m; k = 1000 N/m; 50 N, below F_max = 100 N.
+    let skill = "skill step : Step {
+    params { goal: Frame }
+    processor: Parallel
+    children { ConfigMotion(x_g: goal), MotionCtrl }
+}
+";
+    for runtime in RUNTIMES {
+        let rows = free_space(skill, runtime, &[], "4");
+        assert!(rows.len() >= 70, "{runtime}: {} rows", rows.len());
+        for r in &rows {
+            let want = step_response(M, 1000.0, 1000.0, 0.05, r.t);
+            let err = (r.x[0] - START[0] - want).abs();
+            assert!(
+                err < 0.005 * 0.05,
+                "{runtime} at t = {}: x = {:.6} m, the closed form {want:.6} m",
+                r.t,
+                r.x[0]
+            );
+        }
+    }
+}
+
+#[test]
+fn a_constant_force_descends_at_c_f_over_b() {
+    let skill = "skill descend {
+    processor: Parallel
+    children { ConfigMotion(k.z: 0 N/m, c_F.z: -40 N), MotionCtrl }
+}
+";
+    let want = -40.0 / 1000.0;
+    for runtime in RUNTIMES {
+        let rows = free_space(skill, runtime, &[], "2");
+        // After the transient (m / b = 2 ms), the positions' slope and the velocity.
+        for w in rows.windows(2).filter(|w| w[0].t > 0.1) {
+            let slope = (w[1].x[2] - w[0].x[2]) / (w[1].t - w[0].t);
+            assert!(
+                (slope / want - 1.0).abs() < 0.005,
+                "{runtime} at t = {}: dz/dt = {slope:.6} m/s, c_F/b = {want} m/s",
+                w[1].t
+            );
+            assert!(
+                (w[1].v[2] / want - 1.0).abs() < 0.005,
+                "{runtime}: vz {}",
+                w[1].v[2]
+            );
+        }
+    }
+}
+
+#[test]
+fn shakes_circle_has_the_impedance_radius() {
+    // The piston world's b: v_max = 0.6 m/s gives b = 166.7 N s/m.
+    let skill = "skill circle {
+    processor: Parallel
+    children { ConfigMotion(A_F.x: 10 N, A_F.y: 10 N, f_F.x: 2 Hz, f_F.y: 2 Hz, phi_F.y: 90 deg), MotionCtrl }
+}
+";
+    let (k, b, w) = (
+        1000.0f64,
+        2.0 * 100.0 / (2.0 * 0.6),
+        std::f64::consts::TAU * 2.0,
+    );
+    let want = 10.0 / (k - M * w * w).hypot(b * w);
+    for runtime in RUNTIMES {
+        let rows = free_space(skill, runtime, &["robot.v_max=0.6"], "4");
+        // After the transient: the slowest pole decays at 6.1 /s.
+        for r in rows.iter().filter(|r| r.t > 2.0) {
+            let radius = (r.x[0] - START[0]).hypot(r.x[1] - START[1]);
+            assert!(
+                (radius / want - 1.0).abs() < 0.01,
+                "{runtime} at t = {}: radius {radius:.6} m, analytic {want:.6} m",
+                r.t
+            );
+        }
+    }
+}
+
+#[test]
+fn the_speed_never_exceeds_v_max() {
+    // 500 N saturates at F_max = 100 N, which b = 1000 N s/m balances at v_max = 0.1 m/s.
+    let skill = "skill rush {
+    processor: Parallel
+    children { ConfigMotion(k.z: 0 N/m, c_F.z: -500 N, x_g.x: 2 m), MotionCtrl }
+}
+";
+    let v_max = 0.1;
+    for runtime in RUNTIMES {
+        let rows = free_space(skill, runtime, &[], "1");
+        let mut fastest: f64 = 0.0;
+        for w in rows.windows(2) {
+            let speed = w[1].v.iter().map(|v| v * v).sum::<f64>().sqrt();
+            let moved = (0..3)
+                .map(|a| (w[1].x[a] - w[0].x[a]).powi(2))
+                .sum::<f64>()
+                .sqrt()
+                / (w[1].t - w[0].t);
+            assert!(
+                speed <= v_max * (1.0 + 1e-3),
+                "{runtime}: |v| = {speed} m/s"
+            );
+            assert!(
+                moved <= v_max * (1.0 + 1e-3),
+                "{runtime}: moved at {moved} m/s"
+            );
+            fastest = fastest.max(moved);
+        }
+        assert!(fastest > 0.99 * v_max, "{runtime}: at most {fastest} m/s");
+    }
+}
+
+#[test]
+fn with_v_max_near_zero_nothing_moves() {
+    let skill = "skill rush {
+    processor: Parallel
+    children { ConfigMotion(k.z: 0 N/m, c_F.z: -80 N, x_g.x: 2 m), MotionCtrl }
+}
+";
+    for runtime in RUNTIMES {
+        let rows = free_space(skill, runtime, &["robot.v_max=1e-9"], "1");
+        let last = rows.last().unwrap();
+        for a in 0..3 {
+            assert!(
+                (last.x[a] - START[a]).abs() < 1e-6,
+                "{runtime}: moved to {:?}",
+                last.x
+            );
+        }
+    }
+    // The insertion on the block world: it cannot even start.
+    for runtime in RUNTIMES {
+        let r = ebt(&[
+            "run",
+            "skills/insert.skill",
+            "--world",
+            "worlds/block.yaml",
+            "--runtime",
+            runtime,
+            "--set",
+            "robot.v_max=1e-9",
+            "--max-time",
+            "2",
+            "--format",
+            "json",
+        ]);
+        assert_eq!(r.code, 1, "{runtime}: {}", r.stdout);
+        let doc: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+        let z = doc["final_position"][2].as_f64().unwrap();
+        assert!((z - 0.5).abs() < 1e-6, "{runtime}: z = {z}");
+    }
+}
+
+#[test]
+fn a_resting_peg_senses_the_push() {
+    // The peg stands on the block's top face, 5 cm off the hole, pushed down by 80 N.
+    let skill = "skill press {
+    processor: Parallel
+    children { ConfigMotion(k.z: 0 N/m, c_F.z: -80 N), MotionCtrl }
+}
+";
+    let rows = traced(
+        skill,
+        "worlds/block.yaml",
+        "rapier",
+        &["gripper.position=[0.55, 0.05, 0.17]"],
+        "2",
+    );
+    let resting: Vec<&Row> = rows.iter().filter(|r| r.t > 1.0).collect();
+    assert!(!resting.is_empty());
+    for r in resting {
+        assert!(
+            (r.x[2] - 0.16).abs() < 5e-4,
+            "on the top face: z = {}",
+            r.x[2]
+        );
+        assert!(
+            (r.force / 80.0 - 1.0).abs() < 0.02,
+            "at t = {} the sensor reads {} N",
+            r.t,
+            r.force
+        );
+    }
+}
