@@ -23,12 +23,14 @@ robot:
   max_time: 40 s             # the success criterion's time limit
   tolerance: 1 mm
 
-values: {}
+values:
+  start_offset: 5 cm         # the gripper starts this far off the believed axis (Fig. 8a: aligning first)
+  swing: 0 rad               # an initial swing of the rod; at rest by default: the arm's motion swings it
 
 random:                      # drawn from the run's --seed, or each trial's seed
   misalignment: { uniform: [0 mm, 2 mm] }       # --set or --vary fix it
   misalignment_direction: { uniform: [0 deg, 360 deg] }
-  swing: { uniform: [0 rad, 0.02 rad] }         # the rod's initial swing amplitude
+  start_direction: { uniform: [0 deg, 360 deg] }  # where the gripper starts, seen from the axis
   swing_phase: { uniform: [0 deg, 360 deg] }
 
 objects:
@@ -98,7 +100,8 @@ objects:
     type: Gripper
     parent: robot
     relation: hasA
-    position: [0.5, 0, 0.58]             # on the believed axis, 22 cm above the deck
+    position: [0.5, 0, 0.58]             # above the believed axis, 22 cm above the deck ...
+    offset: { distance: start_offset, direction: start_direction }   # ... and start_offset off it
     size: [0.01, 0.01, 0.01]
 
   piston:                    # 80 mm piston, 0.1 mm radial clearance, 0.3 mm rounded edge

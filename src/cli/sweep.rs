@@ -66,6 +66,10 @@ pub(crate) struct SweepArgs {
     /// there as the time-out it would become (docs/cli.md).
     #[arg(long)]
     no_early_end: bool,
+    /// Run only bin N (from 0) with the seeds its trials have in the whole sweep; the
+    /// other bins report no trials. Re-checks one bin of a published result.
+    #[arg(long, value_name = "N")]
+    only_bin: Option<usize>,
     /// How results are printed on stdout: for people, or one JSON document.
     #[arg(long, value_enum, default_value_t = OutputFormat::Human)]
     pub(crate) format: OutputFormat,
@@ -181,6 +185,18 @@ pub(crate) fn run(a: &SweepArgs, limit: u64) -> Outcome {
     if a.trials == 0 {
         return Err(Error::invalid("--trials must be at least 1"));
     }
+    if let Some(b) = a.only_bin
+        && b + 1 >= edges.len()
+    {
+        return Err(Error::invalid(format!(
+            "--only-bin {b} names no bin: the {} bins are 0 to {}",
+            edges.len() - 1,
+            edges.len() - 2
+        )));
+    }
+    if a.only_bin.is_some() && shard.is_some() {
+        return Err(Error::invalid("--only-bin and --shard do not combine"));
+    }
     let (mut checked, root) = checked_root(&a.file, &a.skill, limit)?;
     // Load once to report a broken world with positions; trials re-parse the same text.
     load_world(&a.world, &a.sets, a.seed, limit, &mut checked)?;
@@ -200,6 +216,7 @@ pub(crate) fn run(a: &SweepArgs, limit: u64) -> Outcome {
         shard,
         max_time: a.max_time,
         early_end: !a.no_early_end,
+        only_bin: a.only_bin,
     };
     if let Err(mut d) = ebt_sim::template(&plan) {
         // The varied key is applied as a `--set`; say it is `--vary`'s.

@@ -15,6 +15,7 @@ mod one_model;
 mod physics;
 mod piston;
 mod properties;
+mod published;
 mod rough_edges;
 mod semantics;
 mod shards;

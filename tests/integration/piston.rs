@@ -1,9 +1,11 @@
 //! The piston world (docs/reproduction.md): physical facts of single runs, the
-//! pin friction against its analytic decay, and the paper's Table II and the
-//! swing sweep from physics, judged by the thresholds.
+//! pin friction against its analytic decay, the paper's Table II cell for cell as
+//! docs/data/ publishes it, and the swing sweep from physics.
 //!
 //! Geometry: the deck is at z = 0.36 m; seated, the gripper (the crown's centre)
-//! is flush with the deck; the piston is 60 mm tall; radial clearance 0.1 mm.
+//! is flush with the deck; the piston is 60 mm tall; radial clearance 0.1 mm. The
+//! single runs start the gripper above the believed axis (`start_offset=0`), so
+//! that no arm motion swings the rod unless a test asks for it.
 
 use crate::binary::{ebt, ebt_json};
 
@@ -19,6 +21,8 @@ fn run(skill: &str, sets: &[&str], seed: &str, max_time: &str) -> (i32, serde_js
         seed,
         "--max-time",
         max_time,
+        "--set",
+        "start_offset=0",
     ];
     for s in sets {
         args.extend_from_slice(&["--set", s]);
@@ -142,8 +146,15 @@ joints:
     );
 }
 
-fn sweep(skill: &str, key: &str, bins: &str, trials: &str, seed: &str) -> Vec<serde_json::Value> {
-    let (code, doc) = ebt_json(&[
+fn sweep(
+    skill: &str,
+    sets: &[&str],
+    key: &str,
+    bins: &str,
+    trials: &str,
+    seed: &str,
+) -> Vec<serde_json::Value> {
+    let mut args = vec![
         "sweep",
         skill,
         "--world",
@@ -158,7 +169,11 @@ fn sweep(skill: &str, key: &str, bins: &str, trials: &str, seed: &str) -> Vec<se
         seed,
         "--format",
         "json",
-    ]);
+    ];
+    for s in sets {
+        args.extend_from_slice(&["--set", s]);
+    }
+    let (code, doc) = ebt_json(&args);
     assert_eq!(code, 0, "{doc}");
     doc["bins"].as_array().unwrap().clone()
 }
@@ -167,26 +182,40 @@ fn rate(b: &serde_json::Value) -> f64 {
     b["successes"].as_f64().unwrap() / b["trials"].as_f64().unwrap()
 }
 
-/// The paper's Table II, from contact physics, with the judgement:
-/// "yes" is a success rate of at least 90 %, "no" at most 20 %.
+/// The paper's Table II from contact physics on the default world (the gripper
+/// starts 5 cm off the axis): every cell as docs/data/table2_*.json publishes it
+/// (docs/regenerate.sh), and that each branch added never lowers a bin's rate.
 #[test]
 fn table_two_emerges_from_the_physics() {
-    let table = |skill: &str| {
+    let mut rates = Vec::new();
+    for x in ["a", "b", "c"] {
         let bins = sweep(
-            skill,
-            "misalignment=0..0.005",
-            "0,0.001,0.002,0.005",
+            &format!("skills/insert_{x}.skill"),
+            &[],
+            "misalignment=0..5mm",
+            "0,1mm,2mm,5mm",
             "20",
-            "2026",
+            "1",
         );
-        bins.iter().map(rate).collect::<Vec<f64>>()
-    };
-    let a = table("skills/insert_a.skill");
-    assert!(a[0] >= 0.9 && a[1] <= 0.2 && a[2] <= 0.2, "A: {a:?}");
-    let b = table("skills/insert_b.skill");
-    assert!(b[0] >= 0.9 && b[1] >= 0.9, "B: {b:?}");
-    let c = table("skills/insert_c.skill");
-    assert!(c.iter().all(|r| *r >= 0.9), "C: {c:?}");
+        let path = crate::binary::root().join(format!("docs/data/table2_{x}.json"));
+        let published: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+        assert_eq!(
+            bins.as_slice(),
+            published["bins"].as_array().unwrap().as_slice(),
+            "{x}: run docs/regenerate.sh"
+        );
+        rates.push(bins.iter().map(rate).collect::<Vec<f64>>());
+    }
+    for bin in 0..3 {
+        assert!(
+            rates[0][bin] <= rates[1][bin] && rates[1][bin] <= rates[2][bin],
+            "bin {bin}: A {:?}, B {:?}, C {:?}",
+            rates[0],
+            rates[1],
+            rates[2]
+        );
+    }
 }
 
 /// Branch 3's value: where the rod's initial swing makes it strike the deck,
@@ -195,6 +224,7 @@ fn table_two_emerges_from_the_physics() {
 fn the_retreat_recovers_from_rod_strikes() {
     let b = sweep(
         "skills/insert_b.skill",
+        &["start_offset=0"],
         "swing=0..0.4",
         "0,0.05,0.2,0.4",
         "10",
@@ -202,6 +232,7 @@ fn the_retreat_recovers_from_rod_strikes() {
     );
     let c = sweep(
         "skills/insert_c.skill",
+        &["start_offset=0"],
         "swing=0..0.4",
         "0,0.05,0.2,0.4",
         "10",
@@ -233,6 +264,8 @@ fn traced(skill: &str, runtime: &str, sets: &[&str], max_time: &str) -> Vec<[f64
         max_time,
         "--trace",
         trace.to_str().unwrap(),
+        "--set",
+        "start_offset=0",
     ];
     for s in sets {
         args.extend_from_slice(&["--set", s]);

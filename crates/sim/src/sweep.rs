@@ -48,6 +48,9 @@ pub struct Plan<'a> {
     pub max_time: Option<f64>,
     /// End a trial at a fixed point as the time-out it would become (see [`run`]).
     pub early_end: bool,
+    /// Run only this bin's trials (from 0), with the seeds they have in the whole
+    /// sweep: the other bins stay empty. Re-checks one bin of a published sweep.
+    pub only_bin: Option<usize>,
 }
 
 /// Why a sweep could not run its trials.
@@ -163,6 +166,10 @@ pub fn sweep(
             .into_par_iter()
             .with_max_len(1)
             .filter(|&j| !skip.contains(j as u64))
+            .filter(|&j| {
+                plan.only_bin
+                    .is_none_or(|b| shard.nth(j as u64) / per_bin == b as u64)
+            })
             .try_for_each(|j| {
                 let k = shard.nth(j as u64);
                 let (b, t) = ((k / per_bin) as usize, (k % per_bin) as usize);

@@ -90,12 +90,23 @@ impl Validator<'_> {
                     "sizes are full extents in metres",
                 );
             }
-            let position = self.vec3(
+            let mut position = self.vec3(
                 &o.position,
                 Dim::LENGTH,
                 &format!("{name}.position"),
                 Vector3::zeros(),
             );
+            if let Some(off) = &o.offset {
+                let d = self.num(
+                    &off.distance,
+                    Dim::LENGTH,
+                    &format!("{name}.offset.distance"),
+                );
+                let a = off.direction.as_ref().map_or(0.0, |a| {
+                    self.num(a, Dim::ANGLE, &format!("{name}.offset.direction"))
+                });
+                position += Vector3::new(d * a.cos(), d * a.sin(), 0.0);
+            }
             let rpy = self.vec3(
                 &o.orientation,
                 Dim::ANGLE,

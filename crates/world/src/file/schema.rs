@@ -109,6 +109,16 @@ pub(super) struct ObjectDef {
     #[serde(default)]
     pub(super) properties: IndexMap<String, Spanned<PropDef>>,
     pub(super) error: Option<ErrorDef>,
+    /// An x-y offset of the pose in polar form, added to `position`: where the robot
+    /// starts (believed and true alike), off the axis in a direction from the seed.
+    pub(super) offset: Option<PolarDef>,
+}
+
+#[derive(Deserialize, Debug)]
+#[serde(deny_unknown_fields)]
+pub(super) struct PolarDef {
+    pub(super) distance: Num,
+    pub(super) direction: Option<Num>,
 }
 
 #[derive(Deserialize, Debug)]

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Regenerates every published number and plot: docs/data/*.json and docs/plots/*.svg.
+# Run from the project's root: `bash docs/regenerate.sh` (about 15 minutes on 2 cores).
+# docs/reproduction.md shows each command where it discusses its result, and
+# tests/integration/published.rs keeps the two in step: it re-runs one bin of every
+# sweep below with its seed and checks the counts equal the file's.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+cargo build --release --locked
+ebt() { target/release/ebt "$@"; }
+
+# Table II: the default piston world (the gripper starts 5 cm off the believed axis).
+ebt sweep skills/insert_a.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 20 --seed 1 --format json > docs/data/table2_a.json
+ebt sweep skills/insert_b.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 20 --seed 1 --format json > docs/data/table2_b.json
+ebt sweep skills/insert_c.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 20 --seed 1 --format json > docs/data/table2_c.json
+
+# Table II with the gripper starting above the believed axis: no arm motion to swing the rod.
+ebt sweep skills/insert_a.skill --world worlds/piston.yaml --set start_offset=0 --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 20 --seed 1 --format json > docs/data/table2_still_a.json
+ebt sweep skills/insert_b.skill --world worlds/piston.yaml --set start_offset=0 --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 20 --seed 1 --format json > docs/data/table2_still_b.json
+ebt sweep skills/insert_c.skill --world worlds/piston.yaml --set start_offset=0 --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 20 --seed 1 --format json > docs/data/table2_still_c.json
+
+# The start offset: how far the arm travels before it pushes (misalignment 0-2 mm at random).
+ebt sweep skills/insert_a.skill --world worlds/piston.yaml --vary start_offset=0..10cm --bins 0,1cm,2cm,3cm,4cm,5cm,6cm,8cm,10cm --trials 20 --seed 1 --format json > docs/data/offset_a.json
+ebt sweep skills/insert_b.skill --world worlds/piston.yaml --vary start_offset=0..10cm --bins 0,1cm,2cm,3cm,4cm,5cm,6cm,8cm,10cm --trials 20 --seed 1 --format json > docs/data/offset_b.json
+ebt sweep skills/insert_c.skill --world worlds/piston.yaml --vary start_offset=0..10cm --bins 0,1cm,2cm,3cm,4cm,5cm,6cm,8cm,10cm --trials 20 --seed 1 --format json > docs/data/offset_c.json
+ebt curve docs/data/offset_a.json docs/data/offset_b.json docs/data/offset_c.json --title "Start offset sweep: success over the gripper's start offset (m), misalignment 0-2 mm" -o docs/plots/offset_curve.svg
+
+# Success over misalignment at 0.25 mm resolution, default world.
+ebt sweep skills/insert_a.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins 0,0.25mm,0.5mm,0.75mm,1mm,1.25mm,1.5mm,1.75mm,2mm,2.5mm,3mm,3.5mm,4mm,4.5mm,5mm --trials 20 --seed 1 --format json > docs/data/fine_a.json
+ebt sweep skills/insert_b.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins 0,0.25mm,0.5mm,0.75mm,1mm,1.25mm,1.5mm,1.75mm,2mm,2.5mm,3mm,3.5mm,4mm,4.5mm,5mm --trials 20 --seed 1 --format json > docs/data/fine_b.json
+ebt sweep skills/insert_c.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins 0,0.25mm,0.5mm,0.75mm,1mm,1.25mm,1.5mm,1.75mm,2mm,2.5mm,3mm,3.5mm,4mm,4.5mm,5mm --trials 20 --seed 1 --format json > docs/data/fine_c.json
+ebt curve docs/data/fine_a.json docs/data/fine_b.json docs/data/fine_c.json --title "Table II at 0.25 mm resolution: success over misalignment, 20 trials per bin, seed 1" -o docs/plots/table2_curve.svg
+
+# The injected swing, with the gripper starting above the axis to isolate it.
+ebt sweep skills/insert_b.skill --world worlds/piston.yaml --set start_offset=0 --vary swing=0..0.4 --bins 0,0.05,0.075,0.1,0.125,0.15,0.2,0.25,0.3,0.4 --trials 20 --seed 1 --format json > docs/data/swing_b.json
+ebt sweep skills/insert_c.skill --world worlds/piston.yaml --set start_offset=0 --vary swing=0..0.4 --bins 0,0.05,0.075,0.1,0.125,0.15,0.2,0.25,0.3,0.4 --trials 20 --seed 1 --format json > docs/data/swing_c.json
+ebt curve docs/data/swing_b.json docs/data/swing_c.json --title "Rod swing sweep: success and rod strikes over the initial swing (rad), misalignment 0-2 mm" -o docs/plots/swing_curve.svg
+
+# Fig. 8: single runs.
+ebt run skills/insert_a.skill --world worlds/piston.yaml --set misalignment=0.5mm --set start_offset=0 --seed 1 --plot docs/plots/insert_a.svg
+ebt run skills/insert_b.skill --world worlds/piston.yaml --set misalignment=3.5mm --seed 3 --plot docs/plots/insert_b.svg || true
+ebt run skills/insert_c.skill --world worlds/piston.yaml --set misalignment=1.5mm --seed 2 --plot docs/plots/insert_c.svg || true
+ebt run skills/insert_b.skill --world worlds/piston.yaml --set misalignment=1.5mm --seed 2 --max-time 10 --plot docs/plots/insert_b_rod.svg || true

@@ -1,0 +1,182 @@
+//! Published numbers cannot drift from the code: `docs/regenerate.sh` writes every
+//! sweep of `docs/data/`, these tests re-run one bin of each with its seed (the runs
+//! are deterministic) and check the counts, and the tables of docs/reproduction.md
+//! against the files they quote, Wilson intervals included.
+
+use crate::binary::{ebt, root};
+
+/// The `ebt` command lines of the regeneration script, with what they write.
+fn script() -> Vec<(Vec<String>, Option<String>)> {
+    let text = std::fs::read_to_string(root().join("docs/regenerate.sh")).unwrap();
+    text.lines()
+        .filter_map(|l| l.strip_prefix("ebt "))
+        .map(|l| {
+            let l = l.trim_end_matches(" || true");
+            let (cmd, out) = match l.split_once(" > ") {
+                Some((c, o)) => (c, Some(o.trim().to_string())),
+                None => (l, None),
+            };
+            (cmd.split_whitespace().map(String::from).collect(), out)
+        })
+        .collect()
+}
+
+fn data(name: &str) -> serde_json::Value {
+    let text = std::fs::read_to_string(root().join(name))
+        .unwrap_or_else(|e| panic!("{name}: {e}: run docs/regenerate.sh"));
+    serde_json::from_str(&text).unwrap()
+}
+
+#[test]
+fn the_docs_show_the_scripts_commands() {
+    let doc = std::fs::read_to_string(root().join("docs/reproduction.md")).unwrap();
+    let lines = script();
+    assert!(lines.len() >= 15, "{} commands", lines.len());
+    for (cmd, out) in &lines {
+        let mut line = format!("ebt {}", cmd.join(" "));
+        if let Some(o) = out {
+            line = format!("{line} > {o}");
+        }
+        assert!(
+            doc.contains(&line),
+            "docs/reproduction.md does not show\n{line}"
+        );
+    }
+    // And every file of docs/data/ and docs/plots/ is written by the script.
+    let written: Vec<String> = lines
+        .iter()
+        .flat_map(|(cmd, out)| {
+            let plot = cmd.iter().filter(|a| a.starts_with("docs/plots/")).cloned();
+            out.clone().into_iter().chain(plot).collect::<Vec<_>>()
+        })
+        .collect();
+    for dir in ["docs/data", "docs/plots"] {
+        for e in std::fs::read_dir(root().join(dir)).unwrap() {
+            let name = format!("{dir}/{}", e.unwrap().file_name().to_string_lossy());
+            assert!(written.contains(&name), "nothing regenerates {name}");
+        }
+    }
+}
+
+/// The bin of a published sweep that is cheapest to re-run: the most successes
+/// (a success ends early), the lowest index among equals.
+fn cheapest(bins: &[serde_json::Value]) -> usize {
+    let successes = |b: &serde_json::Value| b["successes"].as_u64().unwrap();
+    (0..bins.len())
+        .min_by_key(|&i| (std::cmp::Reverse(successes(&bins[i])), i))
+        .unwrap()
+}
+
+#[test]
+fn one_bin_of_every_published_sweep_replays() {
+    let mut n = 0;
+    for (cmd, out) in script() {
+        let Some(out) = out.filter(|_| cmd[0] == "sweep") else {
+            continue;
+        };
+        // The full Table II is re-run by tests/integration/piston.rs.
+        if ["a", "b", "c"]
+            .iter()
+            .any(|x| out == format!("docs/data/table2_{x}.json"))
+        {
+            continue;
+        }
+        let file = data(&out);
+        let bins = file["bins"].as_array().unwrap();
+        let b = cheapest(bins);
+        let mut args: Vec<&str> = cmd.iter().map(String::as_str).collect();
+        let bin = b.to_string();
+        args.extend(["--only-bin", &bin]);
+        let r = ebt(&args);
+        assert_eq!(r.code, 0, "{}: {}", args.join(" "), r.stderr);
+        let again: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+        assert_eq!(
+            again["bins"][b],
+            bins[b],
+            "bin {b} of {out} is not what `ebt {}` gives: run docs/regenerate.sh",
+            cmd.join(" ")
+        );
+        n += 1;
+    }
+    assert!(n >= 7, "{n} sweeps replayed");
+}
+
+/// The 95 % Wilson score interval of `k` successes in `n` trials, in whole percent.
+pub(crate) fn wilson(k: u64, n: u64) -> (u64, u64) {
+    let (k, n, z) = (k as f64, n as f64, 1.959_964f64);
+    let p = k / n;
+    let centre = (p + z * z / (2.0 * n)) / (1.0 + z * z / n);
+    let half = z / (1.0 + z * z / n) * (p * (1.0 - p) / n + z * z / (4.0 * n * n)).sqrt();
+    (
+        ((centre - half).max(0.0) * 100.0).round() as u64,
+        ((centre + half).min(1.0) * 100.0).round() as u64,
+    )
+}
+
+/// A table cell `k/n (r %, lo-hi %)`.
+fn cell(text: &str) -> Option<(u64, u64, u64, u64, u64)> {
+    let (kn, rest) = text.trim().split_once(" (")?;
+    let (k, n) = kn.split_once('/')?;
+    let (r, ci) = rest.trim_end_matches(')').split_once(" %, ")?;
+    let (lo, hi) = ci.trim_end_matches(" %").split_once('-')?;
+    Some((
+        k.trim_start_matches("**").parse().ok()?,
+        n.parse().ok()?,
+        r.parse().ok()?,
+        lo.parse().ok()?,
+        hi.parse().ok()?,
+    ))
+}
+
+#[test]
+fn the_tables_quote_their_data() {
+    let doc = std::fs::read_to_string(root().join("docs/reproduction.md")).unwrap();
+    let mut tables = 0;
+    let mut lines = doc.lines();
+    while let Some(line) = lines.next() {
+        // `<!-- data: docs/data/table2_{}.json -->` precedes a table whose rows
+        // start with the experiment's letter, one cell per bin.
+        let Some(pattern) = line
+            .strip_prefix("<!-- data: ")
+            .and_then(|l| l.strip_suffix(" -->"))
+        else {
+            continue;
+        };
+        tables += 1;
+        let mut rows = 0;
+        for row in lines.by_ref().skip_while(|l| !l.starts_with('|')) {
+            if !row.starts_with('|') {
+                break;
+            }
+            let cells: Vec<&str> = row.split('|').map(str::trim).collect();
+            let letter = cells[1].chars().next().unwrap_or(' ');
+            if !"ABC".contains(letter) || cells[1].len() > 1 && !cells[1].contains(' ') {
+                continue;
+            }
+            let file = data(&pattern.replace("{}", &letter.to_ascii_lowercase().to_string()));
+            let bins = file["bins"].as_array().unwrap();
+            for (i, bin) in bins.iter().enumerate() {
+                let (k, n, r, lo, hi) =
+                    cell(cells[2 + i]).unwrap_or_else(|| panic!("`{}` in\n{row}", cells[2 + i]));
+                let (want_k, want_n) = (
+                    bin["successes"].as_u64().unwrap(),
+                    bin["trials"].as_u64().unwrap(),
+                );
+                assert_eq!((k, n), (want_k, want_n), "{pattern} bin {i}: {row}");
+                assert_eq!(r, (100 * k + n / 2) / n, "rate in {row}");
+                assert_eq!((lo, hi), wilson(k, n), "Wilson interval in {row}");
+            }
+            rows += 1;
+        }
+        assert_eq!(rows, 3, "{pattern}: rows A, B and C");
+    }
+    assert!(tables >= 2, "{tables} tables with data");
+}
+
+#[test]
+fn wilson_intervals_match_known_values() {
+    // 0/20: 0-16 %; 20/20: 84-100 %; 10/20: 30-70 % (Wilson 1927, Agresti and Coull 1998).
+    assert_eq!(wilson(0, 20), (0, 16));
+    assert_eq!(wilson(20, 20), (84, 100));
+    assert_eq!(wilson(10, 20), (30, 70));
+}
