@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates every published number and plot: docs/data/*.json and docs/plots/*.svg.
-# Run from the project's root: `bash docs/regenerate.sh` (about 15 minutes on 2 cores).
+# Run from the project's root: `bash docs/regenerate.sh` (about 25 minutes on 2 cores).
 # docs/reproduction.md shows each command where it discusses its result, and
 # tests/integration/published.rs keeps the two in step: it re-runs one bin of every
 # sweep below with its seed and checks the counts equal the file's.
@@ -38,6 +38,6 @@ ebt curve docs/data/swing_b.json docs/data/swing_c.json --title "Rod swing sweep
 
 # Fig. 8: single runs.
 ebt run skills/insert_a.skill --world worlds/piston.yaml --set misalignment=0.5mm --set start_offset=0 --seed 1 --plot docs/plots/insert_a.svg
-ebt run skills/insert_b.skill --world worlds/piston.yaml --set misalignment=3.5mm --seed 3 --plot docs/plots/insert_b.svg || true
-ebt run skills/insert_c.skill --world worlds/piston.yaml --set misalignment=1.5mm --seed 2 --plot docs/plots/insert_c.svg || true
+ebt run skills/insert_b.skill --world worlds/piston.yaml --set misalignment=3.5mm --seed 3 --plot docs/plots/insert_b.svg
+ebt run skills/insert_c.skill --world worlds/piston.yaml --set misalignment=1.5mm --seed 2 --plot docs/plots/insert_c.svg
 ebt run skills/insert_b.skill --world worlds/piston.yaml --set misalignment=1.5mm --seed 2 --max-time 10 --plot docs/plots/insert_b_rod.svg || true

@@ -55,6 +55,7 @@ pub(crate) fn run(a: &CurveArgs, limit: u64) -> Outcome {
                     from: b.from,
                     to: b.to,
                     rate: b.successes as f64 / trials,
+                    interval: ebt_report::wilson(b.successes, b.trials),
                     contacts: b
                         .contacts
                         .iter()

@@ -189,12 +189,8 @@ fn with_v_max_near_zero_nothing_moves() {
     for runtime in RUNTIMES {
         let rows = free_space(skill, runtime, &["robot.v_max=1e-9"], "1");
         let last = rows.last().unwrap();
-        for a in 0..3 {
-            assert!(
-                (last.x[a] - START[a]).abs() < 1e-6,
-                "{runtime}: moved to {:?}",
-                last.x
-            );
+        for (x, start) in last.x.iter().zip(START) {
+            assert!((x - start).abs() < 1e-6, "{runtime}: moved to {:?}", last.x);
         }
     }
     // The insertion on the block world: it cannot even start.

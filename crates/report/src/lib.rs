@@ -6,12 +6,12 @@
 //! | a checked tree | [`tree_text`], [`tree_dot`] (Graphviz); [`MAX_DEPTH_LIMIT`] |
 //! | a run's ticks | [`Trace`] in a [`TraceFormat`] (CSV or JSON lines, [`COLUMNS`]) |
 //! | a run as a figure | [`Recording`] of the rows, drawn as the paper's Fig. 8 |
-//! | sweeps as curves | [`curves`] of [`Curve`]s and their [`CurveBin`]s; [`PlotError`] |
+//! | sweeps as curves | [`curves`] of [`Curve`]s and their [`CurveBin`]s, with [`wilson`] intervals; [`PlotError`] |
 
 mod plot;
 mod trace;
 mod tree;
 
-pub use plot::{Curve, CurveBin, PlotError, Recording, curves};
+pub use plot::{Curve, CurveBin, PlotError, Recording, curves, wilson};
 pub use trace::{COLUMNS, Trace, TraceFormat};
 pub use tree::{MAX_DEPTH_LIMIT, ascii as tree_text, dot as tree_dot};

@@ -181,11 +181,28 @@ pub struct CurveBin {
     pub to: f64,
     /// Success rate, 0 to 1.
     pub rate: f64,
+    /// The success rate's 95 % Wilson score interval, 0 to 1.
+    pub interval: (f64, f64),
     /// Each contact monitor's rate, 0 to 1.
     pub contacts: Vec<(String, f64)>,
 }
 
-/// Success rate over the varied value, one step curve per sweep; contact rates dashed.
+/// The 95 % Wilson score interval of `successes` in `trials`, as rates from 0 to 1
+/// (0 to 1 when there is no trial): unlike the normal approximation, it stays in
+/// [0, 1] and does not shrink to a point at 0 % or 100 %.
+pub fn wilson(successes: usize, trials: usize) -> (f64, f64) {
+    if trials == 0 {
+        return (0.0, 1.0);
+    }
+    let (k, n, z) = (successes as f64, trials as f64, 1.959_964);
+    let p = k / n;
+    let centre = (p + z * z / (2.0 * n)) / (1.0 + z * z / n);
+    let half = z / (1.0 + z * z / n) * (p * (1.0 - p) / n + z * z / (4.0 * n * n)).sqrt();
+    ((centre - half).max(0.0), (centre + half).min(1.0))
+}
+
+/// Success rate over the varied value, one step curve per sweep with its 95 % Wilson
+/// band; contact rates dashed.
 pub fn curves(path: &std::path::Path, title: &str, curves: &[Curve]) -> Result<(), PlotError> {
     let err = |e: DrawingAreaErrorKind<std::io::Error>| PlotError::Draw(e.to_string());
     let (lo, hi) = curves
@@ -224,9 +241,16 @@ pub fn curves(path: &std::path::Path, title: &str, curves: &[Curve]) -> Result<(
         };
         let colour = Palette99::pick(n).to_rgba();
         n += 1;
+        c.draw_series(curve.bins.iter().map(|b| {
+            Rectangle::new(
+                [(b.from, 100.0 * b.interval.0), (b.to, 100.0 * b.interval.1)],
+                colour.mix(0.12).filled(),
+            )
+        }))
+        .map_err(err)?;
         c.draw_series(LineSeries::new(steps(&|b| b.rate), colour.stroke_width(3)))
             .map_err(err)?
-            .label(format!("{}: success", curve.label))
+            .label(format!("{}: success (band: 95 % Wilson)", curve.label))
             .legend(move |(x, y)| PathElement::new([(x, y), (x + 16, y)], colour.stroke_width(3)));
         let monitors: Vec<String> = curve
             .bins
