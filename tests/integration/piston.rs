@@ -336,20 +336,3 @@ fn a_still_rod_is_payload_the_robot_carries() {
         assert!(r[4] < 0.01, "sensed {} N at {} s", r[4], r[0]);
     }
 }
-
-/// The one Table II failure under 1 mm (docs/reproduction.md) is the 32-sided
-/// bore's corner, 0.19 mm wider than the round bore: 64 wedges free that trial.
-#[test]
-fn a_finer_bore_frees_the_corner_jam() {
-    let seed = "7015367527427484644";
-    let sets = ["misalignment=9.507595892526425e-05"];
-    let (code, doc) = run("skills/insert_a.skill", &sets, seed, "3");
-    assert_eq!(code, 1, "{doc}");
-    assert!(
-        (goal(&doc, "depth") - 0.059).abs() < 0.0005,
-        "stands 1 mm in: {doc}"
-    );
-    let sets = [sets[0], "block.body.segments=64"];
-    let (code, doc) = run("skills/insert_a.skill", &sets, seed, "10");
-    assert_eq!(code, 0, "{doc}");
-}

@@ -79,7 +79,8 @@ fn bad_sweeps_are_usage_errors() {
 }
 
 /// A trial that has come to rest ends there as the time-out it would become: the
-/// same sample of the piston's row A (stuck trials among them) both ways.
+/// same sample of the piston's row A (stuck trials among them) both ways, with the
+/// gripper starting over the axis so that the rods come to rest within the limit.
 #[test]
 fn ending_trials_at_rest_changes_no_outcome() {
     let args = [
@@ -97,6 +98,8 @@ fn ending_trials_at_rest_changes_no_outcome() {
         "3",
         "--max-time",
         "15",
+        "--set",
+        "start_offset=0",
         "--format",
         "json",
     ];
