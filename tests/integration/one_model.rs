@@ -10,16 +10,22 @@ const RUNTIMES: [&str; 2] = ["free", "rapier"];
 const M: f64 = 2.0;
 const START: [f64; 3] = [0.0, 0.0, 0.5];
 
-/// One trace row: t, position, velocity, sensed force, force norm.
-struct Row {
-    t: f64,
-    x: [f64; 3],
-    v: [f64; 3],
-    force: f64,
+/// One trace row: t, position, velocity, sensed force norm.
+pub(crate) struct Row {
+    pub(crate) t: f64,
+    pub(crate) x: [f64; 3],
+    pub(crate) v: [f64; 3],
+    pub(crate) force: f64,
 }
 
 /// Runs an inline skill on `world` in `runtime` and returns its trace.
-fn traced(skill: &str, world: &str, runtime: &str, sets: &[&str], max_time: &str) -> Vec<Row> {
+pub(crate) fn traced(
+    skill: &str,
+    world: &str,
+    runtime: &str,
+    sets: &[&str],
+    max_time: &str,
+) -> Vec<Row> {
     let dir = tempdir();
     let (file, trace) = (dir.join("s.skill"), dir.join("t.csv"));
     std::fs::write(&file, skill).unwrap();

@@ -7,7 +7,7 @@
 //! single runs start the gripper above the believed axis (`start_offset=0`), so
 //! that no arm motion swings the rod unless a test asks for it.
 
-use crate::binary::{ebt, ebt_json};
+use crate::binary::ebt_json;
 
 fn run(skill: &str, sets: &[&str], seed: &str, max_time: &str) -> (i32, serde_json::Value) {
     let mut args = vec![
@@ -250,35 +250,10 @@ fn the_retreat_recovers_from_rod_strikes() {
 
 /// Runs an inline skill on the piston world and returns its trace rows (t, x, y, z, force norm).
 fn traced(skill: &str, runtime: &str, sets: &[&str], max_time: &str) -> Vec<[f64; 5]> {
-    let dir = crate::cli::tempdir();
-    let (file, trace) = (dir.join("s.skill"), dir.join("t.csv"));
-    std::fs::write(&file, skill).unwrap();
-    let mut args = vec![
-        "run",
-        file.to_str().unwrap(),
-        "--world",
-        "worlds/piston.yaml",
-        "--runtime",
-        runtime,
-        "--max-time",
-        max_time,
-        "--trace",
-        trace.to_str().unwrap(),
-        "--set",
-        "start_offset=0",
-    ];
-    for s in sets {
-        args.extend_from_slice(&["--set", s]);
-    }
-    let r = ebt(&args);
-    assert_ne!(r.code, 2, "{}", r.stderr);
-    let text = std::fs::read_to_string(&trace).unwrap();
-    text.lines()
-        .skip(1)
-        .map(|l| {
-            let f: Vec<f64> = l.split(',').take(11).map(|x| x.parse().unwrap()).collect();
-            [f[0], f[1], f[2], f[3], f[10]]
-        })
+    let sets: Vec<&str> = ["start_offset=0"].iter().chain(sets).copied().collect();
+    crate::one_model::traced(skill, "worlds/piston.yaml", runtime, &sets, max_time)
+        .iter()
+        .map(|r| [r.t, r.x[0], r.x[1], r.x[2], r.force])
         .collect()
 }
 
