@@ -14,6 +14,9 @@ ebt sweep skills/insert_a.skill --world worlds/piston.yaml --vary misalignment=0
 ebt sweep skills/insert_b.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 20 --seed 1 --format json > docs/data/table2_b.json
 ebt sweep skills/insert_c.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 20 --seed 1 --format json > docs/data/table2_c.json
 
+# Experiment C with the paper's CheckCollision read literally (the offset alone).
+ebt sweep skills/insert_c_literal.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 20 --seed 1 --format json > docs/data/table2_c_literal.json
+
 # Table II with the gripper starting above the believed axis: no arm motion to swing the rod.
 ebt sweep skills/insert_a.skill --world worlds/piston.yaml --set start_offset=0 --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 20 --seed 1 --format json > docs/data/table2_still_a.json
 ebt sweep skills/insert_b.skill --world worlds/piston.yaml --set start_offset=0 --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 20 --seed 1 --format json > docs/data/table2_still_b.json
