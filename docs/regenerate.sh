@@ -28,6 +28,11 @@ ebt sweep skills/insert_b.skill --world worlds/piston.yaml --vary start_offset=0
 ebt sweep skills/insert_c.skill --world worlds/piston.yaml --vary start_offset=0..10cm --bins 0,1cm,2cm,3cm,4cm,5cm,6cm,8cm,10cm --trials 20 --seed 1 --format json > docs/data/offset_c.json
 ebt curve docs/data/offset_a.json docs/data/offset_b.json docs/data/offset_c.json --title "Start offset sweep: success over the gripper's start offset (m), misalignment 0-2 mm" -o docs/plots/offset_curve.svg
 
+# Shake's search radius against the lateral stiffness: B and C at 3.5 mm, the gripper over the axis.
+ebt sweep skills/insert_b.skill --world worlds/piston.yaml --set start_offset=0 --set misalignment=3.5mm --vary lateral_stiffness=500..5000 --bins 500,1000,2000,3000,4000,5000 --trials 20 --seed 1 --format json > docs/data/stiffness_b.json
+ebt sweep skills/insert_c.skill --world worlds/piston.yaml --set start_offset=0 --set misalignment=3.5mm --vary lateral_stiffness=500..5000 --bins 500,1000,2000,3000,4000,5000 --trials 20 --seed 1 --format json > docs/data/stiffness_c.json
+ebt curve docs/data/stiffness_b.json docs/data/stiffness_c.json --title "Lateral stiffness sweep: success at 3.5 mm misalignment over k (N/m), gripper over the axis" -o docs/plots/stiffness_curve.svg
+
 # Success over misalignment at 0.25 mm resolution, default world.
 ebt sweep skills/insert_a.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins 0,0.25mm,0.5mm,0.75mm,1mm,1.25mm,1.5mm,1.75mm,2mm,2.5mm,3mm,3.5mm,4mm,4.5mm,5mm --trials 20 --seed 1 --format json > docs/data/fine_a.json
 ebt sweep skills/insert_b.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins 0,0.25mm,0.5mm,0.75mm,1mm,1.25mm,1.5mm,1.75mm,2mm,2.5mm,3mm,3.5mm,4mm,4.5mm,5mm --trials 20 --seed 1 --format json > docs/data/fine_b.json

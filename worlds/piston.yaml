@@ -15,7 +15,7 @@ robot:
   a_max: 100 m/s^2           # F_max = m a_max / 2 = 100 N, above Push's 80 N plus Shake's 10 N
   omega_max: 1.5
   alpha_max: 1000            # b_rot = I alpha_max / (2 omega_max) = 166.7 N m s/rad
-  stiffness: [1000, 1000, 1000]           # N/m; k_lat sets Shake's search radius (about 4.5 mm)
+  stiffness: [lateral_stiffness, lateral_stiffness, 1000]   # N/m; k_lat sets Shake's search radius (about 4.5 mm)
   angular_stiffness: [2000, 2000, 2000]   # N m/rad: a wrist that keeps the piston upright
   tick_rate: 20 Hz
   controller_rate: 1000 Hz
@@ -26,6 +26,7 @@ robot:
 values:
   start_offset: 5 cm         # the gripper starts this far off the believed axis (Fig. 8a: aligning first)
   swing: 0 rad               # an initial swing of the rod; at rest by default: the arm's motion swings it
+  lateral_stiffness: 1000 N/m   # the gripper's x-y impedance (a KUKA iiwa allows 0-5000 N/m)
 
 random:                      # drawn from the run's --seed, or each trial's seed
   misalignment: { uniform: [0 mm, 2 mm] }       # --set or --vary fix it
