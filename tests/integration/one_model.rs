@@ -2,7 +2,7 @@
 //! effector alone) the rapier runtime must move as `m dv/dt = F_c - b v` says, as the
 //! free runtime does; each test runs the same tree in both and checks the closed form.
 
-use crate::binary::ebt;
+use crate::binary::{ebt, ebt_json};
 use crate::cli::tempdir;
 
 const RUNTIMES: [&str; 2] = ["free", "rapier"];
@@ -201,7 +201,7 @@ fn with_v_max_near_zero_nothing_moves() {
     }
     // The insertion on the block world: it cannot even start.
     for runtime in RUNTIMES {
-        let r = ebt(&[
+        let (code, doc) = ebt_json(&[
             "run",
             "skills/insert.skill",
             "--world",
@@ -215,8 +215,7 @@ fn with_v_max_near_zero_nothing_moves() {
             "--format",
             "json",
         ]);
-        assert_eq!(r.code, 1, "{runtime}: {}", r.stdout);
-        let doc: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+        assert_eq!(code, 1, "{runtime}: {doc}");
         let z = doc["final_position"][2].as_f64().unwrap();
         assert!((z - 0.5).abs() < 1e-6, "{runtime}: z = {z}");
     }

@@ -101,16 +101,11 @@ fn one_bin_of_every_published_sweep_replays() {
     assert!(n >= 7, "{n} sweeps replayed");
 }
 
-/// The 95 % Wilson score interval of `k` successes in `n` trials, in whole percent.
+/// The 95 % Wilson score interval of `k` successes in `n` trials (the one the plots
+/// draw, `ebt_report::wilson`), in whole percent.
 pub(crate) fn wilson(k: u64, n: u64) -> (u64, u64) {
-    let (k, n, z) = (k as f64, n as f64, 1.959_964f64);
-    let p = k / n;
-    let centre = (p + z * z / (2.0 * n)) / (1.0 + z * z / n);
-    let half = z / (1.0 + z * z / n) * (p * (1.0 - p) / n + z * z / (4.0 * n * n)).sqrt();
-    (
-        ((centre - half).max(0.0) * 100.0).round() as u64,
-        ((centre + half).min(1.0) * 100.0).round() as u64,
-    )
+    let (lo, hi) = ebt_report::wilson(k as usize, n as usize);
+    ((lo * 100.0).round() as u64, (hi * 100.0).round() as u64)
 }
 
 /// A table cell `k/n (r %, lo-hi %)`.

@@ -97,15 +97,11 @@ impl Validator<'_> {
                 Vector3::zeros(),
             );
             if let Some(off) = &o.offset {
-                let d = self.num(
+                position += self.polar(
                     &off.distance,
-                    Dim::LENGTH,
-                    &format!("{name}.offset.distance"),
+                    off.direction.as_ref(),
+                    &format!("{name}.offset"),
                 );
-                let a = off.direction.as_ref().map_or(0.0, |a| {
-                    self.num(a, Dim::ANGLE, &format!("{name}.offset.direction"))
-                });
-                position += Vector3::new(d * a.cos(), d * a.sin(), 0.0);
             }
             let rpy = self.vec3(
                 &o.orientation,
@@ -133,11 +129,7 @@ impl Validator<'_> {
             if let Some(e) = &o.error
                 && let Some(d) = &e.distance
             {
-                let d = self.num(d, Dim::LENGTH, &format!("{name}.error.distance"));
-                let a = e.direction.as_ref().map_or(0.0, |a| {
-                    self.num(a, Dim::ANGLE, &format!("{name}.error.direction"))
-                });
-                err_p += Vector3::new(d * a.cos(), d * a.sin(), 0.0);
+                err_p += self.polar(d, e.direction.as_ref(), &format!("{name}.error"));
             }
             let body = o.body.as_ref().map(|b| {
                 let body = self.body(name, &b.value);

@@ -25,6 +25,21 @@ impl Validator<'_> {
         self.diags.push(d);
     }
 
+    /// An x-y offset in polar form: `distance` along `direction` (an angle from x,
+    /// 0 when absent); `what` names the key in diagnostics (`block.error`).
+    pub(super) fn polar(
+        &mut self,
+        distance: &Num,
+        direction: Option<&Num>,
+        what: &str,
+    ) -> Vector3<f64> {
+        let d = self.num(distance, Dim::LENGTH, &format!("{what}.distance"));
+        let a = direction.map_or(0.0, |a| {
+            self.num(a, Dim::ANGLE, &format!("{what}.direction"))
+        });
+        Vector3::new(d * a.cos(), d * a.sin(), 0.0)
+    }
+
     /// A number of the given dimension; a bare number is SI.
     pub(super) fn num(&mut self, n: &Num, dim: Dim, what: &str) -> f64 {
         let named = match &n.value {
