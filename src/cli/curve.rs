@@ -2,13 +2,12 @@
 
 use std::path::{Path, PathBuf};
 
-use ebt_sim::SweepResult;
-
 use super::error::{Error, Exit, Outcome};
+use super::load::read_sweep;
 
 #[derive(clap::Args, Debug)]
 pub(crate) struct CurveArgs {
-    /// Sweep results, one curve each.
+    /// Sweep results over one key, one curve each; every one must vary the same key.
     #[arg(required = true)]
     sweeps: Vec<PathBuf>,
     /// The SVG to write.
@@ -19,41 +18,27 @@ pub(crate) struct CurveArgs {
     title: String,
 }
 
-/// Reads a sweep result back with the types `ebt sweep` wrote it with.
-fn read(path: &Path, limit: u64) -> Result<SweepResult, Error> {
-    let bad =
-        |why: String| Error::invalid(format!("`{}` is not a sweep result: {why}", path.display()));
-    let bytes = ebt_lang::read_file(path, limit).map_err(|e| bad(e.to_string()))?;
-    let sweep: SweepResult = serde_json::from_slice(&bytes)
-        .map_err(|e| bad(format!("{e} (write it with `ebt sweep --format json`)")))?;
-    if sweep.bins.is_empty() {
-        return Err(bad("it has no bins".into()));
-    }
-    if let Some(b) = sweep
-        .bins
-        .iter()
-        .find(|b| !(b.from.is_finite() && b.to.is_finite()))
-    {
-        return Err(bad(format!(
-            "a bin's edges are not finite: {} .. {}",
-            b.from, b.to
-        )));
-    }
-    Ok(sweep)
-}
-
 pub(crate) fn run(a: &CurveArgs, limit: u64) -> Outcome {
-    let mut curves = Vec::new();
+    let mut curves: Vec<ebt_report::Curve> = Vec::new();
     for path in &a.sweeps {
-        let sweep = read(path, limit)?;
+        let sweep = read_sweep(path, limit)?;
+        if sweep.keys.len() != 1 {
+            return Err(Error::invalid(format!(
+                "`{}` is a grid over {} keys ({}): draw it with `ebt map`",
+                path.display(),
+                sweep.keys.len(),
+                sweep.keys.join(", ")
+            )));
+        }
         let bins = sweep
-            .bins
+            .cells
             .iter()
             .map(|b| {
                 let trials = b.trials.max(1) as f64;
+                let [from, to] = b.bounds[0];
                 ebt_report::CurveBin {
-                    from: b.from,
-                    to: b.to,
+                    from,
+                    to,
                     rate: b.successes as f64 / trials,
                     interval: ebt_report::wilson(b.successes, b.trials),
                     contacts: b
@@ -68,11 +53,20 @@ pub(crate) fn run(a: &CurveArgs, limit: u64) -> Outcome {
             Some(stem) => stem.to_string_lossy().into_owned(),
             None => path.display().to_string(),
         };
-        let key = if sweep.key.is_empty() {
-            "value".to_string()
-        } else {
-            sweep.key
+        let key = match sweep.keys[0].as_str() {
+            "" => "value".to_string(),
+            k => k.to_string(),
         };
+        if let Some(first) = curves.first()
+            && first.key != key
+        {
+            return Err(Error::invalid(format!(
+                "`{}` varies `{key}`, but `{}` varies `{}`: one axis draws one key",
+                path.display(),
+                a.sweeps[0].display(),
+                first.key
+            )));
+        }
         curves.push(ebt_report::Curve { label, key, bins });
     }
     ebt_report::curves(&a.out, &a.title, &curves)

@@ -72,3 +72,25 @@ pub(crate) fn build_exec(
         )
     })
 }
+
+/// Reads a sweep result back with the types `ebt sweep` wrote it with: at least one
+/// cell, every bin's edges finite.
+pub(crate) fn read_sweep(path: &Path, limit: u64) -> Result<ebt_sim::SweepResult, Error> {
+    let bad =
+        |why: String| Error::invalid(format!("`{}` is not a sweep result: {why}", path.display()));
+    let bytes = ebt_lang::read_file(path, limit).map_err(|e| bad(e.to_string()))?;
+    let sweep: ebt_sim::SweepResult = serde_json::from_slice(&bytes)
+        .map_err(|e| bad(format!("{e} (write it with `ebt sweep --format json`)")))?;
+    if sweep.cells.is_empty() {
+        return Err(bad("it has no bins".into()));
+    }
+    if let Some([from, to]) = sweep
+        .cells
+        .iter()
+        .flat_map(|c| c.bounds.iter())
+        .find(|[from, to]| !(from.is_finite() && to.is_finite()))
+    {
+        return Err(bad(format!("a bin's edges are not finite: {from} .. {to}")));
+    }
+    Ok(sweep)
+}

@@ -12,10 +12,13 @@ mod curve;
 mod enumerate;
 mod error;
 mod load;
+mod map;
 mod merge;
 mod run;
 mod sweep;
+mod sweep_table;
 mod tree;
+mod vary;
 
 use std::ffi::OsString;
 
@@ -46,7 +49,7 @@ enum Command {
     Run(run::RunArgs),
     /// Every motion combination the tree can produce, with merged configuration, overlaps and safety.
     Enumerate(enumerate::EnumerateArgs),
-    /// Monte-Carlo: run the tree many times with a world value drawn per trial; success rates per bin.
+    /// Monte-Carlo: run the tree many times with world values drawn per trial; success rates per bin (per cell of a grid over several keys).
     Sweep(sweep::SweepArgs),
     /// Draw the tree of a skill file (the paper's Fig. 6 as text or Graphviz).
     Tree(tree::TreeArgs),
@@ -54,6 +57,8 @@ enum Command {
     Merge(merge::MergeArgs),
     /// Draw the success rates of sweeps (`ebt sweep --format json` outputs) as curves in an SVG.
     Curve(curve::CurveArgs),
+    /// Draw a sweep over two keys (`ebt sweep --vary A=.. --vary B=..`) as a heat map of the success rate in an SVG.
+    Map(map::MapArgs),
 }
 
 impl Command {
@@ -64,7 +69,9 @@ impl Command {
             Command::Run(a) => a.format,
             Command::Enumerate(a) => a.format,
             Command::Sweep(a) => a.format,
-            Command::Tree(_) | Command::Curve(_) | Command::Merge(_) => return false,
+            Command::Tree(_) | Command::Curve(_) | Command::Map(_) | Command::Merge(_) => {
+                return false;
+            }
         };
         format == OutputFormat::Json
     }
@@ -95,6 +102,7 @@ pub(crate) fn main(args: impl IntoIterator<Item = impl Into<OsString> + Clone>) 
         Command::Sweep(a) => sweep::run(&a, limit),
         Command::Tree(a) => tree::run(&a, limit),
         Command::Curve(a) => curve::run(&a, limit),
+        Command::Map(a) => map::run(&a, limit),
         Command::Merge(a) => merge::run(&a, limit),
     };
     exit_code(outcome, json)

@@ -1,4 +1,5 @@
-//! `ebt sweep FILE --world W --vary KEY=FROM..TO --bins EDGES`: Monte-Carlo success rates per bin.
+//! `ebt sweep FILE --world W --vary KEY=FROM..TO --bins EDGES`: Monte-Carlo success
+//! rates per bin, or per cell of a grid when `--vary` is given for several keys.
 
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -17,13 +18,15 @@ pub(crate) struct SweepArgs {
     /// The world file (YAML) every trial starts from.
     #[arg(long, value_name = "WORLD")]
     world: PathBuf,
-    /// The world value to vary and its range: `block.error.position.x=0..5mm`.
-    #[arg(long, value_name = "KEY=FROM..TO")]
-    vary: String,
-    /// Bin edges within the range, comma-separated: `0,1mm,2mm,5mm`.
-    #[arg(long, value_name = "EDGES")]
-    bins: String,
-    /// Trials per bin.
+    /// A world value to vary and its range: `block.error.position.x=0..5mm`. Give it
+    /// once per key for a grid over several keys.
+    #[arg(long, value_name = "KEY=FROM..TO", required = true)]
+    vary: Vec<String>,
+    /// Bin edges within the range, comma-separated: `0,1mm,2mm,5mm`; with several
+    /// `--vary`, once per key as `KEY=EDGES`.
+    #[arg(long, value_name = "[KEY=]EDGES", required = true)]
+    bins: Vec<String>,
+    /// Trials per bin (per cell of a grid).
     #[arg(long, value_name = "N", default_value_t = 20)]
     trials: usize,
     /// Seed of the sweep: every trial's value and world seed derive from it.
@@ -66,63 +69,14 @@ pub(crate) struct SweepArgs {
     /// there as the time-out it would become (docs/cli.md).
     #[arg(long)]
     no_early_end: bool,
-    /// Run only bin N (from 0) with the seeds its trials have in the whole sweep; the
-    /// other bins report no trials. Re-checks one bin of a published result.
-    #[arg(long, value_name = "N")]
+    /// Run only bin N (from 0; in a grid, cell N, the first key's bins varying slowest)
+    /// with the seeds its trials have in the whole sweep; the others report no trials.
+    /// Re-checks one bin of a published result.
+    #[arg(long, value_name = "N", alias = "only-cell")]
     only_bin: Option<usize>,
     /// How results are printed on stdout: for people, or one JSON document.
     #[arg(long, value_enum, default_value_t = OutputFormat::Human)]
     pub(crate) format: OutputFormat,
-}
-
-/// The varied key, its range and the bin edges, from `--vary` and `--bins`.
-fn bins(a: &SweepArgs) -> Result<(&str, Vec<f64>), Error> {
-    let usage = || Error::invalid(format!("--vary takes KEY=FROM..TO, not `{}`", a.vary));
-    let (key, range) = a.vary.split_once('=').ok_or_else(usage)?;
-    let (from, to) = range.split_once("..").ok_or_else(usage)?;
-    let ((from, d1), (to, d2)) = match (
-        ebt_world::parse_quantity(from),
-        ebt_world::parse_quantity(to),
-    ) {
-        (Ok(f), Ok(t)) if f.0 < t.0 => (f, t),
-        _ => {
-            return Err(Error::invalid(format!(
-                "--vary: `{range}` is not a range FROM..TO with FROM < TO"
-            )));
-        }
-    };
-    let range_dim = d1.or(d2);
-    let mut edges = Vec::new();
-    for text in a.bins.split(',') {
-        let Ok((edge, dim)) = ebt_world::parse_quantity(text) else {
-            edges.clear();
-            break;
-        };
-        if let (Some(d), Some(r)) = (dim, range_dim)
-            && d != r
-        {
-            return Err(Error::invalid(format!(
-                "--bins: `{}` is {}, but the range `{range}` is {}",
-                text.trim(),
-                d.describe(),
-                r.describe()
-            )));
-        }
-        edges.push(edge);
-    }
-    if edges.len() < 2 || edges.windows(2).any(|w| w[0] >= w[1]) {
-        return Err(Error::invalid(format!(
-            "--bins takes at least two increasing edges, not `{}`",
-            a.bins
-        )));
-    }
-    if edges[0] < from - 1e-12 || edges[edges.len() - 1] > to + 1e-12 {
-        return Err(Error::invalid(format!(
-            "--bins {} lie outside the range {from}..{to}",
-            a.bins
-        )));
-    }
-    Ok((key, edges))
 }
 
 /// The shard to run, from `--shard` and, for `auto`, the scheduler's environment.
@@ -180,18 +134,19 @@ fn shard(a: &SweepArgs) -> Result<Option<Shard>, Error> {
 }
 
 pub(crate) fn run(a: &SweepArgs, limit: u64) -> Outcome {
-    let (key, edges) = bins(a)?;
+    let axes = super::vary::axes(&a.vary, &a.bins)?;
+    let cells = ebt_sim::cell_count(&axes);
     let shard = shard(a)?;
     if a.trials == 0 {
         return Err(Error::invalid("--trials must be at least 1"));
     }
     if let Some(b) = a.only_bin
-        && b + 1 >= edges.len()
+        && b >= cells
     {
+        let what = if axes.len() == 1 { "bin" } else { "cell" };
         return Err(Error::invalid(format!(
-            "--only-bin {b} names no bin: the {} bins are 0 to {}",
-            edges.len() - 1,
-            edges.len() - 2
+            "--only-bin {b} names no {what}: the {cells} {what}s are 0 to {}",
+            cells - 1
         )));
     }
     if a.only_bin.is_some() && shard.is_some() {
@@ -208,21 +163,24 @@ pub(crate) fn run(a: &SweepArgs, limit: u64) -> Outcome {
         world_text: &text,
         world_file: file,
         sets: &a.sets,
-        key,
-        edges: &edges,
+        axes: &axes,
         trials: a.trials,
         seed: a.seed,
         runtime: a.runtime,
         shard,
         max_time: a.max_time,
         early_end: !a.no_early_end,
-        only_bin: a.only_bin,
+        only_cell: a.only_bin,
     };
     if let Err(mut d) = ebt_sim::template(&plan) {
-        // The varied key is applied as a `--set`; say it is `--vary`'s.
-        let as_set = format!("cannot apply `--set {key}={}`", edges[0]);
-        for x in d.iter_mut().filter(|x| x.code == ebt_lang::Code::BadSet) {
-            x.message = x.message.replacen(&as_set, &format!("--vary {key}"), 1);
+        // The varied keys are applied as `--set`s; say they are `--vary`'s.
+        for axis in &axes {
+            let as_set = format!("cannot apply `--set {}={}`", axis.key, axis.edges[0]);
+            for x in d.iter_mut().filter(|x| x.code == ebt_lang::Code::BadSet) {
+                x.message = x
+                    .message
+                    .replacen(&as_set, &format!("--vary {}", axis.key), 1);
+            }
         }
         checked.diags = d;
         return Err(Error::diagnosed(&checked, None));
@@ -233,7 +191,7 @@ pub(crate) fn run(a: &SweepArgs, limit: u64) -> Outcome {
         .map_or(1, std::num::NonZero::get);
     let total = shard
         .unwrap_or(Shard::WHOLE)
-        .len((edges.len() as u64 - 1).saturating_mul(a.trials as u64));
+        .len((cells as u64).saturating_mul(a.trials as u64));
     let bar = if std::io::stderr().is_terminal() {
         indicatif::ProgressBar::new(total)
     } else {
@@ -247,12 +205,12 @@ pub(crate) fn run(a: &SweepArgs, limit: u64) -> Outcome {
     let world_hash =
         ebt_sim::content_hash(std::iter::once(&*text).chain(a.sets.iter().map(String::as_str)));
     let result = |progress: &ebt_sim::Progress| SweepResult {
-        key: key.to_string(),
+        keys: axes.iter().map(|x| x.key.clone()).collect(),
         file: a.file.display().to_string(),
         world: a.world.display().to_string(),
         seed: a.seed,
         trials: a.trials,
-        bins: progress.bins.clone(),
+        cells: progress.cells.clone(),
         shard: shard.map(|shard| {
             ebt_sim::shard_info(shard, file_hash.clone(), world_hash.clone(), &progress.done)
         }),
@@ -261,7 +219,7 @@ pub(crate) fn run(a: &SweepArgs, limit: u64) -> Outcome {
         (None, _) => None,
         (Some(path), Some(shard)) => {
             let this = result(&ebt_sim::Progress {
-                bins: Vec::new(),
+                cells: Vec::new(),
                 done: ebt_sim::Done::default(),
             });
             let mine = ebt_sim::shard_info(
@@ -270,7 +228,7 @@ pub(crate) fn run(a: &SweepArgs, limit: u64) -> Outcome {
                 world_hash.clone(),
                 &ebt_sim::Done::default(),
             );
-            Some(checkpoint(path, limit, &this, &mine, &edges)?)
+            Some(checkpoint(path, limit, &this, &mine, &axes)?)
         }
         (Some(_), None) => {
             return Err(Error::invalid(
@@ -304,48 +262,19 @@ pub(crate) fn run(a: &SweepArgs, limit: u64) -> Outcome {
         write_json(path, &result(&progress))
             .map_err(|e| Error::invalid(format!("cannot write `{}`: {e}", path.display())))?;
     }
-    let bins = &progress.bins;
     match a.format {
         OutputFormat::Human => {
             let part =
                 shard.map_or_else(String::new, |s| format!(" (shard {}/{})", s.index, s.count));
-            outln!(
-                "{key}: {} trials per bin{part}, seed {}, {jobs} jobs, {wall:.1} s",
+            let keys: Vec<&str> = axes.iter().map(|x| x.key.as_str()).collect();
+            let per = if axes.len() == 1 { "bin" } else { "cell" };
+            let title = format!(
+                "{}: {} trials per {per}{part}, seed {}, {jobs} jobs, {wall:.1} s",
+                keys.join(" x "),
                 a.trials,
                 a.seed
             );
-            let names: Vec<&str> = bins
-                .first()
-                .map(|b| b.contacts.keys().map(String::as_str).collect())
-                .unwrap_or_default();
-            let mut head = format!(
-                "{:>12} {:>12} {:>7} {:>10} {:>6} {:>9}",
-                "from", "to", "trials", "successes", "rate", "timeouts"
-            );
-            for n in &names {
-                head.push_str(&format!(" {n:>w$}", w = n.len().max(12)));
-            }
-            outln!("{head}");
-            for b in bins {
-                let mut line = format!(
-                    "{:>12} {:>12} {:>7} {:>10} {:>5.0}% {:>9}",
-                    format!("{}", b.from),
-                    format!("{}", b.to),
-                    b.trials,
-                    b.successes,
-                    100.0 * b.successes as f64 / b.trials as f64,
-                    b.timeouts
-                );
-                for (n, c) in names.iter().zip(b.contacts.values()) {
-                    line.push_str(&format!(" {:>w$}", c.trials, w = n.len().max(12)));
-                }
-                outln!("{line}");
-            }
-            if !names.is_empty() {
-                outln!(
-                    "(contact columns: trials in which the pair touched; `--format json` adds how many of those succeeded)"
-                );
-            }
+            super::sweep_table::print(&result(&progress), &title);
         }
         OutputFormat::Json if out.is_none() => print_json(&result(&progress), false),
         OutputFormat::Json => {}
@@ -368,7 +297,7 @@ fn checkpoint(
     limit: u64,
     this: &SweepResult,
     mine: &ebt_sim::ShardInfo,
-    edges: &[f64],
+    axes: &[ebt_sim::Axis],
 ) -> Result<ebt_sim::Progress, Error> {
     let name = path.display();
     let bad = |why: String| Error::invalid(format!("cannot resume from `{name}`: {why}"));
@@ -381,27 +310,29 @@ fn checkpoint(
         && info.count == mine.count
         && info.file_hash == mine.file_hash
         && info.world_hash == mine.world_hash
-        && part.key == this.key
+        && part.keys == this.keys
         && part.seed == this.seed
         && part.trials == this.trials
-        && part.bins.len() + 1 == edges.len()
         && part
-            .bins
+            .cells
             .iter()
-            .zip(edges.windows(2))
-            .all(|(b, w)| b.from == w[0] && b.to == w[1])
+            .map(|c| &c.bounds)
+            .eq(ebt_sim::cell_bounds(axes).iter())
         && part.file == this.file
         && part.world == this.world;
     if !same {
         return Err(bad(format!(
-            "it is a checkpoint of another sweep or shard (shard {}/{}, seed {}, key `{}`)",
-            info.index, info.count, part.seed, part.key
+            "it is a checkpoint of another sweep or shard (shard {}/{}, seed {}, keys `{}`)",
+            info.index,
+            info.count,
+            part.seed,
+            part.keys.join("`, `")
         )));
     }
     let done = ebt_sim::Done::from_ranges(info.done.clone())
         .ok_or_else(|| bad("its `done` ranges overlap".into()))?;
     Ok(ebt_sim::Progress {
-        bins: part.bins,
+        cells: part.cells,
         done,
     })
 }

@@ -10,6 +10,7 @@ mod enumerate;
 mod fig6;
 mod files_and_pipes;
 mod grammar;
+mod grid;
 mod layering;
 mod one_model;
 mod physics;

@@ -5,9 +5,9 @@
 //! |---|---|
 //! | runtimes | the [`Runtime`] trait, [`Free`], [`Rapier`]; [`RuntimeKind`] picks one by name; [`SceneError`] |
 //! | one run | [`run`]: ticks, controller steps, the goal → [`Report`] with its [`Outcome`]; each tick a [`Row`] |
-//! | for tools | [`RunSummary`], [`SweepResult`] (`--format json`; `curve` reads the latter back) |
+//! | for tools | [`RunSummary`], [`SweepResult`] (`--format json`; `curve`, `map` and `merge` read the latter back) |
 //! | many processes | a [`Shard`] of a sweep, [`merge`] of the shards' results ([`MergeError`]), [`content_hash`] |
-//! | many runs | [`sweep`] over a [`Plan`] → [`BinResult`]s with their [`FailureResult`]s; [`trial_seed`]; [`template`] |
+//! | many runs | [`sweep`] over a [`Plan`] of one or more [`Axis`] → [`CellResult`]s with their [`FailureResult`]s; [`trial_seed`]; [`template`] |
 
 mod done;
 mod reports;
@@ -15,14 +15,18 @@ mod run;
 mod runtime;
 mod shard;
 mod sweep;
+mod sweep_json;
+mod sweep_result;
 mod tally;
 
 pub use done::Done;
-pub use reports::{
-    BinResult, ContactCount, FailureResult, GoalSummary, RunSummary, ShardInfo, SweepResult,
-};
+pub use reports::{GoalSummary, RunSummary};
 pub use run::{Outcome, Report, Row, run};
 pub use runtime::{Free, Rapier, Runtime, RuntimeKind, SceneError, Sensing};
 pub use shard::{MergeError, Shard, content_hash, merge, shard_info};
-pub use sweep::{Checkpoints, Plan, Progress, SweepError, sweep, template, trial_seed};
+pub use sweep::{
+    Axis, Checkpoints, Plan, Progress, SweepError, cell_bounds, cell_count, sweep, template,
+    trial_seed,
+};
+pub use sweep_result::{CellResult, ContactCount, FailureResult, ShardInfo, SweepResult};
 pub use tally::FAILURES_KEPT;

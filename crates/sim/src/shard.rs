@@ -5,7 +5,7 @@
 use std::fmt;
 
 use crate::done::Done;
-use crate::reports::{ShardInfo, SweepResult};
+use crate::sweep_result::{CellResult, ShardInfo, SweepResult};
 use crate::tally::cap_final;
 
 /// One shard of a sweep.
@@ -145,19 +145,11 @@ pub fn merge(parts: &[(String, SweepResult)]) -> Result<SweepResult, MergeError>
     };
     let lead = info(first_name, first)?;
     let mut seen: Vec<Option<&String>> = vec![None; lead.count as usize];
-    let mut bins = first.bins.clone();
-    for b in &mut bins {
-        *b = crate::reports::BinResult {
-            trials: 0,
-            successes: 0,
-            timeouts: 0,
-            at_rest: 0,
-            contacts: Default::default(),
-            failures: Vec::new(),
-            failures_omitted: 0,
-            ..b.clone()
-        };
-    }
+    let mut bins: Vec<CellResult> = first
+        .cells
+        .iter()
+        .map(|c| CellResult::empty(c.bounds.clone()))
+        .collect();
     for (name, r) in parts {
         let s = info(name, r)?;
         if s.index >= s.count {
@@ -176,16 +168,16 @@ pub fn merge(parts: &[(String, SweepResult)]) -> Result<SweepResult, MergeError>
                 "world",
                 s.world_hash != lead.world_hash || r.world != first.world,
             ),
-            ("varied key", r.key != first.key),
+            ("varied keys", r.keys != first.keys),
             ("seed", r.seed != first.seed),
-            ("trials per bin", r.trials != first.trials),
+            ("trials per cell", r.trials != first.trials),
             (
                 "bins",
-                r.bins.len() != first.bins.len()
-                    || r.bins
+                r.cells.len() != first.cells.len()
+                    || r.cells
                         .iter()
-                        .zip(&first.bins)
-                        .any(|(a, b)| a.from != b.from || a.to != b.to),
+                        .zip(&first.cells)
+                        .any(|(a, b)| a.bounds != b.bounds),
             ),
         ];
         if let Some((field, _)) = differs.iter().find(|(_, d)| *d) {
@@ -198,7 +190,7 @@ pub fn merge(parts: &[(String, SweepResult)]) -> Result<SweepResult, MergeError>
             index: s.index,
             count: s.count,
         }
-        .len((r.bins.len() as u64).saturating_mul(r.trials as u64));
+        .len((r.cells.len() as u64).saturating_mul(r.trials as u64));
         let done = Done::from_ranges(s.done.clone()).map_or(0, |d| d.len());
         if done != of || (of > 0 && s.done != [[0, of]]) {
             return Err(MergeError::Incomplete {
@@ -217,7 +209,7 @@ pub fn merge(parts: &[(String, SweepResult)]) -> Result<SweepResult, MergeError>
             }
             slot => *slot = Some(name),
         }
-        for (a, b) in bins.iter_mut().zip(&r.bins) {
+        for (a, b) in bins.iter_mut().zip(&r.cells) {
             a.trials += b.trials;
             a.successes += b.successes;
             a.timeouts += b.timeouts;
@@ -245,12 +237,12 @@ pub fn merge(parts: &[(String, SweepResult)]) -> Result<SweepResult, MergeError>
         b.failures.iter_mut().for_each(|f| f.trial = None);
     }
     Ok(SweepResult {
-        key: first.key.clone(),
+        keys: first.keys.clone(),
         file: first.file.clone(),
         world: first.world.clone(),
         seed: first.seed,
         trials: first.trials,
-        bins,
+        cells: bins,
         shard: None,
     })
 }

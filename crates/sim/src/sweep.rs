@@ -1,5 +1,5 @@
-//! Monte-Carlo sweeps: many runs of one tree with a world value drawn per trial,
-//! in parallel, counted per bin. The result depends only on the inputs and the
+//! Monte-Carlo sweeps: many runs of one tree with world values drawn per trial,
+//! in parallel, counted per cell (a bin of each varied key). The result depends only on the inputs and the
 //! seed: each trial's random numbers come from its own seed, derived from the
 //! sweep's seed and the trial's place, never from the order threads take them.
 
@@ -9,17 +9,62 @@ use std::time::{Duration, Instant};
 use rayon::prelude::*;
 
 use crate::done::Done;
-use crate::reports::BinResult;
 use crate::run;
 use crate::runtime::{RuntimeKind, SceneError};
 use crate::shard::Shard;
+use crate::sweep_result::CellResult;
 use crate::tally::{Tally, Trial};
 use ebt_exec::Executor;
 use ebt_lang::{Diagnostic, FileId};
 use ebt_lang::{Program, SkillId};
 use ebt_world::random::{splitmix, unit};
 
-/// What a sweep runs: one tree, one world file, a varied key over bins, a seed.
+/// A varied world key (as `--set` writes it) and its bin edges, increasing: bin i
+/// is [edges[i], edges[i+1]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Axis {
+    /// The world key.
+    pub key: String,
+    /// The bin edges.
+    pub edges: Vec<f64>,
+}
+
+impl Axis {
+    fn bins(&self) -> usize {
+        self.edges.len() - 1
+    }
+}
+
+/// The cells of a grid over `axes`, the first axis's bins varying slowest: each
+/// cell's bin index per axis.
+fn cell_bins(axes: &[Axis], mut cell: usize) -> Vec<usize> {
+    let mut bins = vec![0; axes.len()];
+    for (i, a) in axes.iter().enumerate().rev() {
+        bins[i] = cell % a.bins();
+        cell /= a.bins();
+    }
+    bins
+}
+
+/// How many cells a grid over `axes` has.
+pub fn cell_count(axes: &[Axis]) -> usize {
+    axes.iter().map(Axis::bins).product()
+}
+
+/// Each cell's bounds, one `[from, to)` per axis, in cell order.
+pub fn cell_bounds(axes: &[Axis]) -> Vec<Vec<[f64; 2]>> {
+    (0..cell_count(axes))
+        .map(|c| {
+            cell_bins(axes, c)
+                .iter()
+                .zip(axes)
+                .map(|(&b, a)| [a.edges[b], a.edges[b + 1]])
+                .collect()
+        })
+        .collect()
+}
+
+/// What a sweep runs: one tree, one world file, varied keys over bins, a seed.
 pub struct Plan<'a> {
     /// The checked program.
     pub program: &'a Program,
@@ -31,11 +76,9 @@ pub struct Plan<'a> {
     pub world_file: FileId,
     /// Fixed overrides, applied before the varied one.
     pub sets: &'a [String],
-    /// The varied world key (as `--set` writes it).
-    pub key: &'a str,
-    /// Bin edges, increasing: bin i is [edges[i], edges[i+1]).
-    pub edges: &'a [f64],
-    /// Trials per bin.
+    /// The varied keys: one, or several for a grid of cells.
+    pub axes: &'a [Axis],
+    /// Trials per cell.
     pub trials: usize,
     /// The sweep's seed: every trial's value and world seed derive from it.
     pub seed: u64,
@@ -48,9 +91,9 @@ pub struct Plan<'a> {
     pub max_time: Option<f64>,
     /// End a trial at a fixed point as the time-out it would become (see [`run`]).
     pub early_end: bool,
-    /// Run only this bin's trials (from 0), with the seeds they have in the whole
-    /// sweep: the other bins stay empty. Re-checks one bin of a published sweep.
-    pub only_bin: Option<usize>,
+    /// Run only this cell's trials (from 0), with the seeds they have in the whole
+    /// sweep: the other cells stay empty. Re-checks one cell of a published sweep.
+    pub only_cell: Option<usize>,
 }
 
 /// Why a sweep could not run its trials.
@@ -82,23 +125,47 @@ impl std::fmt::Display for SweepError {
 
 impl std::error::Error for SweepError {}
 
-/// The seed of trial `t` of bin `b`.
-pub fn trial_seed(seed: u64, b: usize, t: usize) -> u64 {
-    splitmix(splitmix(seed ^ splitmix(b as u64)) ^ t as u64)
+/// The seed of trial `t` of cell `c`.
+pub fn trial_seed(seed: u64, c: usize, t: usize) -> u64 {
+    splitmix(splitmix(seed ^ splitmix(c as u64)) ^ t as u64)
+}
+
+/// Where in `[0, 1)` axis `i`'s value of the trial with seed `seed` lies: axis 0
+/// draws from the seed itself (one-key sweeps keep their published values), the
+/// others each from a stream of their own.
+fn draw(seed: u64, i: usize) -> f64 {
+    if i == 0 {
+        unit(seed)
+    } else {
+        unit(splitmix(
+            seed ^ 0x9E37_79B9_7F4A_7C15u64.wrapping_mul(i as u64),
+        ))
+    }
+}
+
+/// The `--set` overrides a trial with these values adds to the fixed ones.
+fn with_values(plan: &Plan, values: &[f64]) -> Vec<String> {
+    let mut sets = plan.sets.to_vec();
+    for (a, v) in plan.axes.iter().zip(values) {
+        sets.push(format!("{}={v}", a.key));
+    }
+    sets
 }
 
 /// Builds the executor once, to find grounding problems before any trial runs.
 pub fn template(plan: &Plan) -> Result<Executor, Vec<Diagnostic>> {
-    let mut sets = plan.sets.to_vec();
-    sets.push(format!("{}={}", plan.key, plan.edges[0]));
-    let world = ebt_world::parse(plan.world_file, plan.world_text, &sets)?;
+    let firsts: Vec<f64> = plan.axes.iter().map(|a| a.edges[0]).collect();
+    let world = ebt_world::parse(
+        plan.world_file,
+        plan.world_text,
+        &with_values(plan, &firsts),
+    )?;
     ebt_exec::build(plan.program, plan.root, &world)
 }
 
-/// One trial: the world with the drawn value, a run, its outcome.
-fn trial(plan: &Plan, value: f64, seed: u64) -> Result<run::Report, SweepError> {
-    let mut sets = plan.sets.to_vec();
-    sets.push(format!("{}={value}", plan.key));
+/// One trial: the world with the drawn values, a run, its outcome.
+fn trial(plan: &Plan, values: &[f64], seed: u64) -> Result<run::Report, SweepError> {
+    let sets = with_values(plan, values);
     let world = ebt_world::parse_seeded(plan.world_file, plan.world_text, &sets, seed)
         .map_err(SweepError::world)?;
     // Each trial expands its own executor: it is cheap, and executors stay single-threaded.
@@ -115,12 +182,12 @@ fn trial(plan: &Plan, value: f64, seed: u64) -> Result<run::Report, SweepError> 
     ))
 }
 
-/// A sweep's state while it runs, and what a checkpoint holds: the bins counted so
+/// A sweep's state while it runs, and what a checkpoint holds: the cells counted so
 /// far (failures with their trial indices) and the shard-local trials done.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Progress {
-    /// The bins as counted so far.
-    pub bins: Vec<BinResult>,
+    /// The cells as counted so far.
+    pub cells: Vec<CellResult>,
     /// The trials counted.
     pub done: Done,
 }
@@ -135,7 +202,7 @@ pub struct Checkpoints<'a> {
 }
 
 /// Runs the trials of `plan.shard` on `jobs` threads, skipping those `resume` has
-/// done and counting on from its bins. `tick` is called once per finished trial,
+/// done and counting on from its cells. `tick` is called once per finished trial,
 /// `checkpoints.save` with the progress at most every `checkpoints.every`. The
 /// trials stream: memory holds the counts, the failures kept and the trials in
 /// flight, whatever the trial count.
@@ -152,11 +219,11 @@ pub fn sweep(
         .build()
         .map_err(SweepError::Threads)?;
     let per_bin = plan.trials as u64;
-    let total = (plan.edges.len() as u64 - 1).saturating_mul(per_bin);
+    let total = (cell_count(plan.axes) as u64).saturating_mul(per_bin);
     let shard = plan.shard.unwrap_or(Shard::WHOLE);
     let (tally, done) = match resume {
-        Some(p) => (Tally::resume(p.bins), p.done),
-        None => (Tally::new(plan.edges), Done::default()),
+        Some(p) => (Tally::resume(p.cells), p.done),
+        None => (Tally::new(cell_bounds(plan.axes)), Done::default()),
     };
     let skip = done.clone();
     let state = Mutex::new((tally, done, Instant::now()));
@@ -167,24 +234,31 @@ pub fn sweep(
             .with_max_len(1)
             .filter(|&j| !skip.contains(j as u64))
             .filter(|&j| {
-                plan.only_bin
-                    .is_none_or(|b| shard.nth(j as u64) / per_bin == b as u64)
+                plan.only_cell
+                    .is_none_or(|c| shard.nth(j as u64) / per_bin == c as u64)
             })
             .try_for_each(|j| {
                 let k = shard.nth(j as u64);
-                let (b, t) = ((k / per_bin) as usize, (k % per_bin) as usize);
-                let (lo, hi) = (plan.edges[b], plan.edges[b + 1]);
-                let seed = trial_seed(plan.seed, b, t);
-                let value = lo + (hi - lo) * unit(seed);
+                let (c, t) = ((k / per_bin) as usize, (k % per_bin) as usize);
+                let seed = trial_seed(plan.seed, c, t);
+                let values: Vec<f64> = cell_bins(plan.axes, c)
+                    .iter()
+                    .zip(plan.axes)
+                    .enumerate()
+                    .map(|(i, (&b, a))| {
+                        let (lo, hi) = (a.edges[b], a.edges[b + 1]);
+                        lo + (hi - lo) * draw(seed, i)
+                    })
+                    .collect();
                 // The world's own random values draw from a seed of their own.
                 let world_seed = splitmix(seed);
-                let report = trial(plan, value, world_seed)?;
+                let report = trial(plan, &values, world_seed)?;
                 let mut s = state.lock().unwrap_or_else(PoisonError::into_inner);
                 let (tally, done, saved) = &mut *s;
                 tally.add(&Trial {
                     index: k,
-                    bin: b,
-                    value,
+                    cell: c,
+                    values,
                     seed: world_seed,
                     report: &report,
                 });
@@ -194,7 +268,7 @@ pub fn sweep(
                 {
                     // Written under the lock: checkpoints reach the file in order.
                     (c.save)(&Progress {
-                        bins: tally.snapshot(),
+                        cells: tally.snapshot(),
                         done: done.clone(),
                     });
                     *saved = Instant::now();
@@ -206,7 +280,7 @@ pub fn sweep(
     })?;
     let (tally, done, _) = state.into_inner().unwrap_or_else(PoisonError::into_inner);
     Ok(Progress {
-        bins: tally.finish(plan.shard.is_some()),
+        cells: tally.finish(plan.shard.is_some()),
         done,
     })
 }
@@ -229,5 +303,45 @@ mod tests {
             }
         }
         assert!((sum / 10_000.0 - 0.5).abs() < 0.01);
+    }
+
+    #[test]
+    fn cells_run_through_the_last_axis_fastest() {
+        let axes = [
+            Axis {
+                key: "a".into(),
+                edges: vec![0.0, 1.0, 2.0],
+            },
+            Axis {
+                key: "b".into(),
+                edges: vec![0.0, 10.0, 20.0, 30.0],
+            },
+        ];
+        assert_eq!(cell_count(&axes), 6);
+        let bounds = cell_bounds(&axes);
+        assert_eq!(bounds[0], vec![[0.0, 1.0], [0.0, 10.0]]);
+        assert_eq!(bounds[2], vec![[0.0, 1.0], [20.0, 30.0]]);
+        assert_eq!(bounds[3], vec![[1.0, 2.0], [0.0, 10.0]]);
+        assert_eq!(bounds[5], vec![[1.0, 2.0], [20.0, 30.0]]);
+    }
+
+    #[test]
+    fn the_axes_draw_independent_values() {
+        // Correlated draws would sample a diagonal of the grid, not its cells.
+        let n = 20_000;
+        let (mut sxy, mut sx, mut sy) = (0.0, 0.0, 0.0);
+        for t in 0..n {
+            let s = trial_seed(3, 0, t);
+            let (x, y) = (draw(s, 0), draw(s, 1));
+            assert!((0.0..1.0).contains(&y));
+            sxy += x * y;
+            sx += x;
+            sy += y;
+        }
+        let n = n as f64;
+        let cov = sxy / n - (sx / n) * (sy / n);
+        // Uniform variance 1/12; independent draws give |corr| ~ 1/sqrt(n) = 0.007.
+        assert!((cov * 12.0).abs() < 0.03, "correlation {}", cov * 12.0);
+        assert!((sy / n - 0.5).abs() < 0.01);
     }
 }
