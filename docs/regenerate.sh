@@ -17,6 +17,14 @@ ebt sweep skills/insert_c.skill --world worlds/piston.yaml --vary misalignment=0
 # Experiment C with the paper's CheckCollision read literally (the offset alone).
 ebt sweep skills/insert_c_literal.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 20 --seed 1 --format json > docs/data/table2_c_literal.json
 
+# Eq. 5 read literally: the constant components of alive contributions sum (robot.constants=sum).
+ebt sweep skills/insert_c.skill --world worlds/piston.yaml --set robot.constants=sum --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 20 --seed 1 --format json > docs/data/table2_sum_c.json
+ebt sweep skills/insert_c_literal.skill --world worlds/piston.yaml --set robot.constants=sum --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 20 --seed 1 --format json > docs/data/table2_sum_c_literal.json
+
+# The paper's zones read literally: Shake within 4 cm of the target, CheckCollision beyond 8 cm.
+ebt sweep skills/insert_b.skill --world worlds/piston.yaml --set approach_zone.position.z=0.015 --set far_zone.position.z=0.48 --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 20 --seed 1 --format json > docs/data/table2_zones_b.json
+ebt sweep skills/insert_c.skill --world worlds/piston.yaml --set approach_zone.position.z=0.015 --set far_zone.position.z=0.48 --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 20 --seed 1 --format json > docs/data/table2_zones_c.json
+
 # Table II with the gripper starting above the believed axis: no arm motion to swing the rod.
 ebt sweep skills/insert_a.skill --world worlds/piston.yaml --set start_offset=0 --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 20 --seed 1 --format json > docs/data/table2_still_a.json
 ebt sweep skills/insert_b.skill --world worlds/piston.yaml --set start_offset=0 --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 20 --seed 1 --format json > docs/data/table2_still_b.json

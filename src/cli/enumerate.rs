@@ -57,6 +57,18 @@ pub(crate) fn run(a: &EnumerateArgs, limit: u64) -> Outcome {
         Some(w) => Some(load_world(w, &[], 0, limit, &mut checked)?),
         None => None,
     };
+    if let Some(w) = &world
+        && w.robot.constants == ebt_world::ConstantRule::Sum
+    {
+        // The safety verdicts fold contributions with the later one winning; a sum of
+        // constant wrenches is another algebra, not analysed yet.
+        return Err(Error::invalid(format!(
+            "{}: `robot.constants: sum` is not analysed by enumerate (its safety verdicts assume `override`); `run` and `sweep` honour it",
+            a.world
+                .as_ref()
+                .map_or_else(String::new, |p| p.display().to_string())
+        )));
+    }
     let stand_in = ebt_enumerate::stand_in_world(&checked.program);
     let w = world.as_ref().unwrap_or(&stand_in);
     let mut ex = build_exec(&mut checked, root, w)?;

@@ -125,6 +125,61 @@ fn a_constant_force_descends_at_c_f_over_b() {
 }
 
 #[test]
+fn two_constant_forces_override_or_sum_as_robot_constants_says() {
+    // Two contributions of -15 N and -25 N on z: the later wins by default (-25 N),
+    // eq. 5's sum (`robot.constants: sum`) gives -40 N; the descent is c_F / b.
+    let skill = "skill descend {
+    processor: Parallel
+    children {
+        ConfigMotion(k.z: 0 N/m, c_F.z: -15 N),
+        ConfigMotion(c_F.z: -25 N),
+        MotionCtrl
+    }
+}
+";
+    for (rule, force) in [("override", -25.0), ("sum", -40.0)] {
+        let set = format!("robot.constants={rule}");
+        for runtime in RUNTIMES {
+            let rows = free_space(skill, runtime, &[&set], "1");
+            let (a, b) = (&rows[rows.len() / 2], &rows[rows.len() - 1]);
+            let slope = (b.x[2] - a.x[2]) / (b.t - a.t);
+            let want = force / 1000.0;
+            assert!(
+                (slope / want - 1.0).abs() < 0.005,
+                "{rule}, {runtime}: dz/dt = {slope:.6} m/s, c_F/b = {want} m/s"
+            );
+        }
+    }
+    let r = ebt(&[
+        "run",
+        "skills/insert.skill",
+        "--world",
+        "worlds/free_space.yaml",
+        "--set",
+        "robot.constants=add",
+    ]);
+    assert_eq!(r.code, 2);
+    assert!(
+        r.stderr
+            .contains("robot.constants is `override` or `sum`, not `add`"),
+        "{}",
+        r.stderr
+    );
+    let r = ebt(&[
+        "enumerate",
+        "skills/insert.skill",
+        "--world",
+        "tests/integration/worlds/constants_sum.yaml",
+    ]);
+    assert_eq!(r.code, 2, "enumerate does not analyse sums: {}", r.stderr);
+    assert!(
+        r.stderr.contains("not analysed by enumerate"),
+        "{}",
+        r.stderr
+    );
+}
+
+#[test]
 fn shakes_circle_has_the_impedance_radius() {
     // The piston world's b: v_max = 0.6 m/s gives b = 166.7 N s/m.
     let skill = "skill circle {

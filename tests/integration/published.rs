@@ -82,7 +82,13 @@ fn one_bin_of_every_published_sweep_replays() {
             continue;
         }
         let file = data(&out);
-        let bins = file["bins"].as_array().unwrap();
+        // A one-key sweep's bins, or a grid's cells (`--only-bin` takes a cell's index).
+        let list = if file.get("cells").is_some() {
+            "cells"
+        } else {
+            "bins"
+        };
+        let bins = file[list].as_array().unwrap();
         let b = cheapest(bins);
         let mut args: Vec<&str> = cmd.iter().map(String::as_str).collect();
         let bin = b.to_string();
@@ -91,9 +97,9 @@ fn one_bin_of_every_published_sweep_replays() {
         assert_eq!(r.code, 0, "{}: {}", args.join(" "), r.stderr);
         let again: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
         assert_eq!(
-            again["bins"][b],
+            again[list][b],
             bins[b],
-            "bin {b} of {out} is not what `ebt {}` gives: run docs/regenerate.sh",
+            "{list} {b} of {out} is not what `ebt {}` gives: run docs/regenerate.sh",
             cmd.join(" ")
         );
         n += 1;
@@ -163,7 +169,15 @@ fn the_tables_quote_their_data() {
             }
             rows += 1;
         }
-        assert_eq!(rows, 3, "{pattern}: rows A, B and C");
+        // A row for every experiment the data has (Table II's: A, B and C).
+        let experiments = ["a", "b", "c"]
+            .iter()
+            .filter(|x| root().join(pattern.replace("{}", x)).exists())
+            .count();
+        assert_eq!(
+            rows, experiments,
+            "{pattern}: a row per experiment with data"
+        );
     }
     assert!(tables >= 2, "{tables} tables with data");
 }

@@ -7,7 +7,7 @@ use ebt_lang::params::MgParam;
 use ebt_lang::sensed::Sensed;
 use ebt_lang::{Cmp, Processor};
 use ebt_motion::{Config, EeState, Oscillation};
-use ebt_world::{State, World};
+use ebt_world::{ConstantRule, State, World};
 
 /// What a node returns to its parent.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -196,8 +196,9 @@ pub struct TickInput<'a> {
 impl Executor {
     /// The superposed configuration of the alive contributions over `base`, in tick
     /// order: a parameter set twice takes the later value (constant wrenches included,
-    /// so a retreat can cancel a push); each contribution's oscillation is a term of
-    /// its own, and the terms sum.
+    /// so a retreat can cancel a push, unless the world's `robot.constants` is `sum`:
+    /// then they add, as eq. 5 writes them); each contribution's oscillation is a term
+    /// of its own, and the terms sum.
     pub fn merge(&mut self, base: &Config, ctx: &TickInput, out: &mut Config) {
         out.reset_to(base);
         for &n in &self.active {
@@ -325,6 +326,16 @@ fn merge_one(
             MgParam::TorqueAmplitude => each(&mut |a, x| torque[a].0 = x),
             MgParam::TorqueFrequency => each(&mut |a, x| torque[a].1 = x),
             MgParam::TorquePhase => each(&mut |a, x| torque[a].2 = x),
+            p @ (MgParam::ForceConstant | MgParam::TorqueConstant)
+                if ctx.world.robot.constants == ConstantRule::Sum =>
+            {
+                let c = if p == MgParam::ForceConstant {
+                    &mut out.c_f
+                } else {
+                    &mut out.c_t
+                };
+                each(&mut |a, x| c[a] += x);
+            }
             p => each(&mut |a, x| {
                 out.set(
                     p,

@@ -131,6 +131,8 @@ pub enum Code {
     UnknownCondition,
     /// A ConfigMotion parameter not in Table I.
     UnknownConfig,
+    /// A `robot.constants` rule other than `override` or `sum`.
+    UnknownConstantRule,
     /// A name that is not a parameter of the skill.
     UnknownParam,
     /// A processor the language does not have.
@@ -222,6 +224,7 @@ impl Code {
             Code::UnknownChild => "unknown-child",
             Code::UnknownCondition => "unknown-condition",
             Code::UnknownConfig => "unknown-config",
+            Code::UnknownConstantRule => "unknown-constant-rule",
             Code::UnknownParam => "unknown-param",
             Code::UnknownProcessor => "unknown-processor",
             Code::UnknownRelation => "unknown-relation",

@@ -21,6 +21,6 @@ pub mod random;
 
 pub use file::{QuantityError, load, parse, parse_quantity, parse_seeded};
 pub use model::{
-    Body, BodyKind, Edge, Goal, Joint, JointKind, Monitor, Object, Pose, PropValue, Robot,
-    ScriptEvent, ScriptKind, Shape, State, Verdict, World, aabb, allen_holds,
+    Body, BodyKind, ConstantRule, Edge, Goal, Joint, JointKind, Monitor, Object, Pose, PropValue,
+    Robot, ScriptEvent, ScriptKind, Shape, State, Verdict, World, aabb, allen_holds,
 };

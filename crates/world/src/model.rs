@@ -154,6 +154,20 @@ pub struct Robot {
     pub max_time: f64,
     /// Allen endpoints closer than this are equal (m).
     pub tolerance: f64,
+    /// How the contributions' constant force and torque combine.
+    pub constants: ConstantRule,
+}
+
+/// How the constant components `c_F` and `c_T` of several contributions combine.
+/// Everything else a contribution sets overrides in tick order, and oscillation
+/// terms always sum.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ConstantRule {
+    /// The later contribution's value wins (a retreat's `c_F.z: 0 N` cancels a push).
+    #[default]
+    Override,
+    /// The values sum, as the paper's eq. 5 writes the excitation.
+    Sum,
 }
 
 impl Default for Robot {
@@ -174,6 +188,7 @@ impl Default for Robot {
             settle_time: 0.2,
             max_time: 60.0,
             tolerance: 0.001,
+            constants: ConstantRule::Override,
         }
     }
 }

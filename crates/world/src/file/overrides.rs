@@ -88,6 +88,11 @@ pub(super) fn apply_set(raw: &mut WorldFile, set: &str) -> Result<(), Diagnostic
                     Ok(())
                 }
                 (None, "stiffness", r2) => set_vec(&mut r.stiffness, r2.first().copied()),
+                (None, "constants", []) => {
+                    let text = value.as_text().unwrap_or_default().to_string();
+                    r.constants = Some(Spanned::new(text, here(), here()));
+                    Ok(())
+                }
                 (None, "angular_stiffness", r2) => {
                     set_vec(&mut r.angular_stiffness, r2.first().copied())
                 }

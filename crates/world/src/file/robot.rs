@@ -80,6 +80,7 @@ impl Validator<'_> {
                 "robot.tolerance",
                 defaults.tolerance,
             ),
+            constants: self.constant_rule(r.constants.as_ref()),
         };
         for (k, what, loc) in [
             (
@@ -121,5 +122,30 @@ impl Validator<'_> {
         }
         robot.controller_rate = robot.tick_rate * ratio.round().max(1.0);
         robot
+    }
+
+    /// `robot.constants`: `override` (the default) or `sum`.
+    fn constant_rule(&mut self, rule: Option<&Spanned<String>>) -> ConstantRule {
+        let Some(rule) = rule else {
+            return ConstantRule::Override;
+        };
+        match rule.value.trim() {
+            "override" => ConstantRule::Override,
+            "sum" => ConstantRule::Sum,
+            other => {
+                let near = ebt_lang::did_you_mean(other, ["override", "sum"]);
+                let help = match near {
+                    Some(n) => format!("{n} (`override` or `sum`)"),
+                    None => "`override` (later contributions win) or `sum` (eq. 5)".into(),
+                };
+                self.err(
+                    &rule.referenced,
+                    Code::UnknownConstantRule,
+                    format!("robot.constants is `override` or `sum`, not `{other}`"),
+                    &help,
+                );
+                ConstantRule::Override
+            }
+        }
     }
 }
