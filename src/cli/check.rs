@@ -33,12 +33,17 @@ pub(crate) fn run(a: &CheckArgs, limit: u64) -> Outcome {
     let mut all_valid = true;
     for file in &a.files {
         let mut checked = ebt_lang::check_path(file, &opts);
+        // The world refused, the summary names it: its errors are not the skill file's.
+        let mut refused_world = None;
         if let (Some(w), true) = (&a.world, checked.is_valid()) {
             match ebt_world::load(w, &[], 0, limit, &mut checked.sources) {
                 Ok(world) => checked
                     .diags
                     .extend(ebt_exec::ground_check(&checked.program, &world)),
-                Err(d) => checked.diags.extend(d),
+                Err(d) => {
+                    checked.diags.extend(d);
+                    refused_world = Some(w);
+                }
             }
         }
         let valid = checked.is_valid();
@@ -62,8 +67,12 @@ pub(crate) fn run(a: &CheckArgs, limit: u64) -> Outcome {
                         plural(checked.program.skills.len(), "skill")
                     );
                 } else {
+                    let what = match refused_world {
+                        Some(w) => format!("the world {} (given for {name})", w.display()),
+                        None => name.clone(),
+                    };
                     eprintln!(
-                        "error: {name} is not valid: {}, {}",
+                        "error: {what} is not valid: {}, {}",
                         plural(checked.errors(), "error"),
                         plural(checked.warnings(), "warning")
                     );
