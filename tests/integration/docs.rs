@@ -208,6 +208,11 @@ fn reproduction_commands_regenerate_the_plots() {
                     args[k] = "1".into();
                 }
             }
+            // Sweeps run one short trial per bin: they must run and feed the curves and
+            // maps drawn from them; published.rs replays their published counts.
+            if args[0] == "sweep" && !args.iter().any(|a| a == "--max-time") {
+                args.extend(["--max-time".to_string(), "1".to_string()]);
+            }
             let refs: Vec<&str> = args.iter().map(String::as_str).collect();
             let run = ebt(&refs);
             assert!(
@@ -229,7 +234,7 @@ fn reproduction_commands_regenerate_the_plots() {
             }
             match (args[0].as_str(), compare) {
                 ("run", Some(_)) => plots += 1,
-                ("curve", Some(_)) => {
+                ("curve" | "map", Some(_)) => {
                     curves += 1;
                     // The one-trial sweeps just written feed the same command.
                     let mut again = args.clone();

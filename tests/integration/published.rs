@@ -183,6 +183,71 @@ fn the_tables_quote_their_data() {
 }
 
 #[test]
+fn the_sensitivity_tables_quote_their_maps() {
+    let doc = std::fs::read_to_string(root().join("docs/reproduction.md")).unwrap();
+    let mut tables = 0;
+    let mut lines = doc.lines();
+    while let Some(line) = lines.next() {
+        // `<!-- grid: docs/data/map_NAME_{}.json -->` precedes a table with a row per
+        // bin of the second key, a column per misalignment bin, and in each cell the
+        // successes of A, B and C.
+        let Some(pattern) = line
+            .strip_prefix("<!-- grid: ")
+            .and_then(|l| l.strip_suffix(" -->"))
+        else {
+            continue;
+        };
+        tables += 1;
+        let maps: Vec<serde_json::Value> = ["a", "b", "c"]
+            .iter()
+            .map(|x| data(&pattern.replace("{}", x)))
+            .collect();
+        let keys = maps[0]["keys"].as_array().unwrap();
+        let bins = |i: usize| {
+            let mut edges: Vec<f64> = maps[0]["cells"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|c| c["bins"][keys[i].as_str().unwrap()][0].as_f64().unwrap())
+                .collect();
+            edges.sort_by(f64::total_cmp);
+            edges.dedup();
+            edges.len()
+        };
+        let (columns, rows_want) = (bins(0), bins(1));
+        let rows: Vec<&str> = lines
+            .by_ref()
+            .skip_while(|l| !l.starts_with('|'))
+            .take_while(|l| l.starts_with('|'))
+            .skip(2)
+            .collect();
+        assert_eq!(
+            rows.len(),
+            rows_want,
+            "{pattern}: a row per bin of {}",
+            keys[1]
+        );
+        for (j, row) in rows.iter().enumerate() {
+            let cells: Vec<&str> = row.split('|').map(str::trim).collect();
+            for i in 0..columns {
+                // Cells are ordered with the first key (misalignment) slowest.
+                let k = i * rows_want + j;
+                let want: Vec<String> = maps
+                    .iter()
+                    .map(|m| m["cells"][k]["successes"].to_string())
+                    .collect();
+                assert_eq!(
+                    cells[2 + i].split(", ").collect::<Vec<_>>(),
+                    want,
+                    "{pattern}: row {j}, column {i}: {row}"
+                );
+            }
+        }
+    }
+    assert!(tables >= 5, "{tables} sensitivity tables");
+}
+
+#[test]
 fn wilson_intervals_match_known_values() {
     // 0/20: 0-16 %; 20/20: 84-100 %; 10/20: 30-70 % (Wilson 1927, Agresti and Coull 1998).
     assert_eq!(wilson(0, 20), (0, 16));
