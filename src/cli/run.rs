@@ -50,15 +50,26 @@ fn open_trace(
     let cannot = |e: std::io::Error| {
         Error::invalid(format!("cannot write the trace `{}`: {e}", path.display()))
     };
+    let format = ebt_report::TraceFormat::from_path(path).ok_or_else(|| {
+        Error::invalid(format!(
+            "--trace {}: a trace is written as `.csv` or `.jsonl`",
+            path.display()
+        ))
+    })?;
     let file = std::fs::File::create(path).map_err(cannot)?;
-    ebt_report::Trace::new(
-        std::io::BufWriter::new(file),
-        ebt_report::TraceFormat::from_path(path),
-    )
-    .map_err(cannot)
+    ebt_report::Trace::new(std::io::BufWriter::new(file), format).map_err(cannot)
 }
 
 pub(crate) fn run(a: &RunArgs, limit: u64) -> Outcome {
+    // Refused before the run: a plot is SVG, whatever else the file name says.
+    if let Some(path) = &a.plot
+        && path.extension().and_then(|e| e.to_str()) != Some("svg")
+    {
+        return Err(Error::invalid(format!(
+            "--plot {}: a plot is written as `.svg`",
+            path.display()
+        )));
+    }
     let (mut checked, root) = checked_root(&a.file, &a.skill, limit)?;
     let world = load_world(&a.world, &a.sets, a.seed, limit, &mut checked)?;
     let mut exec = build_exec(&mut checked, root, &world)?;

@@ -34,13 +34,14 @@ fn run(script: &str, extra: &[&str]) -> (i32, String, Vec<Tick>) {
     let mut lines = text.lines();
     assert_eq!(
         lines.next(),
-        Some("t,x,y,z,vx,vy,vz,fx,fy,fz,force_norm,active"),
+        Some("t,x,y,z,vx,vy,vz,fx,fy,fz,force_norm,active,qw,qx,qy,qz,tx,ty,tz"),
         "{}",
         r.stderr
     );
     let ticks = lines
         .map(|l| {
-            let cols: Vec<&str> = l.splitn(12, ',').collect();
+            // Paths hold no comma: `active` is the twelfth field.
+            let cols: Vec<&str> = l.split(',').collect();
             Tick {
                 t: cols[0].parse().unwrap(),
                 z: cols[3].parse().unwrap(),
@@ -264,4 +265,74 @@ fn run_reports_json_and_exit_codes() {
     ]);
     assert_eq!(r.code, 2);
     assert!(r.stderr.contains("grounds in no object"), "{}", r.stderr);
+}
+
+#[test]
+fn jsonl_traces_give_every_nodes_status_each_tick() {
+    // The retreat of CheckCollision again, as JSON lines with the tree's statuses.
+    let dir = tempdir();
+    let world = dir.join("world.yaml");
+    let base = std::fs::read_to_string(root().join("worlds/block.yaml")).unwrap();
+    let script = "script:\n  - { at: 0.3 s, for: 0.2 s, object: gripper, property: ForceNorm, value: 15 N }\n";
+    std::fs::write(&world, format!("{base}\n{script}")).unwrap();
+    let trace = dir.join("trace.jsonl");
+    let r = ebt(&[
+        "run",
+        "skills/insert.skill",
+        "--runtime",
+        "free",
+        "--world",
+        world.to_str().unwrap(),
+        "--trace",
+        trace.to_str().unwrap(),
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let rows: Vec<serde_json::Value> = std::fs::read_to_string(&trace)
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    let retreat = RETREAT.trim_end_matches("/ConfigMotion");
+    let mut waiting = 0;
+    for (k, row) in rows.iter().enumerate() {
+        let nodes = row["nodes"].as_array().unwrap();
+        let status = |path: &str| {
+            nodes
+                .iter()
+                .find(|n| n["path"] == path)
+                .map(|n| n["status"].as_str().unwrap().to_string())
+                .unwrap_or_else(|| panic!("no node {path}"))
+        };
+        // The root runs until the last tick, which it ends with success.
+        let root = if k + 1 == rows.len() {
+            "success"
+        } else {
+            "running"
+        };
+        assert_eq!(status("insert_piston"), root, "tick {k}");
+        for n in nodes {
+            let (path, s) = (n["path"].as_str().unwrap(), n["status"].as_str().unwrap());
+            assert!(
+                ["idle", "running", "success", "failure", "skipped"].contains(&s),
+                "{s}"
+            );
+            // A contribution that succeeded this tick is in force.
+            if path.ends_with("/ConfigMotion") && s == "success" {
+                let active = row["active"].as_str().unwrap();
+                assert!(active.split(';').any(|a| a == path), "{path} at tick {k}");
+            }
+            // Below a skipped or idle node, nothing was visited.
+            if s == "skipped" || s == "idle" {
+                for m in nodes
+                    .iter()
+                    .filter(|m| m["path"].as_str().unwrap().starts_with(&format!("{path}/")))
+                {
+                    assert_eq!(m["status"], "idle", "{} under {path}", m["path"]);
+                }
+            }
+        }
+        waiting += usize::from(status(retreat) == "running");
+    }
+    // CheckCollision runs (its Wait) for the whole 5 s hold but its last tick.
+    assert_eq!(waiting, 100, "ticks with the retreat running");
 }

@@ -6,6 +6,21 @@ use crate::binary::{ebt, ebt_json};
 use crate::cli::tempdir;
 
 const RUNTIMES: [&str; 2] = ["free", "rapier"];
+/// The trace columns the CLI contract names, in its order.
+const CONTRACT_COLUMNS: [&str; 12] = [
+    "t",
+    "x",
+    "y",
+    "z",
+    "vx",
+    "vy",
+    "vz",
+    "fx",
+    "fy",
+    "fz",
+    "force_norm",
+    "active",
+];
 /// The free-space world's end effector: its mass and its start.
 const M: f64 = 2.0;
 const START: [f64; 3] = [0.0, 0.0, 0.5];
@@ -177,6 +192,73 @@ fn two_constant_forces_override_or_sum_as_robot_constants_says() {
         "{}",
         r.stderr
     );
+}
+
+#[test]
+fn a_disturbance_torque_turns_the_end_effector_by_tau_over_kappa() {
+    // 2 N m about z against kappa = 2000 N m/rad: a yaw of 1 mrad at rest
+    // (b_rot / kappa = 83 ms), the trace's quaternion qz = sin(theta / 2), and the
+    // torque sensed as the disturbance.
+    let dir = tempdir();
+    let world = dir.join("torqued.yaml");
+    let text = std::fs::read_to_string("worlds/free_space.yaml").unwrap()
+        + "\nscript:\n  - { at: 0 s, torque: [0, 0, 2] }\n";
+    std::fs::write(&world, text).unwrap();
+    let skill = "skill hold { children { ConfigMotion(k.z: 1000 N/m), MotionCtrl } }\n";
+    let file = dir.join("hold.skill");
+    std::fs::write(&file, skill).unwrap();
+    for runtime in RUNTIMES {
+        let trace = dir.join(format!("{runtime}.csv"));
+        let r = ebt(&[
+            "run",
+            file.to_str().unwrap(),
+            "--world",
+            world.to_str().unwrap(),
+            "--runtime",
+            runtime,
+            "--max-time",
+            "1",
+            "--trace",
+            trace.to_str().unwrap(),
+        ]);
+        assert_ne!(r.code, 2, "{}", r.stderr);
+        let text = std::fs::read_to_string(&trace).unwrap();
+        let mut lines = text.lines();
+        let head: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let col = |name: &str| head.iter().position(|h| *h == name).unwrap();
+        let last: Vec<&str> = lines.last().unwrap().split(',').collect();
+        let num = |name: &str| last[col(name)].parse::<f64>().unwrap();
+        let (qw, qz, tz) = (num("qw"), num("qz"), num("tz"));
+        let want = (2.0_f64 / 2000.0 / 2.0).sin();
+        assert!(
+            (qz / want - 1.0).abs() < 0.02,
+            "{runtime}: qz {qz}, sin(tau/2 kappa) {want}"
+        );
+        assert!(
+            (qw * qw + qz * qz - 1.0).abs() < 1e-5,
+            "{runtime}: a unit quaternion"
+        );
+        assert!((tz - 2.0).abs() < 0.02, "{runtime}: sensed tz {tz} N m");
+        assert_eq!(
+            &head[..12],
+            &CONTRACT_COLUMNS,
+            "the contract's columns first"
+        );
+    }
+    for (flag, name) in [("--trace", "t.txt"), ("--plot", "p.png")] {
+        let out = dir.join(name);
+        let r = ebt(&[
+            "run",
+            "skills/insert.skill",
+            "--world",
+            "worlds/block.yaml",
+            flag,
+            out.to_str().unwrap(),
+        ]);
+        assert_eq!(r.code, 2, "{flag} {name}");
+        assert!(r.stderr.contains("is written as"), "{}", r.stderr);
+        assert!(!out.exists(), "nothing written for {flag} {name}");
+    }
 }
 
 #[test]

@@ -190,6 +190,7 @@ pub fn build(program: &Program, root: SkillId, world: &World) -> Result<Executor
             tries: vec![0; n],
             started: vec![f64::NAN; n],
             alive: vec![0; n],
+            visited: vec![(0, Status::Skipped); n],
         },
         active: Vec::with_capacity(
             b.nodes

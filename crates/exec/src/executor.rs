@@ -148,6 +148,8 @@ pub struct NodeMemory {
     pub(crate) started: Vec<f64>,
     /// The last tick each `ConfigMotion` contributed in.
     pub(crate) alive: Vec<u64>,
+    /// Each node's last visit: the tick and what it returned.
+    pub(crate) visited: Vec<(u64, Status)>,
 }
 
 /// An expanded, grounded tree, ready to tick.
@@ -238,6 +240,12 @@ impl Executor {
             NodeKind::Compound(p) => self.mem.running[i] && timed(&self.procs[*p as usize]),
             _ => false,
         })
+    }
+
+    /// What node `n` returned in the last tick, or `None` if it was not visited (idle).
+    pub fn last_status(&self, n: usize) -> Option<Status> {
+        let (tick, status) = self.mem.visited[n];
+        (tick == self.tick_count && tick > 0).then_some(status)
     }
 
     /// The children of node `n`, by index.

@@ -61,6 +61,7 @@ pub(crate) fn node(ex: &mut Executor, n: u32, ctx: &TickInput) -> Status {
     let i = n as usize;
     ex.counts[i] += 1;
     if !ex.mem.running[i] && !all_hold(&ex.nodes[i].pre, ex, ctx) {
+        ex.mem.visited[i] = (ex.tick_count, Status::Skipped);
         return Status::Skipped;
     }
     // Push this node's assignments: the later a node ticks, the later it writes (rightmost wins).
@@ -116,6 +117,7 @@ pub(crate) fn node(ex: &mut Executor, n: u32, ctx: &TickInput) -> Status {
         status = Status::Failure;
     }
     ex.mem.running[i] = status == Status::Running;
+    ex.mem.visited[i] = (ex.tick_count, status);
     if status != Status::Running {
         reset(ex, i);
     }

@@ -21,6 +21,32 @@ struct JsonRow<'a> {
     fz: f64,
     force_norm: f64,
     active: &'a str,
+    qw: f64,
+    qx: f64,
+    qy: f64,
+    qz: f64,
+    tx: f64,
+    ty: f64,
+    tz: f64,
+    nodes: Vec<NodeJson<'a>>,
+}
+
+/// A node of the tree in a JSON line: its path and what it returned in the tick.
+#[derive(Serialize)]
+struct NodeJson<'a> {
+    path: &'a str,
+    status: &'static str,
+}
+
+/// A node's status as traces write it; `idle` when the tick did not visit it.
+fn status_name(s: Option<ebt_exec::Status>) -> &'static str {
+    match s {
+        None => "idle",
+        Some(ebt_exec::Status::Running) => "running",
+        Some(ebt_exec::Status::Success) => "success",
+        Some(ebt_exec::Status::Failure) => "failure",
+        Some(ebt_exec::Status::Skipped) => "skipped",
+    }
 }
 
 /// How a trace is written.
@@ -33,17 +59,19 @@ pub enum TraceFormat {
 }
 
 impl TraceFormat {
-    /// `.jsonl` gives JSON lines; anything else CSV.
-    pub fn from_path(path: &std::path::Path) -> TraceFormat {
+    /// `.csv` gives CSV, `.jsonl` JSON lines; another extension neither.
+    pub fn from_path(path: &std::path::Path) -> Option<TraceFormat> {
         match path.extension().and_then(|e| e.to_str()) {
-            Some("jsonl") => TraceFormat::Jsonl,
-            _ => TraceFormat::Csv,
+            Some("csv") => Some(TraceFormat::Csv),
+            Some("jsonl") => Some(TraceFormat::Jsonl),
+            _ => None,
         }
     }
 }
 
-/// The trace's columns, in order.
-pub const COLUMNS: [&str; 12] = [
+/// The trace's columns, in order: the contract's twelve (docs/cli.md), then the end
+/// effector's orientation (a unit quaternion) and the sensed torque (N m).
+pub const COLUMNS: [&str; 19] = [
     "t",
     "x",
     "y",
@@ -56,6 +84,13 @@ pub const COLUMNS: [&str; 12] = [
     "fz",
     "force_norm",
     "active",
+    "qw",
+    "qx",
+    "qy",
+    "qz",
+    "tx",
+    "ty",
+    "tz",
 ];
 
 /// Writes rows as they come; the same run writes the same bytes.
@@ -95,12 +130,17 @@ impl<W: Write> Trace<W> {
             r.force.z,
             r.force.norm(),
         ];
+        let q = r.ee.q.quaternion();
+        let extra = [q.w, q.i, q.j, q.k, r.torque.x, r.torque.y, r.torque.z];
         match self.format {
             TraceFormat::Csv => {
                 for x in v {
                     let _ = write!(self.line, "{x:.6},");
                 }
                 self.line.push_str(r.active);
+                for x in extra {
+                    let _ = write!(self.line, ",{x:.6}");
+                }
             }
             TraceFormat::Jsonl => {
                 // Six decimals, as the CSV: the same run gives the same bytes.
@@ -118,6 +158,23 @@ impl<W: Write> Trace<W> {
                     fz: six(v[9]),
                     force_norm: six(v[10]),
                     active: r.active,
+                    qw: six(extra[0]),
+                    qx: six(extra[1]),
+                    qy: six(extra[2]),
+                    qz: six(extra[3]),
+                    tx: six(extra[4]),
+                    ty: six(extra[5]),
+                    tz: six(extra[6]),
+                    nodes: r
+                        .tree
+                        .nodes
+                        .iter()
+                        .enumerate()
+                        .map(|(i, n)| NodeJson {
+                            path: &n.path,
+                            status: status_name(r.tree.last_status(i)),
+                        })
+                        .collect(),
                 };
                 serde_json::to_writer(&mut self.out, &row)?;
                 return self.out.write_all(b"\n");

@@ -72,8 +72,13 @@ pub struct Row<'a> {
     pub ee: &'a EeState,
     /// The sensed force on it (N).
     pub force: &'a Vector3<f64>,
+    /// The sensed torque on it (N m).
+    pub torque: &'a Vector3<f64>,
     /// The paths of the contributions in force, joined by `;`.
     pub active: &'a str,
+    /// The tree after the tick: each node's path and what it returned
+    /// ([`Executor::last_status`]).
+    pub tree: &'a Executor,
 }
 
 /// Runs the tree until it succeeds, fails, or `max_time` passes; `trace` sees every tick.
@@ -142,7 +147,9 @@ pub fn run(
             t,
             ee: &ee,
             force: &force,
+            torque: &torque,
             active: &paths,
+            tree: exec,
         });
         // The referee reads the true poses: only once the run ends.
         let judge = || world.goal.as_ref().map(|g| g.judge(world, &pose(&ee)));
