@@ -135,7 +135,7 @@ pub(crate) fn run(a: &RunArgs, limit: u64) -> Outcome {
             outln!(
                 "{}: {} after {:.3} s ({} ticks); final position [{:.4}, {:.4}, {:.4}] m; max force {:.2} N",
                 report.outcome.name(),
-                report.reason,
+                report.explanation(),
                 report.sim_time,
                 report.ticks,
                 p.x,

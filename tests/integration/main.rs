@@ -7,6 +7,7 @@ mod cli;
 mod corpus;
 mod docs;
 mod enumerate;
+mod explain;
 mod fig6;
 mod files_and_pipes;
 mod grammar;

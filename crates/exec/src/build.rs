@@ -117,8 +117,12 @@ pub fn build(program: &Program, root: SkillId, world: &World) -> Result<Executor
             } => {
                 let skill = program.skill(sid);
                 let (slots, assign) = b.slots(skill, bindings, &parent_slots);
-                let pre = skill.pre.iter().map(|c| b.cond(c, &slots)).collect();
-                let post = skill.post.iter().map(|c| b.cond(c, &slots)).collect();
+                let pre = skill.pre.iter().map(|c| b.cond(c, skill, &slots)).collect();
+                let post = skill
+                    .post
+                    .iter()
+                    .map(|c| b.cond(c, skill, &slots))
+                    .collect();
                 match &skill.body {
                     SkillBody::Primitive(builtin) => {
                         let kind = b.builtin(&builtin.kind, &slots);
@@ -191,6 +195,7 @@ pub fn build(program: &Program, root: SkillId, world: &World) -> Result<Executor
             started: vec![f64::NAN; n],
             alive: vec![0; n],
             visited: vec![(0, Status::Skipped); n],
+            blame: vec![Blame::None; n],
         },
         active: Vec::with_capacity(
             b.nodes
@@ -320,7 +325,7 @@ impl Builder<'_> {
         }
     }
 
-    fn cond(&mut self, c: &ebt_lang::Condition, slots: &[u32]) -> Guard {
+    fn cond(&mut self, c: &ebt_lang::Condition, skill: &ebt_lang::Skill, slots: &[u32]) -> Guard {
         let cond = match &c.kind {
             CondKind::IsType { x, ty } => self.placeholder(Fact::IsType(slots[*x], ty.clone())),
             CondKind::IsGrounded { x } => self.placeholder(Fact::IsGrounded(slots[*x])),
@@ -364,6 +369,7 @@ impl Builder<'_> {
         Guard {
             cond,
             negated: c.negated,
+            text: crate::explain::written(c, &skill.params),
         }
     }
 

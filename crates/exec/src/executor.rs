@@ -9,6 +9,8 @@ use ebt_lang::{Cmp, Processor};
 use ebt_motion::{Config, EeState, Oscillation};
 use ebt_world::{ConstantRule, State, World};
 
+pub(crate) use crate::explain::Blame;
+
 /// What a node returns to its parent.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Status {
@@ -114,6 +116,8 @@ pub struct Guard {
     pub cond: Test,
     /// Written with `!`.
     pub negated: bool,
+    /// The condition as the skill writes it, with its parameters' names (for explanations).
+    pub text: String,
 }
 
 /// A node of the instance tree.
@@ -150,6 +154,8 @@ pub struct NodeMemory {
     pub(crate) alive: Vec<u64>,
     /// Each node's last visit: the tick and what it returned.
     pub(crate) visited: Vec<(u64, Status)>,
+    /// What decided each node's last failure or skip, where the node itself did.
+    pub(crate) blame: Vec<Blame>,
 }
 
 /// An expanded, grounded tree, ready to tick.

@@ -11,10 +11,12 @@
 //! | build | [`build`] a checked program's tree under a root, grounded in a world → [`Executor`]; [`ground_check`] for `ebt check --world` |
 //! | tick | [`Executor::tick`] with a [`TickInput`] → [`Status`]; [`Executor::merge`] of the contributions alive |
 //! | the instance tree | [`Node`], [`NodeKind`], [`Guard`] and its [`Test`], [`ResolvedSetting`], [`Input`] |
+//! | explanations | [`Executor::cause`] of a failed root, [`Executor::why`] of one node ([`Cause`], [`Reading`]), [`Executor::running_leaves`] at a time-out |
 //! | state | [`NodeMemory`], the blackboard's [`BlackboardValue`]s |
 
 mod build;
 mod executor;
+mod explain;
 mod tick;
 
 pub use build::{build, ground_check};
@@ -22,3 +24,4 @@ pub use executor::{
     BlackboardValue, Executor, Guard, Input, Node, NodeKind, NodeMemory, ResolvedSetting, Status,
     Test, TickInput,
 };
+pub use explain::{Cause, Reading};

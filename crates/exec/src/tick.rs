@@ -52,18 +52,26 @@ fn holds(c: &Guard, ex: &Executor, ctx: &TickInput) -> bool {
     v != c.negated
 }
 
-fn all_hold(conds: &[Guard], ex: &Executor, ctx: &TickInput) -> bool {
-    conds.iter().all(|c| holds(c, ex, ctx))
+/// The index of the first condition that does not hold, if any.
+fn first_false(conds: &[Guard], ex: &Executor, ctx: &TickInput) -> Option<u32> {
+    conds
+        .iter()
+        .position(|c| !holds(c, ex, ctx))
+        .map(|k| k as u32)
 }
 
 /// Ticks node `n` and returns its status.
 pub(crate) fn node(ex: &mut Executor, n: u32, ctx: &TickInput) -> Status {
     let i = n as usize;
     ex.counts[i] += 1;
-    if !ex.mem.running[i] && !all_hold(&ex.nodes[i].pre, ex, ctx) {
+    if !ex.mem.running[i]
+        && let Some(k) = first_false(&ex.nodes[i].pre, ex, ctx)
+    {
         ex.mem.visited[i] = (ex.tick_count, Status::Skipped);
+        ex.mem.blame[i] = Blame::Pre(k);
         return Status::Skipped;
     }
+    ex.mem.blame[i] = Blame::None;
     // Push this node's assignments: the later a node ticks, the later it writes (rightmost wins).
     for k in 0..ex.nodes[i].assign.len() {
         let (slot, value) = ex.nodes[i].assign[k];
@@ -113,8 +121,11 @@ pub(crate) fn node(ex: &mut Executor, n: u32, ctx: &TickInput) -> Status {
             }
         }
     };
-    if status == Status::Success && !all_hold(&ex.nodes[i].post, ex, ctx) {
+    if status == Status::Success
+        && let Some(k) = first_false(&ex.nodes[i].post, ex, ctx)
+    {
         status = Status::Failure;
+        ex.mem.blame[i] = Blame::Post(k);
     }
     ex.mem.running[i] = status == Status::Running;
     ex.mem.visited[i] = (ex.tick_count, status);
@@ -323,6 +334,7 @@ fn processor(ex: &mut Executor, n: u32, p: &Processor, ctx: &TickInput) -> Statu
                 for k in 0..count {
                     halt(ex, child(ex, k));
                 }
+                ex.mem.blame[i] = Blame::Timeout(*d);
                 Status::Failure
             } else {
                 processor(ex, n, inner, ctx)

@@ -22,6 +22,9 @@ pub struct RunSummary {
     pub final_position: [f64; 3],
     /// The largest sensed force norm (N).
     pub max_force: f64,
+    /// Which node decided a failure, the condition that was false and the values it
+    /// compared; what a time-out interrupted; null for a success.
+    pub cause: Option<ebt_exec::Cause>,
     /// The referee's measurement, where the world has a goal.
     pub goal: Option<GoalSummary>,
     /// Each contact monitor: when its pair first touched (s), or null.
@@ -52,7 +55,8 @@ impl RunSummary {
         let time = |t: f64| (t * 1e9).round() / 1e9;
         RunSummary {
             outcome: report.outcome,
-            reason: report.reason.clone(),
+            reason: report.explanation(),
+            cause: report.cause.clone(),
             sim_time: time(report.sim_time),
             ticks: report.ticks,
             final_position: [p.x, p.y, p.z],

@@ -5,7 +5,7 @@ use nalgebra::{Isometry3, Translation3, Vector3};
 use serde::{Deserialize, Serialize};
 
 use crate::runtime::Runtime;
-use ebt_exec::{Executor, Status, TickInput};
+use ebt_exec::{Cause, Executor, Reading, Status, TickInput};
 use ebt_lang::sensed;
 use ebt_motion::{self, Config, EeState};
 use ebt_world::{ScriptKind, State, Verdict, World};
@@ -38,7 +38,8 @@ impl Outcome {
 pub struct Report {
     /// How it ended.
     pub outcome: Outcome,
-    /// Why, in words: which status the root returned, or the time limit.
+    /// Why, in words: which status the root returned, or the time limit; the same
+    /// for every run that ended the same way (sweeps count them).
     pub reason: String,
     /// Simulated seconds.
     pub sim_time: f64,
@@ -52,9 +53,24 @@ pub struct Report {
     pub goal: Option<Verdict>,
     /// Each contact monitor of the world, and when its pair first touched.
     pub contacts: Vec<(String, Option<f64>)>,
+    /// Which node decided a failure and why, or what a time-out interrupted; none
+    /// for a success.
+    pub cause: Option<Cause>,
     /// When the run came to the fixed point it then held until its time-out, if it
     /// ended early there instead of simulating the rest (see [`run`]).
     pub at_rest_from: Option<f64>,
+}
+
+impl Report {
+    /// The reason with its cause: the node that decided and the condition that was
+    /// false with what it compared, or what a time-out interrupted.
+    pub fn explanation(&self) -> String {
+        match &self.cause {
+            Some(c) if self.outcome == Outcome::Timeout => format!("{}; {c}", self.reason),
+            Some(c) if c.condition.as_deref() != Some("goal") => format!("{}: {c}", self.reason),
+            _ => self.reason.clone(),
+        }
+    }
 }
 
 /// How long a run must hold still before it may end early (s).
@@ -153,7 +169,7 @@ pub fn run(
         });
         // The referee reads the true poses: only once the run ends.
         let judge = || world.goal.as_ref().map(|g| g.judge(world, &pose(&ee)));
-        let end = |outcome, reason: String, verdict| Report {
+        let end = |outcome, reason: String, verdict, cause| Report {
             outcome,
             reason,
             sim_time: t,
@@ -167,29 +183,67 @@ pub fn run(
                 .enumerate()
                 .map(|(k, m)| (m.name.clone(), runtime.touched().get(k).copied().flatten()))
                 .collect(),
+            cause,
             at_rest_from: None,
         };
+
         match status {
             Status::Success => {
                 let verdict = judge();
-                return match verdict {
-                    Some(v) if !v.met => end(
-                        Outcome::Failure,
-                        format!("the root skill succeeded, but the goal is not met: {v}"),
+                return match (verdict, &world.goal) {
+                    (Some(v), Some(g)) if !v.met => {
+                        let (depth, radial) = g.bounds();
+                        let cause = Cause {
+                            node: exec.nodes[0].path.clone(),
+                            condition: Some("goal".into()),
+                            values: vec![
+                                Reading::Measured {
+                                    quantity: "depth",
+                                    value: v.depth,
+                                    bound: depth,
+                                },
+                                Reading::Measured {
+                                    quantity: "radial",
+                                    value: v.radial,
+                                    bound: radial,
+                                },
+                            ],
+                            running: Vec::new(),
+                            phrase: String::new(),
+                        };
+                        end(
+                            Outcome::Failure,
+                            format!(
+                                "the root skill succeeded, but the goal is not met: {v} \
+                                 (the referee allows {:.2} mm and {:.2} mm)",
+                                depth * 1e3,
+                                radial * 1e3
+                            ),
+                            verdict,
+                            Some(cause),
+                        )
+                    }
+                    _ => end(
+                        Outcome::Success,
+                        "the root skill succeeded".into(),
                         verdict,
+                        None,
                     ),
-                    _ => end(Outcome::Success, "the root skill succeeded".into(), verdict),
                 };
             }
             Status::Failure => {
-                return end(Outcome::Failure, "the root skill failed".into(), judge());
-            }
-            Status::Skipped => {
+                let cause = exec.cause(world, &state);
                 return end(
                     Outcome::Failure,
-                    "the root skill's pre-conditions do not hold".into(),
+                    "the root skill failed".into(),
                     judge(),
+                    cause,
                 );
+            }
+            Status::Skipped => {
+                let cause = exec.cause(world, &state);
+                let reason = "the root skill's pre-conditions do not hold".into();
+                return end(Outcome::Failure, reason, judge(), cause);
             }
             Status::Running => {}
         }
@@ -206,11 +260,9 @@ pub fn run(
                     if t - since >= REST_WINDOW - 1e-9 && t < max_time - 1e-9 {
                         let since = *since;
                         let (ticks, at) = last_tick(step / steps, steps, dt, max_time);
-                        let mut r = end(
-                            Outcome::Timeout,
-                            format!("the time limit of {max_time} s passed"),
-                            judge(),
-                        );
+                        let cause = exec.interrupted();
+                        let what = format!("the time limit of {max_time} s passed");
+                        let mut r = end(Outcome::Timeout, what, judge(), cause);
                         r.ticks += ticks - step / steps;
                         r.sim_time = at;
                         r.at_rest_from = Some(since);
@@ -222,11 +274,9 @@ pub fn run(
             }
         }
         if t >= max_time - 1e-9 {
-            return end(
-                Outcome::Timeout,
-                format!("the time limit of {max_time} s passed"),
-                judge(),
-            );
+            let cause = exec.interrupted();
+            let what = format!("the time limit of {max_time} s passed");
+            return end(Outcome::Timeout, what, judge(), cause);
         }
         for _ in 0..steps {
             let t = step as f64 * dt;

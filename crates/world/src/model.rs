@@ -290,6 +290,11 @@ impl std::fmt::Display for Verdict {
 }
 
 impl Goal {
+    /// The most the end effector may be from the seat depth and off the axis (m).
+    pub fn bounds(&self) -> (f64, f64) {
+        (self.depth, self.radial)
+    }
+
     /// Judges the end effector's true pose against the target's true pose. This is
     /// the experiment's referee, outside the tree: no skill or condition reads it.
     pub fn judge(&self, world: &World, ee: &Isometry3<f64>) -> Verdict {

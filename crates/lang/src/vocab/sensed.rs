@@ -55,3 +55,11 @@ pub fn parse(name: &str) -> Option<Sensed> {
 pub fn dimension(name: &str) -> Option<Dim> {
     SENSED.iter().find(|s| s.1 == name).map(|s| s.2)
 }
+
+/// The name a condition writes a sensed property with (`ForceNorm`).
+pub fn name(what: Sensed) -> &'static str {
+    SENSED
+        .iter()
+        .find(|(s, ..)| *s == what)
+        .map_or("?", |(_, n, ..)| n)
+}
