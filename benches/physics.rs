@@ -21,6 +21,9 @@ impl<R: Runtime> Runtime for Recorder<R> {
     fn at_rest(&self) -> bool {
         self.inner.at_rest()
     }
+    fn pose_of(&self, object: usize) -> Option<nalgebra::Isometry3<f64>> {
+        self.inner.pose_of(object)
+    }
     fn step(&mut self, cmd: &Command, f_d: &Vector3<f64>, t_d: &Vector3<f64>, dt: f64) -> Sensing {
         self.commands.push((*cmd, *f_d, *t_d, dt));
         self.inner.step(cmd, f_d, t_d, dt)

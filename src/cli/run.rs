@@ -31,7 +31,8 @@ pub(crate) struct RunArgs {
     /// Simulated time before the run times out, `40` or `40s` (default: the world's `robot.max_time`).
     #[arg(long, value_name = "SECONDS", allow_hyphen_values = true, value_parser = super::seconds)]
     max_time: Option<f64>,
-    /// Write one row per tick to OUT.csv, or OUT.jsonl for JSON lines.
+    /// Write one row per tick to OUT.csv, OUT.jsonl for JSON lines, or OUT.mcap for
+    /// Foxglove and Rerun (poses, wrench, twist, the MG's configuration, node statuses, the scene).
     #[arg(long, value_name = "OUT")]
     trace: Option<PathBuf>,
     /// Draw the run as an SVG in the manner of the paper's Fig. 8: the x, y, z error to
@@ -43,21 +44,69 @@ pub(crate) struct RunArgs {
     pub(crate) format: OutputFormat,
 }
 
+/// A trace being written: text rows, or an MCAP file.
+enum TraceOut {
+    Text(ebt_report::Trace<std::io::BufWriter<std::fs::File>>),
+    Mcap(ebt_report::McapTrace),
+}
+
+impl TraceOut {
+    fn row(&mut self, row: &ebt_sim::Row) -> std::io::Result<()> {
+        match self {
+            TraceOut::Text(t) => t.row(row),
+            TraceOut::Mcap(m) => {
+                m.row(row);
+                Ok(())
+            }
+        }
+    }
+
+    fn finish(self) -> Result<(), TraceError> {
+        match self {
+            TraceOut::Text(t) => t.finish().map_err(TraceError::Io),
+            TraceOut::Mcap(m) => m.finish().map_err(TraceError::Mcap),
+        }
+    }
+}
+
+/// Why writing a trace failed.
+#[derive(Debug)]
+enum TraceError {
+    Io(std::io::Error),
+    Mcap(ebt_report::McapError),
+}
+
+impl std::fmt::Display for TraceError {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        match self {
+            TraceError::Io(e) => e.fmt(f),
+            TraceError::Mcap(e) => e.fmt(f),
+        }
+    }
+}
+
 /// Opens the trace file in the format its extension names.
-fn open_trace(
-    path: &std::path::Path,
-) -> Result<ebt_report::Trace<std::io::BufWriter<std::fs::File>>, Error> {
-    let cannot = |e: std::io::Error| {
+fn open_trace(path: &std::path::Path) -> Result<TraceOut, Error> {
+    let cannot = |e: &dyn std::fmt::Display| {
         Error::invalid(format!("cannot write the trace `{}`: {e}", path.display()))
     };
-    let format = ebt_report::TraceFormat::from_path(path).ok_or_else(|| {
-        Error::invalid(format!(
-            "--trace {}: a trace is written as `.csv` or `.jsonl`",
+    let mcap = path.extension().and_then(|e| e.to_str()) == Some("mcap");
+    let format = ebt_report::TraceFormat::from_path(path);
+    if format.is_none() && !mcap {
+        return Err(Error::invalid(format!(
+            "--trace {}: a trace is written as `.csv`, `.jsonl` or `.mcap`",
             path.display()
-        ))
-    })?;
-    let file = std::fs::File::create(path).map_err(cannot)?;
-    ebt_report::Trace::new(std::io::BufWriter::new(file), format).map_err(cannot)
+        )));
+    }
+    let file = std::fs::File::create(path).map_err(|e| cannot(&e))?;
+    match format {
+        Some(format) => ebt_report::Trace::new(std::io::BufWriter::new(file), format)
+            .map(TraceOut::Text)
+            .map_err(|e| cannot(&e)),
+        None => ebt_report::McapTrace::new(file)
+            .map(TraceOut::Mcap)
+            .map_err(|e| cannot(&e)),
+    }
 }
 
 pub(crate) fn run(a: &RunArgs, limit: u64) -> Outcome {
@@ -121,6 +170,7 @@ pub(crate) fn run(a: &RunArgs, limit: u64) -> Outcome {
             Error::invalid(format!("cannot write the plot `{}`: {e}", path.display()))
         })?;
     }
+    let mut write_error = write_error.map(TraceError::Io);
     if let Some(t) = trace
         && let Err(e) = t.finish()
     {

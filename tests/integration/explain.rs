@@ -61,7 +61,7 @@ fn a_false_pre_condition_names_the_skill_the_condition_and_the_intervals() {
     assert!((at(1, "from") - 0.045).abs() < 1e-9 && (at(1, "to") - 0.055).abs() < 1e-9);
     let reason = doc["reason"].as_str().unwrap();
     assert!(
-        reason.starts_with("the root skill failed: root/reach: relation(goal, dx, gripper) is false: gripper x -0.0050..0.0050 m is not during goal x 0.0450..0.0550 m (it is before)"),
+        reason.starts_with("the root skill failed: root/reach: relation(goal, dx, gripper) is false: gripper x -0.0050..0.0050 m is not during goal x 0.0450..0.0550 m (it is before it)"),
         "{reason}"
     );
 }

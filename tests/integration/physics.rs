@@ -115,7 +115,10 @@ joints:
     let (mut rt, rod) = hinged(&yaml);
     let dt = 1e-3;
     let angle = |rt: &ebt_sim::Rapier| {
-        let r = rt.pose_of(rod).unwrap().rotation.to_rotation_matrix();
+        let r = ebt_sim::Runtime::pose_of(rt, rod)
+            .unwrap()
+            .rotation
+            .to_rotation_matrix();
         r[(2, 1)].atan2(r[(1, 1)])
     };
     let (mut crossings, mut prev) = (Vec::new(), angle(&rt));

@@ -116,7 +116,10 @@ joints:
     );
     let (mut rt, rod) = crate::physics::hinged(&yaml);
     let angle = |rt: &ebt_sim::Rapier| {
-        let r = rt.pose_of(rod).unwrap().rotation.to_rotation_matrix();
+        let r = ebt_sim::Runtime::pose_of(rt, rod)
+            .unwrap()
+            .rotation
+            .to_rotation_matrix();
         r[(0, 2)].atan2(r[(2, 2)])
     };
     // The swing starts at its amplitude (phase 0); find the later positive peaks.

@@ -258,14 +258,20 @@ impl Executor {
                 let ax = axis.name();
                 let is = ebt_lang::allen::Allen::between(a, b, self.tolerance);
                 let (sn, dn) = (&world.objects[s].name, &world.objects[d].name);
+                // `before`, `during`, `met by`: an adjective wants `is`; `meets` is a verb.
+                let is = is.describe();
+                let verb = if matches!(is, "before" | "after" | "during") || is.ends_with(" by") {
+                    format!("is {is}")
+                } else {
+                    is.to_string()
+                };
                 let phrase = format!(
-                    "{sn} {ax} {:.4}..{:.4} m is {not}{} {dn} {ax} {:.4}..{:.4} m (it is {})",
+                    "{sn} {ax} {:.4}..{:.4} m is {not}{} {dn} {ax} {:.4}..{:.4} m (it {verb} it)",
                     a.0,
                     a.1,
                     rel.describe(),
                     b.0,
                     b.1,
-                    is.describe()
                 );
                 let interval = |object: &String, (from, to): (f64, f64)| Reading::Interval {
                     object: object.clone(),

@@ -4,19 +4,21 @@
 //! | what | items |
 //! |---|---|
 //! | a checked tree | [`tree_text`], [`tree_dot`] (Graphviz); [`MAX_DEPTH_LIMIT`] |
-//! | a run's ticks | [`Trace`] in a [`TraceFormat`] (CSV or JSON lines, [`COLUMNS`]) |
+//! | a run's ticks | [`Trace`] in a [`TraceFormat`] (CSV or JSON lines, [`COLUMNS`]); [`McapTrace`] for Foxglove and Rerun |
 //! | a run as a figure | [`Recording`] of the rows, drawn as the paper's Fig. 8 |
 //! | sweeps as curves | [`curves`] of [`Curve`]s and their [`CurveBin`]s, with [`wilson`] intervals; [`PlotError`] |
 //! | a grid over two keys | [`heat_map`] of a [`Map`]'s [`MapCell`]s: the success rate per cell, as colour and text |
 
 mod curve;
 mod map;
+mod mcap;
 mod plot;
 mod trace;
 mod tree;
 
 pub use curve::{Curve, CurveBin, curves, wilson};
 pub use map::{Map, MapCell, heat_map};
+pub use mcap::{McapError, McapTrace};
 pub use plot::{PlotError, Recording};
 pub use trace::{COLUMNS, Trace, TraceFormat};
 pub use tree::{MAX_DEPTH_LIMIT, ascii as tree_text, dot as tree_dot};

@@ -39,7 +39,7 @@ struct NodeJson<'a> {
 }
 
 /// A node's status as traces write it; `idle` when the tick did not visit it.
-fn status_name(s: Option<ebt_exec::Status>) -> &'static str {
+pub(crate) fn status_name(s: Option<ebt_exec::Status>) -> &'static str {
     match s {
         None => "idle",
         Some(ebt_exec::Status::Running) => "running",

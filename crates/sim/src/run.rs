@@ -95,6 +95,14 @@ pub struct Row<'a> {
     /// The tree after the tick: each node's path and what it returned
     /// ([`Executor::last_status`]).
     pub tree: &'a Executor,
+    /// The motion generator's configuration in force after the tick.
+    pub config: &'a Config,
+    /// The world the run is in.
+    pub world: &'a World,
+    /// The believed poses and sensed values the tick read.
+    pub state: &'a State,
+    /// The runtime, for the true poses of the bodies ([`Runtime::pose_of`]).
+    pub runtime: &'a dyn Runtime,
 }
 
 /// Runs the tree until it succeeds, fails, or `max_time` passes; `trace` sees every tick.
@@ -166,6 +174,10 @@ pub fn run(
             torque: &torque,
             active: &paths,
             tree: exec,
+            config: &cfg,
+            world,
+            state: &state,
+            runtime: &*runtime,
         });
         // The referee reads the true poses: only once the run ends.
         let judge = || world.goal.as_ref().map(|g| g.judge(world, &pose(&ee)));

@@ -1,7 +1,7 @@
 //! The contact-free runtime: the MG's dynamics in free space, plus the world file's
 //! scripted disturbances, so that trees are tested deterministically without physics.
 
-use nalgebra::Vector3;
+use nalgebra::{Isometry3, Vector3};
 
 use super::{Runtime, Sensing};
 use ebt_motion::{self, Command, EeState};
@@ -11,6 +11,9 @@ use ebt_world::{Robot, World};
 pub struct Free {
     robot: Robot,
     state: EeState,
+    /// Each object with a body: its true pose, in the end effector's frame for what
+    /// the end effector carries (`true`), else in the world's (nothing else moves).
+    bodies: Vec<Option<(bool, Isometry3<f64>)>>,
 }
 
 impl Free {
@@ -21,8 +24,32 @@ impl Free {
         let pose = world
             .ee
             .map(|e| poses[e])
-            .unwrap_or_else(nalgebra::Isometry3::identity);
+            .unwrap_or_else(Isometry3::identity);
+        let truth = world.true_poses();
+        let ee_true = world.ee.map_or_else(Isometry3::identity, |e| truth[e]);
+        let carried = |mut i: usize| loop {
+            if Some(i) == world.ee {
+                return true;
+            }
+            match world.objects[i].parent {
+                Some(p) => i = p,
+                None => return false,
+            }
+        };
+        let bodies = world
+            .objects
+            .iter()
+            .enumerate()
+            .map(
+                |(i, o)| match (o.body.is_some() || Some(i) == world.ee, carried(i)) {
+                    (false, _) => None,
+                    (true, true) => Some((true, ee_true.inverse() * truth[i])),
+                    (true, false) => Some((false, truth[i])),
+                },
+            )
+            .collect();
         Free {
+            bodies,
             robot: world.robot.clone(),
             state: EeState {
                 x: pose.translation.vector,
@@ -35,6 +62,15 @@ impl Free {
 }
 
 impl Runtime for Free {
+    fn pose_of(&self, object: usize) -> Option<Isometry3<f64>> {
+        let (carried, pose) = (*self.bodies.get(object)?)?;
+        Some(if carried {
+            Isometry3::from_parts(self.state.x.into(), self.state.q) * pose
+        } else {
+            pose
+        })
+    }
+
     fn start(&self) -> EeState {
         self.state
     }

@@ -14,7 +14,7 @@ pub use free::Free;
 pub use rapier::Rapier;
 pub use scene_error::SceneError;
 
-use nalgebra::Vector3;
+use nalgebra::{Isometry3, Vector3};
 
 use ebt_world::World;
 
@@ -39,6 +39,9 @@ pub trait Runtime {
     /// Whether every moving body is at rest: the end effector and, with physics, every
     /// dynamic body, below `REST_SPEED` and `REST_SPIN`.
     fn at_rest(&self) -> bool;
+    /// The true pose of an object with a body (its own, its carrier's or the end
+    /// effector's); none for a region or an object without one.
+    fn pose_of(&self, object: usize) -> Option<Isometry3<f64>>;
     /// When each of the world's contact monitors first touched (none without contacts).
     fn touched(&self) -> &[Option<f64>] {
         &[]

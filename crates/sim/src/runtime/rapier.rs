@@ -428,16 +428,12 @@ fn start_swing(
     b.set_linvel(convert::vec(&wv.cross(&(com1.coords - pivot))), true);
 }
 
-impl Rapier {
-    /// The true pose of an object with a body, be it its own, its carrier's or the end
-    /// effector's (for tests and plots).
-    pub fn pose_of(&self, object: usize) -> Option<Isometry3<f64>> {
+impl Runtime for Rapier {
+    fn pose_of(&self, object: usize) -> Option<Isometry3<f64>> {
         let (h, local) = (*self.bodies.get(object)?)?;
         Some(convert::na_pose(self.world.bodies[h].position()) * local)
     }
-}
 
-impl Runtime for Rapier {
     fn touched(&self) -> &[Option<f64>] {
         &self.touched
     }
