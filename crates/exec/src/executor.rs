@@ -9,8 +9,6 @@ use ebt_lang::{Cmp, Processor};
 use ebt_motion::{Config, EeState, Oscillation};
 use ebt_world::{ConstantRule, State, World};
 
-pub(crate) use crate::explain::Blame;
-
 /// What a node returns to its parent.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Status {
@@ -136,6 +134,20 @@ pub struct Node {
     pub(crate) assign: Vec<(u32, BlackboardValue)>,
     /// The node after this one's subtree in preorder.
     pub(crate) end: u32,
+}
+
+/// What decided a node's last failure or skip, when the node itself did (not a child).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(crate) enum Blame {
+    /// Nothing of its own: a child decided, or it did not fail.
+    #[default]
+    None,
+    /// Its pre-condition of this index was false.
+    Pre(u32),
+    /// Its post-condition of this index was false.
+    Post(u32),
+    /// Its `Timeout` processor's duration (s) passed.
+    Timeout(f64),
 }
 
 /// Per-node state that changes as the tree runs.

@@ -3,23 +3,9 @@
 
 use serde::Serialize;
 
-use crate::executor::{BlackboardValue, Executor, Guard, Status, Test};
+use crate::executor::{BlackboardValue, Blame, Executor, Guard, Status, Test};
 use ebt_lang::{Cmp, CondKind, Condition, Literal, Param, Relation};
 use ebt_world::{State, World};
-
-/// What decided a node's last failure or skip, when the node itself did (not a child).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub(crate) enum Blame {
-    /// Nothing of its own: a child decided, or it did not fail.
-    #[default]
-    None,
-    /// Its pre-condition of this index was false.
-    Pre(u32),
-    /// Its post-condition of this index was false.
-    Post(u32),
-    /// Its `Timeout` processor's duration (s) passed.
-    Timeout(f64),
-}
 
 /// A value a false condition compared, as it stood in the tick that decided.
 #[derive(Clone, Debug, PartialEq, Serialize)]
