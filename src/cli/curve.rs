@@ -67,7 +67,17 @@ pub(crate) fn run(a: &CurveArgs, limit: u64) -> Outcome {
                 first.key
             )));
         }
-        curves.push(ebt_report::Curve { label, key, bins });
+        let unit = ebt_report::Unit::person(super::load::key_dimension(
+            Path::new(&sweep.world),
+            &key,
+            limit,
+        ));
+        curves.push(ebt_report::Curve {
+            label,
+            key,
+            unit,
+            bins,
+        });
     }
     ebt_report::curves(&a.out, &a.title, &curves)
         .map_err(|e| Error::invalid(format!("cannot write `{}`: {e}", a.out.display())))?;

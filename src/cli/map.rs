@@ -82,7 +82,15 @@ pub(crate) fn run(a: &MapArgs, limit: u64) -> Outcome {
             sweep.trials
         )
     });
+    let unit = |key: &str| {
+        ebt_report::Unit::person(super::load::key_dimension(
+            std::path::Path::new(&sweep.world),
+            key,
+            limit,
+        ))
+    };
     let map = ebt_report::Map {
+        units: [unit(x), unit(y)],
         x: (x.clone(), xs),
         y: (y.clone(), ys),
         cells,

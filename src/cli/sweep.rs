@@ -274,7 +274,11 @@ pub(crate) fn run(a: &SweepArgs, limit: u64) -> Outcome {
                 a.trials,
                 a.seed
             );
-            super::sweep_table::print(&result(&progress), &title);
+            let units: Vec<ebt_report::Unit> = keys
+                .iter()
+                .map(|k| ebt_report::Unit::person(super::load::key_dimension(&a.world, k, limit)))
+                .collect();
+            super::sweep_table::print(&result(&progress), &title, &units);
         }
         OutputFormat::Json if out.is_none() => print_json(&result(&progress), false),
         OutputFormat::Json => {}

@@ -3,8 +3,9 @@
 
 use ebt_sim::SweepResult;
 
-/// Prints `result` under the line `title`.
-pub(crate) fn print(result: &SweepResult, title: &str) {
+/// Prints `result` under the line `title`, each key's bins in `units` (mm, deg, N).
+pub(crate) fn print(result: &SweepResult, title: &str, units: &[ebt_report::Unit]) {
+    let unit = |i: usize| units.get(i).copied().unwrap_or(ebt_report::Unit::PLAIN);
     outln!("{title}");
     let cells = &result.cells;
     let names: Vec<&str> = cells
@@ -21,8 +22,8 @@ pub(crate) fn print(result: &SweepResult, title: &str) {
             .map(|(i, k)| {
                 cells
                     .iter()
-                    .map(|c| span(c.bounds[i]).len())
-                    .chain([k.len()])
+                    .map(|c| span(c.bounds[i], unit(i)).len())
+                    .chain([unit(i).label(k).len()])
                     .max()
                     .unwrap_or(0)
             })
@@ -32,11 +33,15 @@ pub(crate) fn print(result: &SweepResult, title: &str) {
     };
     let mut head = String::new();
     if grid {
-        for (k, w) in result.keys.iter().zip(&widths) {
-            head.push_str(&format!("{k:>w$} "));
+        for (i, (k, w)) in result.keys.iter().zip(&widths).enumerate() {
+            head.push_str(&format!("{:>w$} ", unit(i).label(k)));
         }
     } else {
-        head.push_str(&format!("{:>12} {:>12} ", "from", "to"));
+        head.push_str(&format!(
+            "{:>12} {:>12} ",
+            unit(0).label("from"),
+            unit(0).label("to")
+        ));
     }
     head.push_str(&format!(
         "{:>7} {:>10} {:>6} {:>13} {:>9}",
@@ -49,15 +54,15 @@ pub(crate) fn print(result: &SweepResult, title: &str) {
     for c in cells {
         let mut line = String::new();
         if grid {
-            for (b, w) in c.bounds.iter().zip(&widths) {
-                line.push_str(&format!("{:>w$} ", span(*b)));
+            for (i, (b, w)) in c.bounds.iter().zip(&widths).enumerate() {
+                line.push_str(&format!("{:>w$} ", span(*b, unit(i))));
             }
         } else {
             let [from, to] = c.bounds[0];
             line.push_str(&format!(
                 "{:>12} {:>12} ",
-                format!("{from}"),
-                format!("{to}")
+                number(from * unit(0).scale),
+                number(to * unit(0).scale)
             ));
         }
         let (lo, hi) = ebt_report::wilson(c.successes, c.trials);
@@ -87,6 +92,16 @@ pub(crate) fn print(result: &SweepResult, title: &str) {
     }
 }
 
-fn span([from, to]: [f64; 2]) -> String {
-    format!("{from}..{to}")
+fn span([from, to]: [f64; 2], u: ebt_report::Unit) -> String {
+    format!("{}..{}", number(from * u.scale), number(to * u.scale))
+}
+
+/// A bin edge without the float noise of scaling (`0.30000000000000004`).
+fn number(v: f64) -> String {
+    let rounded = format!("{v:.9}");
+    let trimmed = rounded.trim_end_matches('0').trim_end_matches('.');
+    match trimmed {
+        "-0" => "0".into(),
+        t => t.into(),
+    }
 }

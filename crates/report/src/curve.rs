@@ -11,6 +11,8 @@ pub struct Curve {
     pub label: String,
     /// The varied key, for the x axis.
     pub key: String,
+    /// The unit the x axis shows the key in.
+    pub unit: crate::Unit,
     /// The bins.
     pub bins: Vec<CurveBin>,
 }
@@ -44,9 +46,12 @@ pub fn wilson(successes: usize, trials: usize) -> (f64, f64) {
 }
 
 /// Success rate over the varied value, one step curve per sweep with its 95 % Wilson
-/// band; contact rates dashed.
+/// band and a marker at each bin's centre (each sweep its own shape, shifted a little
+/// so that curves on top of each other stay apart); contact rates dashed. The
+/// legend is under the chart, off the data.
 pub fn curves(path: &std::path::Path, title: &str, curves: &[Curve]) -> Result<(), PlotError> {
     let err = |e: DrawingAreaErrorKind<std::io::Error>| PlotError::Draw(e.to_string());
+    let unit = curves.first().map_or(crate::Unit::PLAIN, |c| c.unit);
     let (lo, hi) = curves
         .iter()
         .flat_map(|c| c.bins.iter())
@@ -56,44 +61,79 @@ pub fn curves(path: &std::path::Path, title: &str, curves: &[Curve]) -> Result<(
     if lo >= hi {
         return Err(PlotError::NoBins);
     }
-    let root = SVGBackend::new(path, (960, 480)).into_drawing_area();
+    let (lo, hi) = (lo * unit.scale, hi * unit.scale);
+    let entries: usize = curves
+        .iter()
+        .map(|c| 1 + c.bins.first().map_or(0, |b| b.contacts.len()))
+        .sum();
+    let legend_h = 16 + 20 * entries.div_ceil(2) as u32;
+    let root = SVGBackend::new(path, (960, 480 + legend_h)).into_drawing_area();
     root.fill(&WHITE).map_err(err)?;
     let root = root.titled(title, ("sans-serif", 18)).map_err(err)?;
-    let mut c = ChartBuilder::on(&root)
+    let (chart, legend) = root.split_vertically(480 - 30);
+    let mut c = ChartBuilder::on(&chart)
         .margin(12)
-        .x_label_area_size(36)
+        .x_label_area_size(40)
         .y_label_area_size(60)
         .build_cartesian_2d(lo..hi, 0.0..105.0)
         .map_err(err)?;
     let key = curves.first().map_or("", |c| c.key.as_str());
     c.configure_mesh()
-        .x_desc(format!("{key} (SI units)"))
+        .x_desc(unit.label(key))
         .y_desc("rate (%)")
         .label_style(("sans-serif", 12))
+        .axis_desc_style(("sans-serif", 13))
         .draw()
         .map_err(err)?;
     let mut n = 0;
-    for curve in curves {
+    let mut keys: Vec<(String, RGBAColor, bool)> = Vec::new();
+    // Each sweep's markers sit this much apart, so equal rates do not hide each other.
+    let nudge = (hi - lo) * 0.006;
+    for (i, curve) in curves.iter().enumerate() {
+        let x = |v: f64| v * unit.scale;
         let steps = |rate: &dyn Fn(&CurveBin) -> f64| {
             curve
                 .bins
                 .iter()
-                .flat_map(|b| [(b.from, 100.0 * rate(b)), (b.to, 100.0 * rate(b))])
+                .flat_map(|b| [(x(b.from), 100.0 * rate(b)), (x(b.to), 100.0 * rate(b))])
                 .collect::<Vec<_>>()
         };
         let colour = Palette99::pick(n).to_rgba();
         n += 1;
         c.draw_series(curve.bins.iter().map(|b| {
             Rectangle::new(
-                [(b.from, 100.0 * b.interval.0), (b.to, 100.0 * b.interval.1)],
+                [
+                    (x(b.from), 100.0 * b.interval.0),
+                    (x(b.to), 100.0 * b.interval.1),
+                ],
                 colour.mix(0.12).filled(),
             )
         }))
         .map_err(err)?;
         c.draw_series(LineSeries::new(steps(&|b| b.rate), colour.stroke_width(3)))
-            .map_err(err)?
-            .label(format!("{}: success (band: 95 % Wilson)", curve.label))
-            .legend(move |(x, y)| PathElement::new([(x, y), (x + 16, y)], colour.stroke_width(3)));
+            .map_err(err)?;
+        let offset = (i as f64 - (curves.len() as f64 - 1.0) / 2.0) * nudge;
+        let centres = curve
+            .bins
+            .iter()
+            .map(move |b| ((x(b.from) + x(b.to)) / 2.0 + offset, 100.0 * b.rate));
+        match i % 3 {
+            0 => c
+                .draw_series(centres.map(|p| Circle::new(p, 5, colour.filled())))
+                .map(|_| ()),
+            1 => c
+                .draw_series(centres.map(|p| TriangleMarker::new(p, 7, colour.filled())))
+                .map(|_| ()),
+            _ => c
+                .draw_series(centres.map(|p| Cross::new(p, 6, colour.stroke_width(3))))
+                .map(|_| ()),
+        }
+        .map_err(err)?;
+        keys.push((
+            format!("{}: success, 95 % Wilson band", curve.label),
+            colour,
+            false,
+        ));
         let monitors: Vec<String> = curve
             .bins
             .first()
@@ -104,18 +144,39 @@ pub fn curves(path: &std::path::Path, title: &str, curves: &[Curve]) -> Result<(
             n += 1;
             let pts = steps(&|b| b.contacts.get(k).map_or(0.0, |m| m.1));
             c.draw_series(DashedLineSeries::new(pts, 8, 5, colour.stroke_width(2)))
-                .map_err(err)?
-                .label(format!("{}: {name}", curve.label))
-                .legend(move |(x, y)| {
-                    PathElement::new([(x, y), (x + 16, y)], colour.stroke_width(2))
-                });
+                .map_err(err)?;
+            keys.push((format!("{}: {name} (dashed)", curve.label), colour, true));
         }
     }
-    c.configure_series_labels()
-        .position(SeriesLabelPosition::MiddleRight)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()
-        .map_err(err)?;
+    for (k, (text, colour, dashed)) in keys.iter().enumerate() {
+        let (col, row) = ((k % 2) as i32, (k / 2) as i32);
+        let (x0, y0) = (72 + 440 * col, 8 + 20 * row);
+        let line = [(x0, y0 + 7), (x0 + 24, y0 + 7)];
+        if *dashed {
+            legend
+                .draw(&PathElement::new(
+                    [line[0], (x0 + 9, y0 + 7)],
+                    colour.stroke_width(2),
+                ))
+                .map_err(err)?;
+            legend
+                .draw(&PathElement::new(
+                    [(x0 + 15, y0 + 7), line[1]],
+                    colour.stroke_width(2),
+                ))
+                .map_err(err)?;
+        } else {
+            legend
+                .draw(&PathElement::new(line, colour.stroke_width(3)))
+                .map_err(err)?;
+        }
+        legend
+            .draw(&Text::new(
+                text.clone(),
+                (x0 + 32, y0),
+                ("sans-serif", 13).into_font(),
+            ))
+            .map_err(err)?;
+    }
     root.present().map_err(err)
 }

@@ -7,6 +7,7 @@
 //! | a run's ticks | [`Trace`] in a [`TraceFormat`] (CSV or JSON lines, [`COLUMNS`]); [`McapTrace`] for Foxglove and Rerun |
 //! | a run as a figure | [`Recording`] of the rows, drawn as the paper's Fig. 8 |
 //! | sweeps as curves | [`curves`] of [`Curve`]s and their [`CurveBin`]s, with [`wilson`] intervals; [`PlotError`] |
+//! | units for people | [`Unit`]: mm, deg, N in plots and tables; files stay SI |
 //! | a grid over two keys | [`heat_map`] of a [`Map`]'s [`MapCell`]s: the success rate per cell, as colour and text |
 
 mod curve;
@@ -15,6 +16,7 @@ mod mcap;
 mod plot;
 mod trace;
 mod tree;
+mod unit;
 
 pub use curve::{Curve, CurveBin, curves, wilson};
 pub use map::{Map, MapCell, heat_map};
@@ -22,3 +24,4 @@ pub use mcap::{McapError, McapTrace};
 pub use plot::{PlotError, Recording};
 pub use trace::{COLUMNS, Trace, TraceFormat};
 pub use tree::{MAX_DEPTH_LIMIT, ascii as tree_text, dot as tree_dot};
+pub use unit::Unit;

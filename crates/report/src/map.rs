@@ -17,6 +17,8 @@ pub struct Map {
     pub x: (String, Vec<f64>),
     /// The key on the y axis and its bin edges.
     pub y: (String, Vec<f64>),
+    /// The units the x and y axes show their keys in.
+    pub units: [crate::Unit; 2],
     /// The cells.
     pub cells: Vec<MapCell>,
 }
@@ -49,8 +51,18 @@ pub fn heat_map(path: &std::path::Path, title: &str, map: &Map) -> Result<(), Pl
     canvas.fill(&WHITE).map_err(err)?;
     let root = canvas.titled(title, ("sans-serif", 18)).map_err(err)?;
     let (plot, bar) = root.split_horizontally(width - 110);
-    let label = |edges: &[f64], i: usize| format!("{}..{}", number(edges[i]), number(edges[i + 1]));
-    let y_label_width = (0..ny).map(|j| label(&map.y.1, j).len()).max().unwrap_or(0) as u32;
+    let [ux, uy] = map.units;
+    let label = |edges: &[f64], i: usize, u: crate::Unit| {
+        format!(
+            "{}..{}",
+            number(edges[i] * u.scale),
+            number(edges[i + 1] * u.scale)
+        )
+    };
+    let y_label_width = (0..ny)
+        .map(|j| label(&map.y.1, j, uy).len())
+        .max()
+        .unwrap_or(0) as u32;
     let mut c = ChartBuilder::on(&plot)
         .margin(12)
         .x_label_area_size(48)
@@ -61,8 +73,8 @@ pub fn heat_map(path: &std::path::Path, title: &str, map: &Map) -> Result<(), Pl
         .disable_mesh()
         .x_labels(0)
         .y_labels(0)
-        .x_desc(format!("{} (SI units)", map.x.0))
-        .y_desc(format!("{} (SI units)", map.y.0))
+        .x_desc(ux.label(&map.x.0))
+        .y_desc(uy.label(&map.y.0))
         .axis_desc_style(("sans-serif", 13))
         .draw()
         .map_err(err)?;
@@ -73,14 +85,14 @@ pub fn heat_map(path: &std::path::Path, title: &str, map: &Map) -> Result<(), Pl
         let (px, py) = c.backend_coord(&(i as f64 + 0.5, 0.0));
         let style = tick.clone().pos(Pos::new(HPos::Center, VPos::Top));
         canvas
-            .draw(&Text::new(label(&map.x.1, i), (px, py + 8), style))
+            .draw(&Text::new(label(&map.x.1, i, ux), (px, py + 8), style))
             .map_err(err)?;
     }
     for j in 0..ny {
         let (px, py) = c.backend_coord(&(0.0, j as f64 + 0.5));
         let style = tick.clone().pos(Pos::new(HPos::Right, VPos::Center));
         canvas
-            .draw(&Text::new(label(&map.y.1, j), (px - 8, py), style))
+            .draw(&Text::new(label(&map.y.1, j, uy), (px - 8, py), style))
             .map_err(err)?;
     }
     for cell in &map.cells {
