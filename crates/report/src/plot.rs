@@ -23,6 +23,8 @@ pub struct Recording {
 
 type Area<'a> = DrawingArea<SVGBackend<'a>, Shift>;
 type DrawResult<T> = Result<T, PlotError>;
+/// A line of a time panel: its name, its colour, its value at each tick.
+type Series<'f> = (&'f str, RGBColor, &'f dyn Fn(usize) -> f64);
 
 fn err(e: DrawingAreaErrorKind<std::io::Error>) -> PlotError {
     PlotError::Draw(e.to_string())
@@ -110,7 +112,7 @@ impl Recording {
         area: &Area,
         t_end: f64,
         what: &str,
-        series: &[(&str, RGBColor, &dyn Fn(usize) -> f64)],
+        series: &[Series],
         min_span: f64,
     ) -> DrawResult<()> {
         let n = self.t.len();
