@@ -34,7 +34,7 @@ ebt sweep skills/insert_c.skill --world worlds/piston.yaml --set start_offset=0 
 ebt sweep skills/insert_a.skill --world worlds/piston.yaml --vary start_offset=0..10cm --bins 0,1cm,2cm,3cm,4cm,5cm,6cm,8cm,10cm --trials 20 --seed 1 --format json > docs/data/offset_a.json
 ebt sweep skills/insert_b.skill --world worlds/piston.yaml --vary start_offset=0..10cm --bins 0,1cm,2cm,3cm,4cm,5cm,6cm,8cm,10cm --trials 20 --seed 1 --format json > docs/data/offset_b.json
 ebt sweep skills/insert_c.skill --world worlds/piston.yaml --vary start_offset=0..10cm --bins 0,1cm,2cm,3cm,4cm,5cm,6cm,8cm,10cm --trials 20 --seed 1 --format json > docs/data/offset_c.json
-ebt curve docs/data/offset_a.json docs/data/offset_b.json docs/data/offset_c.json --title "Start offset sweep: success over the gripper's start offset (m), misalignment 0-2 mm" -o docs/plots/offset_curve.svg
+ebt curve docs/data/offset_a.json docs/data/offset_b.json docs/data/offset_c.json --title "Start offset sweep: success over the gripper's start offset (mm), misalignment 0-2 mm" -o docs/plots/offset_curve.svg
 
 # Shake's search radius against the lateral stiffness: B and C at 3.5 mm, the gripper over the axis.
 ebt sweep skills/insert_b.skill --world worlds/piston.yaml --set start_offset=0 --set misalignment=3.5mm --vary lateral_stiffness=500..5000 --bins 500,1000,2000,3000,4000,5000 --trials 20 --seed 1 --format json > docs/data/stiffness_b.json
@@ -50,7 +50,7 @@ ebt curve docs/data/fine_a.json docs/data/fine_b.json docs/data/fine_c.json --ti
 # The injected swing, with the gripper starting above the axis to isolate it.
 ebt sweep skills/insert_b.skill --world worlds/piston.yaml --set start_offset=0 --vary swing=0..0.4 --bins 0,0.05,0.075,0.1,0.125,0.15,0.2,0.25,0.3,0.4 --trials 20 --seed 1 --format json > docs/data/swing_b.json
 ebt sweep skills/insert_c.skill --world worlds/piston.yaml --set start_offset=0 --vary swing=0..0.4 --bins 0,0.05,0.075,0.1,0.125,0.15,0.2,0.25,0.3,0.4 --trials 20 --seed 1 --format json > docs/data/swing_c.json
-ebt curve docs/data/swing_b.json docs/data/swing_c.json --title "Rod swing sweep: success and rod strikes over the initial swing (rad), misalignment 0-2 mm" -o docs/plots/swing_curve.svg
+ebt curve docs/data/swing_b.json docs/data/swing_c.json --title "Rod swing sweep: success and rod strikes over the initial swing (deg), misalignment 0-2 mm" -o docs/plots/swing_curve.svg
 
 # Where the paper holds: maps of success over misalignment and one parameter, A, B and C,
 # 10 trials per cell (docs/reproduction.md, "Sensitivity maps").
@@ -67,23 +67,23 @@ ebt map docs/data/map_friction_b.json --title "Piston-bore friction (Min rule) x
 ebt sweep skills/insert_c.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins misalignment=0,1mm,2mm,5mm --vary piston.body.friction=0.02..0.3 --bins piston.body.friction=0.02,0.05,0.1,0.2,0.3 --trials 10 --seed 1 --format json > docs/data/map_friction_c.json
 ebt map docs/data/map_friction_c.json --title "Piston-bore friction (Min rule) x misalignment: experiment C, 10 trials per cell" -o docs/plots/map_friction_c.svg
 ebt sweep skills/insert_a.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins misalignment=0,1mm,2mm,5mm --vary block.body.chamfer=0.2mm..1mm --bins block.body.chamfer=0.2mm,0.4mm,0.55mm,0.75mm,1mm --trials 10 --seed 1 --format json > docs/data/map_chamfer_a.json
-ebt map docs/data/map_chamfer_a.json --title "Bore chamfer (m) x misalignment: experiment A, 10 trials per cell" -o docs/plots/map_chamfer_a.svg
+ebt map docs/data/map_chamfer_a.json --title "Bore chamfer (mm) x misalignment: experiment A, 10 trials per cell" -o docs/plots/map_chamfer_a.svg
 ebt sweep skills/insert_b.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins misalignment=0,1mm,2mm,5mm --vary block.body.chamfer=0.2mm..1mm --bins block.body.chamfer=0.2mm,0.4mm,0.55mm,0.75mm,1mm --trials 10 --seed 1 --format json > docs/data/map_chamfer_b.json
-ebt map docs/data/map_chamfer_b.json --title "Bore chamfer (m) x misalignment: experiment B, 10 trials per cell" -o docs/plots/map_chamfer_b.svg
+ebt map docs/data/map_chamfer_b.json --title "Bore chamfer (mm) x misalignment: experiment B, 10 trials per cell" -o docs/plots/map_chamfer_b.svg
 ebt sweep skills/insert_c.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins misalignment=0,1mm,2mm,5mm --vary block.body.chamfer=0.2mm..1mm --bins block.body.chamfer=0.2mm,0.4mm,0.55mm,0.75mm,1mm --trials 10 --seed 1 --format json > docs/data/map_chamfer_c.json
-ebt map docs/data/map_chamfer_c.json --title "Bore chamfer (m) x misalignment: experiment C, 10 trials per cell" -o docs/plots/map_chamfer_c.svg
+ebt map docs/data/map_chamfer_c.json --title "Bore chamfer (mm) x misalignment: experiment C, 10 trials per cell" -o docs/plots/map_chamfer_c.svg
 ebt sweep skills/insert_a.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins misalignment=0,1mm,2mm,5mm --vary start_offset=0..10cm --bins start_offset=0,2cm,5cm,7.5cm,10cm --trials 10 --seed 1 --format json > docs/data/map_offset_a.json
-ebt map docs/data/map_offset_a.json --title "Start offset (m) x misalignment: experiment A, 10 trials per cell" -o docs/plots/map_offset_a.svg
+ebt map docs/data/map_offset_a.json --title "Start offset (mm) x misalignment: experiment A, 10 trials per cell" -o docs/plots/map_offset_a.svg
 ebt sweep skills/insert_b.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins misalignment=0,1mm,2mm,5mm --vary start_offset=0..10cm --bins start_offset=0,2cm,5cm,7.5cm,10cm --trials 10 --seed 1 --format json > docs/data/map_offset_b.json
-ebt map docs/data/map_offset_b.json --title "Start offset (m) x misalignment: experiment B, 10 trials per cell" -o docs/plots/map_offset_b.svg
+ebt map docs/data/map_offset_b.json --title "Start offset (mm) x misalignment: experiment B, 10 trials per cell" -o docs/plots/map_offset_b.svg
 ebt sweep skills/insert_c.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins misalignment=0,1mm,2mm,5mm --vary start_offset=0..10cm --bins start_offset=0,2cm,5cm,7.5cm,10cm --trials 10 --seed 1 --format json > docs/data/map_offset_c.json
-ebt map docs/data/map_offset_c.json --title "Start offset (m) x misalignment: experiment C, 10 trials per cell" -o docs/plots/map_offset_c.svg
+ebt map docs/data/map_offset_c.json --title "Start offset (mm) x misalignment: experiment C, 10 trials per cell" -o docs/plots/map_offset_c.svg
 ebt sweep skills/insert_a.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins misalignment=0,1mm,2mm,5mm --vary big_end.size.x=56mm..78mm --bins big_end.size.x=56mm,62mm,68mm,74mm,78mm --trials 10 --seed 1 --format json > docs/data/map_big_end_a.json
-ebt map docs/data/map_big_end_a.json --title "Big end width across the swing (m) x misalignment: experiment A, 10 trials per cell" -o docs/plots/map_big_end_a.svg
+ebt map docs/data/map_big_end_a.json --title "Big end width across the swing (mm) x misalignment: experiment A, 10 trials per cell" -o docs/plots/map_big_end_a.svg
 ebt sweep skills/insert_b.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins misalignment=0,1mm,2mm,5mm --vary big_end.size.x=56mm..78mm --bins big_end.size.x=56mm,62mm,68mm,74mm,78mm --trials 10 --seed 1 --format json > docs/data/map_big_end_b.json
-ebt map docs/data/map_big_end_b.json --title "Big end width across the swing (m) x misalignment: experiment B, 10 trials per cell" -o docs/plots/map_big_end_b.svg
+ebt map docs/data/map_big_end_b.json --title "Big end width across the swing (mm) x misalignment: experiment B, 10 trials per cell" -o docs/plots/map_big_end_b.svg
 ebt sweep skills/insert_c.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins misalignment=0,1mm,2mm,5mm --vary big_end.size.x=56mm..78mm --bins big_end.size.x=56mm,62mm,68mm,74mm,78mm --trials 10 --seed 1 --format json > docs/data/map_big_end_c.json
-ebt map docs/data/map_big_end_c.json --title "Big end width across the swing (m) x misalignment: experiment C, 10 trials per cell" -o docs/plots/map_big_end_c.svg
+ebt map docs/data/map_big_end_c.json --title "Big end width across the swing (mm) x misalignment: experiment C, 10 trials per cell" -o docs/plots/map_big_end_c.svg
 
 # Fig. 8: single runs.
 ebt run skills/insert_a.skill --world worlds/piston.yaml --set misalignment=0.5mm --set start_offset=0 --seed 1 --plot docs/plots/insert_a.svg

@@ -5,6 +5,10 @@
 # The hole's target frame is where the gripper's tool point is when the peg is
 # seated: the peg (60 mm) hangs below the tool point, the hole is 40 mm deep.
 
+# The referee: the peg seated in the true hole, its tool point within 1 mm of the
+# seat depth and 0.5 mm of the axis (docs/world.md). Plots measure the error to it.
+goal: { target: hole, depth: 1 mm, radial: 0.5 mm }
+
 robot:
   ee: gripper            # the object the motion generator drives
   mass: 2 kg             # apparent end-effector mass m
