@@ -239,14 +239,22 @@ fn every_shipped_skill_runs_on_the_block_world() {
             assert_eq!(doc["runtime"], runtime);
             // The block world's referee judges an insertion: the skills that only align,
             // search or withdraw succeed as trees and end well above the seat.
+            // So does the guarded motion in free space, stopped where the scripted contact
+            // comes at 2 s.
             let partial = ["aligning", "circular_search", "withdrawal"]
                 .iter()
-                .any(|p| f.ends_with(&format!("{p}.skill")));
+                .any(|p| f.ends_with(&format!("{p}.skill")))
+                || (runtime == "free" && f.ends_with("guarded_motion.skill"));
             if partial {
                 assert_eq!(run.code, 1, "{f} ({runtime}): {}", run.stdout);
                 assert_eq!(doc["cause"]["condition"], "goal", "{f} ({runtime})");
                 assert!(doc["goal"]["depth"].as_f64().unwrap() > 0.05, "{f}: {doc}");
-                assert!(doc["reason"].as_str().unwrap().starts_with("the root skill succeeded"));
+                assert!(
+                    doc["reason"]
+                        .as_str()
+                        .unwrap()
+                        .starts_with("the root skill succeeded")
+                );
             } else {
                 assert_eq!(run.code, 0, "{f} ({runtime}): {}{}", run.stdout, run.stderr);
                 assert_eq!(doc["outcome"], "success", "{f}");

@@ -97,7 +97,12 @@ fn a_grid_failure_replays_with_its_values_and_seed() {
         "json",
     ]);
     assert_eq!(run["outcome"], f["outcome"]);
-    assert_eq!(run["reason"], f["reason"]);
+    // The sweep keeps the headline; the replay adds the cause.
+    let (replayed, kept) = (
+        run["reason"].as_str().unwrap(),
+        f["reason"].as_str().unwrap(),
+    );
+    assert!(replayed.starts_with(kept), "{replayed} / {kept}");
 }
 
 #[test]
@@ -145,7 +150,8 @@ fn the_map_draws_every_cell_with_its_rate_and_interval() {
         assert!(drawn.contains(&rate), "no `{rate}` in the map");
     }
     assert!(drawn.contains("95%: 0-56%"), "the Wilson interval of 0/3");
-    for label in ["0..0.002", "0.004..0.006", "0.01..0.03", "0.03..0.2"] {
+    // In the units a person reads: mm and mm/s.
+    for label in ["0..2", "4..6", "10..30", "30..200"] {
         assert!(drawn.contains(label), "no bin label `{label}`");
     }
     // A curve draws one key; a map two.

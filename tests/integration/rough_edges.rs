@@ -118,7 +118,8 @@ fn an_override_that_moves_nothing_is_refused() {
         "--world",
         "worlds/block.yaml",
         "--set",
-        "hole.error.position.x=1.5mm",
+        // Not the hole: the goal's referee reads the hole's true pose.
+        "approach_zone.error.position.x=1.5mm",
     ]);
     assert_eq!(r.code, 2, "{}", r.stderr);
     assert!(
@@ -126,7 +127,7 @@ fn an_override_that_moves_nothing_is_refused() {
         "{}",
         r.stderr
     );
-    let (code, _) = ebt_json(&[
+    let (code, doc) = ebt_json(&[
         "run",
         "skills/insert.skill",
         "--world",
@@ -138,7 +139,11 @@ fn an_override_that_moves_nothing_is_refused() {
         "--format",
         "json",
     ]);
-    assert_eq!(code, 0);
+    // Accepted, and it moves the truth: in free space the robot seats the peg where it
+    // believes the hole is, which the referee finds 1.5 mm off the true axis.
+    assert_eq!(code, 1, "{doc}");
+    let radial = doc["goal"]["radial"].as_f64().unwrap();
+    assert!((radial - 0.0015).abs() < 2e-4, "{doc}");
 }
 
 #[test]

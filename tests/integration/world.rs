@@ -123,7 +123,12 @@ fn a_sweep_can_vary_a_random_value_and_counts_contacts() {
         "json",
     ]);
     assert_eq!(run["outcome"], f["outcome"]);
-    assert_eq!(run["reason"], f["reason"]);
+    // The sweep keeps the headline; the replay adds the cause.
+    let (replayed, kept) = (
+        run["reason"].as_str().unwrap(),
+        f["reason"].as_str().unwrap(),
+    );
+    assert!(replayed.starts_with(kept), "{replayed} / {kept}");
     let touched = bin["contacts"]["rod_strike"]["trials"].as_u64().unwrap();
     assert!(touched <= 2);
 }
@@ -156,6 +161,12 @@ fn curve_draws_sweeps_and_refuses_other_files() {
 #[test]
 fn plots_measure_from_the_goal_or_say_they_do_not() {
     let dir = crate::cli::tempdir();
+    let hold = dir.join("hold.skill");
+    std::fs::write(
+        &hold,
+        "skill hold { processor: Parallel children { ConfigMotion(k.z: 0 N/m), MotionCtrl } }",
+    )
+    .unwrap();
     for (world, skill, of) in [
         (
             "worlds/piston.yaml",
@@ -165,6 +176,12 @@ fn plots_measure_from_the_goal_or_say_they_do_not() {
         (
             "worlds/block.yaml",
             "skills/insert.skill",
+            "error to target",
+        ),
+        // Free space has no goal: the plot says what it measures from instead.
+        (
+            "worlds/free_space.yaml",
+            hold.to_str().unwrap(),
             "error to origin",
         ),
     ] {

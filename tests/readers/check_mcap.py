@@ -77,7 +77,9 @@ def main(mcap_path, csv_path, jsonl_path):
             close(got, float(row[name]), f"/ee/twist {name} at t={t}")
         status = by_topic["/tree/status"][i][1]
         nodes = lines[i]["nodes"]
-        if [(n.path, n.status) for n in status.nodes] != [(n["path"], n["status"]) for n in nodes]:
+        if [(n.path, n.status, n.condition) for n in status.nodes] != [
+            (n["path"], n["status"], n.get("condition", "")) for n in nodes
+        ]:
             fail(f"/tree/status at t={t} differs from the JSON line's nodes")
         for n in status.nodes:
             if n.condition and n.status not in ("skipped", "failure"):

@@ -31,11 +31,17 @@ struct JsonRow<'a> {
     nodes: Vec<NodeJson<'a>>,
 }
 
-/// A node of the tree in a JSON line: its path and what it returned in the tick.
+/// A node of the tree in a JSON line: its path and what it returned in the tick;
+/// for one skipped or failed by a test of its own, the condition that was false and
+/// the values it compared.
 #[derive(Serialize)]
 struct NodeJson<'a> {
     path: &'a str,
     status: &'static str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    condition: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    values: Option<Vec<ebt_exec::Reading>>,
 }
 
 /// A node's status as traces write it; `idle` when the tick did not visit it.
@@ -170,9 +176,14 @@ impl<W: Write> Trace<W> {
                         .nodes
                         .iter()
                         .enumerate()
-                        .map(|(i, n)| NodeJson {
-                            path: &n.path,
-                            status: status_name(r.tree.last_status(i)),
+                        .map(|(i, n)| {
+                            let why = r.tree.why(i, r.world, r.state);
+                            NodeJson {
+                                path: &n.path,
+                                status: status_name(r.tree.last_status(i)),
+                                values: why.as_ref().map(|w| w.values.clone()),
+                                condition: why.and_then(|w| w.condition),
+                            }
                         })
                         .collect(),
                 };
