@@ -88,7 +88,7 @@ pub fn curves(path: &std::path::Path, title: &str, curves: &[Curve]) -> Result<(
     let mut n = 0;
     let mut keys: Vec<(String, RGBAColor, bool)> = Vec::new();
     // Each sweep's markers sit this much apart, so equal rates do not hide each other.
-    let nudge = (hi - lo) * 0.006;
+    let nudge = (hi - lo) * 0.012;
     for (i, curve) in curves.iter().enumerate() {
         let x = |v: f64| v * unit.scale;
         let steps = |rate: &dyn Fn(&CurveBin) -> f64| {
@@ -110,8 +110,14 @@ pub fn curves(path: &std::path::Path, title: &str, curves: &[Curve]) -> Result<(
             )
         }))
         .map_err(err)?;
-        c.draw_series(LineSeries::new(steps(&|b| b.rate), colour.stroke_width(3)))
-            .map_err(err)?;
+        // Each later curve is drawn thinner, over the earlier: where two coincide, both
+        // show (a narrow line inside a wide one).
+        let width = 7u32.saturating_sub(2 * i as u32).max(2);
+        c.draw_series(LineSeries::new(
+            steps(&|b| b.rate),
+            colour.stroke_width(width),
+        ))
+        .map_err(err)?;
         let offset = (i as f64 - (curves.len() as f64 - 1.0) / 2.0) * nudge;
         let centres = curve
             .bins

@@ -45,7 +45,10 @@ pub fn heat_map(path: &std::path::Path, title: &str, map: &Map) -> Result<(), Pl
     if nx == 0 || ny == 0 || map.cells.is_empty() {
         return Err(PlotError::NoBins);
     }
-    let width = (180 + 110 * nx as u32).clamp(640, 1600);
+    // Wide enough for the cells and for the title (about 9 px a character at 18 px).
+    let width = (180 + 110 * nx as u32)
+        .max(40 + 9 * title.chars().count() as u32)
+        .clamp(640, 1600);
     let height = (150 + 60 * ny as u32).clamp(420, 1200);
     let canvas = SVGBackend::new(path, (width, height)).into_drawing_area();
     canvas.fill(&WHITE).map_err(err)?;
