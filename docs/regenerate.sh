@@ -84,6 +84,13 @@ ebt sweep skills/insert_b.skill --world worlds/piston.yaml --vary misalignment=0
 ebt map docs/data/map_big_end_b.json --title "Big end width across the swing (mm) x misalignment: experiment B, 10 trials per cell" -o docs/plots/map_big_end_b.svg
 ebt sweep skills/insert_c.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins misalignment=0,1mm,2mm,5mm --vary big_end.size.x=56mm..78mm --bins big_end.size.x=56mm,62mm,68mm,74mm,78mm --trials 10 --seed 1 --format json > docs/data/map_big_end_c.json
 ebt map docs/data/map_big_end_c.json --title "Big end width across the swing (mm) x misalignment: experiment C, 10 trials per cell" -o docs/plots/map_big_end_c.svg
+# Push's force (a literal of skills/insertion.skill, replaced per trial with --set skill.push.c_F.z).
+ebt sweep skills/insert_a.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins misalignment=0,1mm,2mm,5mm --vary skill.push.c_F.z=-120N..-40N --bins skill.push.c_F.z=-120N,-100N,-80N,-60N,-40N --trials 10 --seed 1 --format json > docs/data/map_push_a.json
+ebt map docs/data/map_push_a.json --title "Push force c_F.z (N) x misalignment: experiment A, 10 trials per cell" -o docs/plots/map_push_a.svg
+ebt sweep skills/insert_b.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins misalignment=0,1mm,2mm,5mm --vary skill.push.c_F.z=-120N..-40N --bins skill.push.c_F.z=-120N,-100N,-80N,-60N,-40N --trials 10 --seed 1 --format json > docs/data/map_push_b.json
+ebt map docs/data/map_push_b.json --title "Push force c_F.z (N) x misalignment: experiment B, 10 trials per cell" -o docs/plots/map_push_b.svg
+ebt sweep skills/insert_c.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins misalignment=0,1mm,2mm,5mm --vary skill.push.c_F.z=-120N..-40N --bins skill.push.c_F.z=-120N,-100N,-80N,-60N,-40N --trials 10 --seed 1 --format json > docs/data/map_push_c.json
+ebt map docs/data/map_push_c.json --title "Push force c_F.z (N) x misalignment: experiment C, 10 trials per cell" -o docs/plots/map_push_c.svg
 
 # Fig. 8: single runs.
 ebt run skills/insert_a.skill --world worlds/piston.yaml --set misalignment=0.5mm --set start_offset=0 --seed 1 --plot docs/plots/insert_a.svg

@@ -18,13 +18,19 @@ pub(crate) struct SweepArgs {
     /// The world file (YAML) every trial starts from.
     #[arg(long, value_name = "WORLD")]
     world: PathBuf,
-    /// A world value to vary and its range: `block.error.position.x=0..5mm`. Give it
-    /// once per key for a grid over several keys.
+    /// A world value to vary and its range: `block.error.position.x=0..5mm`, or a
+    /// skill's setting: `skill.push.c_F.z=-120N..-40N`. Give it once per key for a
+    /// grid over several keys.
     #[arg(long, value_name = "KEY=FROM..TO", required = true)]
     vary: Vec<String>,
     /// Bin edges within the range, comma-separated: `0,1mm,2mm,5mm`; with several
     /// `--vary`, once per key as `KEY=EDGES`.
-    #[arg(long, value_name = "[KEY=]EDGES", required = true)]
+    #[arg(
+        long,
+        value_name = "[KEY=]EDGES",
+        required = true,
+        allow_hyphen_values = true
+    )]
     bins: Vec<String>,
     /// Trials per bin (per cell of a grid).
     #[arg(long, value_name = "N", default_value_t = 20)]

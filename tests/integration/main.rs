@@ -21,5 +21,6 @@ mod published;
 mod rough_edges;
 mod semantics;
 mod shards;
+mod skill_setting;
 mod sweep;
 mod world;

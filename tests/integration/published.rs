@@ -244,7 +244,7 @@ fn the_sensitivity_tables_quote_their_maps() {
             }
         }
     }
-    assert!(tables >= 5, "{tables} sensitivity tables");
+    assert!(tables >= 6, "{tables} sensitivity tables");
 }
 
 #[test]

@@ -6,6 +6,7 @@
 //! world's objects by type, label and, among several candidates, name.
 
 use ebt_lang::Code;
+use ebt_lang::params::MgParam;
 use std::collections::HashMap;
 
 use crate::executor::*;
@@ -49,6 +50,8 @@ struct Builder<'a> {
     strings: Vec<String>,
     facts: Vec<Fact>,
     diags: Vec<Diagnostic>,
+    /// Which of the world's skill settings replaced a literal somewhere.
+    used: Vec<bool>,
 }
 
 /// A job still to expand: what, its path, and its parent node with the child's position.
@@ -63,6 +66,8 @@ enum Job<'a> {
     Builtin {
         b: &'a ebt_lang::Builtin,
         slots: Vec<u32>,
+        /// The skill whose child it is, for `--set skill.NAME...` settings.
+        owner: SkillId,
     },
 }
 
@@ -80,6 +85,7 @@ pub fn build(program: &Program, root: SkillId, world: &World) -> Result<Executor
         strings: Vec::new(),
         facts: Vec::new(),
         diags: Vec::new(),
+        used: vec![false; world.skill_settings.len()],
     };
     // (job, path, parent node and the child's position there)
     let mut stack: Vec<Pending> = vec![(
@@ -106,8 +112,12 @@ pub fn build(program: &Program, root: SkillId, world: &World) -> Result<Executor
             b.children[at] = id;
         }
         match job {
-            Job::Builtin { b: builtin, slots } => {
-                let kind = b.builtin(&builtin.kind, &slots);
+            Job::Builtin {
+                b: builtin,
+                slots,
+                owner,
+            } => {
+                let kind = b.builtin(&builtin.kind, &slots, &program.skill(owner).name);
                 b.push_node(kind, path, 0, Vec::new(), Vec::new(), Vec::new());
             }
             Job::Skill {
@@ -125,7 +135,7 @@ pub fn build(program: &Program, root: SkillId, world: &World) -> Result<Executor
                     .collect();
                 match &skill.body {
                     SkillBody::Primitive(builtin) => {
-                        let kind = b.builtin(&builtin.kind, &slots);
+                        let kind = b.builtin(&builtin.kind, &slots, &skill.name);
                         b.push_node(kind, path, 0, pre, post, assign);
                     }
                     SkillBody::Compound {
@@ -162,6 +172,7 @@ pub fn build(program: &Program, root: SkillId, world: &World) -> Result<Executor
                                 Child::Builtin(bi) => Job::Builtin {
                                     b: bi,
                                     slots: slots.clone(),
+                                    owner: sid,
                                 },
                             };
                             stack.push((job, child_path, Some((id, k))));
@@ -180,6 +191,25 @@ pub fn build(program: &Program, root: SkillId, world: &World) -> Result<Executor
             size[i] += size[b.children[k as usize] as usize];
         }
         b.nodes[i].end = i as u32 + size[i];
+    }
+    for (set, used) in world.skill_settings.iter().zip(&b.used) {
+        if !used {
+            let near =
+                ebt_lang::did_you_mean(&set.skill, program.skills.iter().map(|k| k.name.as_str()));
+            let axis = set.axis.map_or(String::new(), |a| {
+                format!(".{}", ["x", "y", "z"][a as usize])
+            });
+            let name = ebt_lang::params::info(set.param).name;
+            b.diags.push(
+                Diagnostic::error(
+                    Code::BadSet,
+                    format!("`--set {}` changes nothing: no `ConfigMotion` of a skill `{}` in this tree sets `{name}{axis}`", set.key, set.skill),
+                )
+                .help(near.unwrap_or_else(|| {
+                    "a skill's setting replaces a value its ConfigMotion writes; name a skill of the tree and a parameter it sets".into()
+                })),
+            );
+        }
     }
     b.ground();
     if !b.diags.is_empty() {
@@ -308,20 +338,40 @@ impl Builder<'_> {
         }
     }
 
-    fn builtin(&mut self, kind: &BuiltinKind, slots: &[u32]) -> NodeKind {
+    fn builtin(&mut self, kind: &BuiltinKind, slots: &[u32], owner: &str) -> NodeKind {
         match kind {
             BuiltinKind::ConfigMotion(settings) => NodeKind::Config(
                 settings
                     .iter()
-                    .map(|s| ResolvedSetting {
-                        param: s.param,
-                        axis: s.axis,
-                        value: self.val(&s.value, slots),
+                    .map(|s| {
+                        let mut value = self.val(&s.value, slots);
+                        self.replace(owner, s.param, s.axis, &mut value);
+                        ResolvedSetting {
+                            param: s.param,
+                            axis: s.axis,
+                            value,
+                        }
                     })
                     .collect(),
             ),
             BuiltinKind::MotionCtrl => NodeKind::MotionCtrl,
             BuiltinKind::Wait(d) => NodeKind::Wait(self.val(d, slots)),
+        }
+    }
+
+    /// Applies the world's `--set skill.OWNER.PARAM[.AXIS]` settings to one literal
+    /// setting of `owner`'s ConfigMotion: a number, or one component of a vector.
+    fn replace(&mut self, owner: &str, param: MgParam, axis: Option<u8>, value: &mut Input) {
+        for (k, set) in self.world.skill_settings.iter().enumerate() {
+            if set.skill != owner || set.param != param {
+                continue;
+            }
+            match (axis, set.axis, &mut *value) {
+                (a, b, Input::Num(v)) if a == b => *v = set.value,
+                (None, Some(i), Input::Vec3(v)) => v[i as usize] = set.value,
+                _ => continue,
+            }
+            self.used[k] = true;
         }
     }
 

@@ -20,7 +20,9 @@ mod model;
 pub mod random;
 
 pub use file::{QuantityError, load, parse, parse_quantity, parse_seeded};
+mod skill_setting;
 pub use model::{
     Body, BodyKind, ConstantRule, Edge, Goal, Joint, JointKind, Monitor, Object, Pose, PropValue,
     Robot, ScriptEvent, ScriptKind, Shape, State, Verdict, World, aabb, allen_holds,
 };
+pub use skill_setting::SkillSetting;

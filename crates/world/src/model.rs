@@ -341,6 +341,9 @@ pub struct World {
     pub goal: Option<Goal>,
     /// Contact monitors: pairs whose first touch a run reports.
     pub monitors: Vec<Monitor>,
+    /// Values of skills' ConfigMotion settings replaced from the command line
+    /// (`--set skill.push.c_F.z=-60N`), for experiments over a skill's literal.
+    pub skill_settings: Vec<crate::SkillSetting>,
     /// Objects ordered parents first.
     order: Vec<usize>,
 }
@@ -374,6 +377,7 @@ impl World {
             joints: Vec::new(),
             goal: None,
             monitors: Vec::new(),
+            skill_settings: Vec::new(),
             order,
         }
     }

@@ -301,6 +301,17 @@ pub fn info(param: MgParam) -> &'static ParamInfo {
         .expect("every MgParam has a row in TABLE")
 }
 
+impl ParamInfo {
+    /// The parameter.
+    pub fn param(&self) -> MgParam {
+        self.param
+    }
+    /// Its dimension.
+    pub fn dim(&self) -> Dim {
+        self.dim
+    }
+}
+
 /// The row of a parameter by its name in skill files (`k`, `c_F`), if any.
 pub fn by_name(name: &str) -> Option<&'static ParamInfo> {
     TABLE.iter().find(|i| i.name == name)

@@ -80,8 +80,13 @@ pub fn parse_seeded(
         serde_saphyr::from_str(text).map_err(|e| vec![yaml_error(file, text, &e)])?
     };
     let mut diags = Vec::new();
+    let mut skill_settings = Vec::new();
     for s in sets {
-        if let Err(d) = apply_set(&mut raw, s) {
+        let applied = match crate::SkillSetting::parse(s) {
+            Some(parsed) => parsed.map(|x| skill_settings.push(x)),
+            None => apply_set(&mut raw, s),
+        };
+        if let Err(d) = applied {
             diags.push(d);
         }
     }
@@ -95,7 +100,8 @@ pub fn parse_seeded(
         values: Vec::new(),
         seed,
     };
-    let world = v.world(raw);
+    let mut world = v.world(raw);
+    world.skill_settings = skill_settings;
     if v.diags.is_empty() {
         Ok(world)
     } else {
