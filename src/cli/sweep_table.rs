@@ -61,8 +61,8 @@ pub(crate) fn print(result: &SweepResult, title: &str, units: &[ebt_report::Unit
             let [from, to] = c.bounds[0];
             line.push_str(&format!(
                 "{:>12} {:>12} ",
-                number(from * unit(0).scale),
-                number(to * unit(0).scale)
+                unit(0).number(from),
+                unit(0).number(to)
             ));
         }
         let (lo, hi) = ebt_report::wilson(c.successes, c.trials);
@@ -93,15 +93,5 @@ pub(crate) fn print(result: &SweepResult, title: &str, units: &[ebt_report::Unit
 }
 
 fn span([from, to]: [f64; 2], u: ebt_report::Unit) -> String {
-    format!("{}..{}", number(from * u.scale), number(to * u.scale))
-}
-
-/// A bin edge without the float noise of scaling (`0.30000000000000004`).
-fn number(v: f64) -> String {
-    let rounded = format!("{v:.9}");
-    let trimmed = rounded.trim_end_matches('0').trim_end_matches('.');
-    match trimmed {
-        "-0" => "0".into(),
-        t => t.into(),
-    }
+    format!("{}..{}", u.number(from), u.number(to))
 }

@@ -4,7 +4,7 @@
 use serde::Serialize;
 
 use crate::executor::{BlackboardValue, Blame, Executor, Guard, Status, Test};
-use ebt_lang::{Cmp, CondKind, Condition, Literal, Param, Relation};
+use ebt_lang::{CondKind, Condition, Literal, Param, Relation};
 use ebt_world::{State, World};
 
 /// A value a false condition compared, as it stood in the tick that decided.
@@ -63,6 +63,25 @@ pub struct Cause {
     /// The comparison in words (`gripper x 0.512..0.522 m is not during target x ...`).
     #[serde(skip)]
     pub phrase: String,
+}
+
+impl Cause {
+    /// The referee's verdict on `node`'s success: how far from the seat depth and off
+    /// the axis the end effector truly ended (m), against the bounds it allows.
+    pub fn goal_unmet(node: &str, depth: (f64, f64), radial: (f64, f64)) -> Cause {
+        let measured = |quantity, (value, bound)| Reading::Measured {
+            quantity,
+            value,
+            bound,
+        };
+        Cause {
+            node: node.to_string(),
+            condition: Some("goal".into()),
+            values: vec![measured("depth", depth), measured("radial", radial)],
+            running: Vec::new(),
+            phrase: String::new(),
+        }
+    }
 }
 
 impl std::fmt::Display for Cause {
@@ -218,13 +237,13 @@ impl Executor {
                 let obj = &world.objects[o].name;
                 let phrase = format!(
                     "{obj}[{name}] = {x:.3} {unit}, {not}{} {value} {unit}",
-                    symbol(*op)
+                    op.symbol()
                 );
                 let r = Reading::Sensed {
                     object: obj.clone(),
                     property: name.to_string(),
                     value: x,
-                    op: symbol(*op),
+                    op: op.symbol(),
                     limit: *value,
                     unit,
                 };
@@ -272,17 +291,6 @@ impl Executor {
     }
 }
 
-fn symbol(op: Cmp) -> &'static str {
-    match op {
-        Cmp::Eq => "=",
-        Cmp::Ne => "!=",
-        Cmp::Lt => "<",
-        Cmp::Le => "<=",
-        Cmp::Gt => ">",
-        Cmp::Ge => ">=",
-    }
-}
-
 /// A condition as a skill writes it, with its parameters' names: `relation(target, dx, gripper)`.
 pub(crate) fn written(c: &Condition, params: &[Param]) -> String {
     let p = |i: usize| params.get(i).map_or("?", |p| p.name.as_str());
@@ -297,7 +305,7 @@ pub(crate) fn written(c: &Condition, params: &[Param]) -> String {
             value,
         } => format!(
             "property({} {}[{property}] {})",
-            symbol(*op),
+            op.symbol(),
             p(*x),
             literal(value)
         ),

@@ -56,11 +56,7 @@ pub fn heat_map(path: &std::path::Path, title: &str, map: &Map) -> Result<(), Pl
     let (plot, bar) = root.split_horizontally(width - 110);
     let [ux, uy] = map.units;
     let label = |edges: &[f64], i: usize, u: crate::Unit| {
-        format!(
-            "{}..{}",
-            number(edges[i] * u.scale),
-            number(edges[i + 1] * u.scale)
-        )
+        format!("{}..{}", u.number(edges[i]), u.number(edges[i + 1]))
     };
     let y_label_width = (0..ny)
         .map(|j| label(&map.y.1, j, uy).len())
@@ -175,15 +171,4 @@ fn colour_bar(
 /// choose the text's ink.
 fn luminance(c: RGBColor) -> f64 {
     (0.2126 * f64::from(c.0) + 0.7152 * f64::from(c.1) + 0.0722 * f64::from(c.2)) / 255.0
-}
-
-/// A bin edge as the sweep gave it, without float noise (`0.30000000000000004`).
-fn number(v: f64) -> String {
-    let rounded = format!("{v:.9}");
-    let trimmed = rounded.trim_end_matches('0').trim_end_matches('.');
-    if trimmed == "-0" {
-        "0".into()
-    } else {
-        trimmed.into()
-    }
 }

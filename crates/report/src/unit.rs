@@ -55,6 +55,15 @@ impl Unit {
         }
     }
 
+    /// A value given in SI, in this unit, without float noise (`0.30000000000000004`).
+    pub fn number(&self, si: f64) -> String {
+        let rounded = format!("{:.9}", si * self.scale);
+        match rounded.trim_end_matches('0').trim_end_matches('.') {
+            "-0" => "0".into(),
+            t => t.into(),
+        }
+    }
+
     /// `key (unit)`, or the key alone for a plain number.
     pub fn label(&self, key: &str) -> String {
         if self.name.is_empty() {

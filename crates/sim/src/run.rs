@@ -5,7 +5,7 @@ use nalgebra::{Isometry3, Translation3, Vector3};
 use serde::{Deserialize, Serialize};
 
 use crate::runtime::Runtime;
-use ebt_exec::{Cause, Executor, Reading, Status, TickInput};
+use ebt_exec::{Cause, Executor, Status, TickInput};
 use ebt_lang::sensed;
 use ebt_motion::{self, Config, EeState};
 use ebt_world::{ScriptKind, State, Verdict, World};
@@ -205,24 +205,11 @@ pub fn run(
                 return match (verdict, &world.goal) {
                     (Some(v), Some(g)) if !v.met => {
                         let (depth, radial) = g.bounds();
-                        let cause = Cause {
-                            node: exec.nodes[0].path.clone(),
-                            condition: Some("goal".into()),
-                            values: vec![
-                                Reading::Measured {
-                                    quantity: "depth",
-                                    value: v.depth,
-                                    bound: depth,
-                                },
-                                Reading::Measured {
-                                    quantity: "radial",
-                                    value: v.radial,
-                                    bound: radial,
-                                },
-                            ],
-                            running: Vec::new(),
-                            phrase: String::new(),
-                        };
+                        let cause = Cause::goal_unmet(
+                            &exec.nodes[0].path,
+                            (v.depth, depth),
+                            (v.radial, radial),
+                        );
                         end(
                             Outcome::Failure,
                             format!(

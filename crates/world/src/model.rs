@@ -405,6 +405,19 @@ impl World {
             .map(|(i, _)| i)
     }
 
+    /// Whether object `i` is the end effector or hangs below it: it moves with it.
+    pub fn carried(&self, mut i: usize) -> bool {
+        loop {
+            if Some(i) == self.ee {
+                return true;
+            }
+            match self.objects[i].parent {
+                Some(p) => i = p,
+                None => return false,
+            }
+        }
+    }
+
     /// Whether `a` is an ancestor of `b` through edges of kind `edge` only.
     pub fn related(&self, a: usize, edge: Edge, b: usize) -> bool {
         let mut at = b;
@@ -511,19 +524,12 @@ impl State {
             .zip(&world.objects)
             .map(|(p, o)| aabb(p, &o.size))
             .collect();
-        let mut moving = Vec::new();
-        if let Some(ee) = world.ee {
-            for &i in world.order() {
-                let mut at = Some(i);
-                while let Some(a) = at {
-                    if a == ee {
-                        moving.push(i);
-                        break;
-                    }
-                    at = world.objects[a].parent;
-                }
-            }
-        }
+        let moving = world
+            .order()
+            .iter()
+            .copied()
+            .filter(|&i| world.carried(i))
+            .collect();
         State {
             poses,
             boxes,

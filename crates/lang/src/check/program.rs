@@ -160,6 +160,18 @@ pub enum Cmp {
 }
 
 impl Cmp {
+    /// The operator that spells it: the inverse of [`Cmp::parse`].
+    pub fn symbol(self) -> &'static str {
+        match self {
+            Cmp::Eq => "=",
+            Cmp::Ne => "!=",
+            Cmp::Lt => "<",
+            Cmp::Le => "<=",
+            Cmp::Gt => ">",
+            Cmp::Ge => ">=",
+        }
+    }
+
     /// The comparison an operator spells, if any.
     pub fn parse(op: &str) -> Option<Cmp> {
         Some(match op {

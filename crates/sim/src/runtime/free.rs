@@ -27,21 +27,12 @@ impl Free {
             .unwrap_or_else(Isometry3::identity);
         let truth = world.true_poses();
         let ee_true = world.ee.map_or_else(Isometry3::identity, |e| truth[e]);
-        let carried = |mut i: usize| loop {
-            if Some(i) == world.ee {
-                return true;
-            }
-            match world.objects[i].parent {
-                Some(p) => i = p,
-                None => return false,
-            }
-        };
         let bodies = world
             .objects
             .iter()
             .enumerate()
             .map(
-                |(i, o)| match (o.body.is_some() || Some(i) == world.ee, carried(i)) {
+                |(i, o)| match (o.body.is_some() || Some(i) == world.ee, world.carried(i)) {
                     (false, _) => None,
                     (true, true) => Some((true, ee_true.inverse() * truth[i])),
                     (true, false) => Some((false, truth[i])),
