@@ -11,6 +11,7 @@ mod check;
 mod curve;
 mod enumerate;
 mod error;
+mod fmt;
 mod load;
 mod map;
 mod merge;
@@ -51,6 +52,8 @@ enum Command {
     Enumerate(enumerate::EnumerateArgs),
     /// Monte-Carlo: run the tree many times with world values drawn per trial; success rates per bin (per cell of a grid over several keys).
     Sweep(sweep::SweepArgs),
+    /// Rewrite skill files in the canonical layout, comments kept (`--check`: only list those that differ).
+    Fmt(fmt::FmtArgs),
     /// Draw the tree of a skill file (the paper's Fig. 6 as text or Graphviz).
     Tree(tree::TreeArgs),
     /// Put the shards of a sweep (`sweep --shard I/N`) back together: the whole sweep's result.
@@ -69,7 +72,11 @@ impl Command {
             Command::Run(a) => a.format,
             Command::Enumerate(a) => a.format,
             Command::Sweep(a) => a.format,
-            Command::Tree(_) | Command::Curve(_) | Command::Map(_) | Command::Merge(_) => {
+            Command::Tree(_)
+            | Command::Fmt(_)
+            | Command::Curve(_)
+            | Command::Map(_)
+            | Command::Merge(_) => {
                 return false;
             }
         };
@@ -100,6 +107,7 @@ pub(crate) fn main(args: impl IntoIterator<Item = impl Into<OsString> + Clone>) 
         Command::Run(a) => on_big_stack(move || run::run(&a, limit)),
         Command::Enumerate(a) => on_big_stack(move || enumerate::run(&a, limit)),
         Command::Sweep(a) => sweep::run(&a, limit),
+        Command::Fmt(a) => fmt::run(&a, limit),
         Command::Tree(a) => tree::run(&a, limit),
         Command::Curve(a) => curve::run(&a, limit),
         Command::Map(a) => map::run(&a, limit),

@@ -4,14 +4,14 @@
 use crate::binary::{ebt, root};
 use crate::cli::tempdir;
 
-struct Block {
-    info: String,
-    body: String,
-    doc: String,
-    line: usize,
+pub(crate) struct Block {
+    pub(crate) info: String,
+    pub(crate) body: String,
+    pub(crate) doc: String,
+    pub(crate) line: usize,
 }
 
-fn blocks() -> Vec<Block> {
+pub(crate) fn blocks() -> Vec<Block> {
     let mut out = Vec::new();
     let mut docs: Vec<_> = std::fs::read_dir(root().join("docs"))
         .unwrap()

@@ -10,6 +10,7 @@ mod enumerate;
 mod explain;
 mod fig6;
 mod files_and_pipes;
+mod fmt;
 mod grammar;
 mod grid;
 mod layering;

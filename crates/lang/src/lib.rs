@@ -12,6 +12,7 @@
 //! | what | items |
 //! |---|---|
 //! | load and parse | [`load`], [`load_str`], [`Loaded`], the syntax tree [`ast`] |
+//! | format | [`format`] (`ebt fmt`), [`FormatError`] |
 //! | check | [`check`], [`check_path`], [`check_bytes`] → [`Checked`] holding a [`Program`] |
 //! | the checked program | [`Program`], [`Skill`], [`SkillBody`], [`Child`], [`Processor`], [`Condition`], [`Setting`], ... |
 //! | diagnostics | [`Diagnostic`], [`Span`], [`SourceMap`], [`render_human`], [`DiagnosticReport`] |
@@ -38,5 +39,5 @@ pub use diag::{
 };
 pub use read::{MAX_FILE_BYTES, ReadError, read_file};
 pub use suggest::{closest, did_you_mean};
-pub use syntax::{Loaded, ast, load, load_limited, load_str};
+pub use syntax::{FormatError, Loaded, WIDTH, ast, format, load, load_limited, load_str};
 pub use vocab::{allen, params, sensed, units};

@@ -5,9 +5,12 @@
 
 pub mod ast;
 mod builder;
+mod format;
 mod parser;
 mod pest_error;
+mod unclosed;
 
+pub use format::{FormatError, WIDTH, format};
 pub(crate) use parser::parse;
 
 use crate::Code;

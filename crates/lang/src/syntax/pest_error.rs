@@ -95,6 +95,30 @@ pub(super) fn pest_error(
     } else {
         None
     };
+    let next_item = ["`skill`", "`primitive`", "`use`", "`library`"].contains(&found.as_str());
+    if (found_len == 0 || next_item)
+        && let Some((o, misplaced)) = super::unclosed::unclosed(src, base, at)
+    {
+        let bracket = &src[o..=o];
+        let close = match bracket {
+            "{" => "}",
+            "(" => ")",
+            _ => "]",
+        };
+        let here = if found_len == 0 {
+            "the file ends here"
+        } else {
+            "the next declaration starts here"
+        };
+        return Diagnostic::error(Code::Syntax, format!("this `{bracket}` is not closed"))
+            .label(Span::new(file, o, o + 1), format!("this `{bracket}` has no `{close}`"))
+            .label(Span::new(file, at, at + found_len), here)
+            .help(if misplaced {
+                format!("add its `{close}`: the `{close}` below it, at another indentation, closed the outer block instead")
+            } else {
+                format!("add a `{close}` where the block it opens ends")
+            });
+    }
     Diagnostic::error(
         Code::Syntax,
         format!("expected {expected_text}, found {found}"),
