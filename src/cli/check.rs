@@ -37,9 +37,15 @@ pub(crate) fn run(a: &CheckArgs, limit: u64) -> Outcome {
         let mut refused_world = None;
         if let (Some(w), true) = (&a.world, checked.is_valid()) {
             match ebt_world::load(w, &[], 0, limit, &mut checked.sources) {
-                Ok(world) => checked
-                    .diags
-                    .extend(ebt_exec::ground_check(&checked.program, &world)),
+                Ok(world) => {
+                    // The world decides what the checker could only suspect.
+                    checked
+                        .diags
+                        .retain(|d| d.code != ebt_lang::Code::UnknownProperty);
+                    checked
+                        .diags
+                        .extend(ebt_exec::ground_check(&checked.program, &world));
+                }
                 Err(d) => {
                     checked.diags.extend(d);
                     refused_world = Some(w);

@@ -6,7 +6,7 @@ use std::path::Path;
 use ebt_lang::{Checked, SkillId};
 
 use super::error::Error;
-use super::output::plural;
+use super::output::{plural, print_diagnostics};
 
 /// Checks a skill file and finds its root.
 pub(crate) fn checked_root(
@@ -58,19 +58,41 @@ pub(crate) fn load_world(
     })
 }
 
-/// Expands and grounds the tree under `root` in `world`.
+/// Expands and grounds the tree under `root` in `world`, and prints the warnings
+/// `ebt check --world` would (the checker's and the world's) on stderr.
 pub(crate) fn build_exec(
     checked: &mut Checked,
     root: SkillId,
     world: &ebt_world::World,
 ) -> Result<ebt_exec::Executor, Error> {
-    ebt_exec::build(&checked.program, root, world).map_err(|d| {
-        checked.diags = d;
-        Error::diagnosed(
-            checked,
-            Some("the tree does not ground in the world".into()),
-        )
-    })
+    // The world decides what the checker could only suspect.
+    checked
+        .diags
+        .retain(|d| d.code != ebt_lang::Code::UnknownProperty);
+    checked
+        .diags
+        .extend(ebt_exec::world_lint(&checked.program, world));
+    let built = match ebt_exec::build(&checked.program, root, world) {
+        Ok(exec) => Some(exec),
+        Err(d) => {
+            checked.diags.extend(d);
+            None
+        }
+    };
+    match built {
+        Some(exec) if checked.errors() == 0 => {
+            print_diagnostics(checked);
+            checked.diags.clear();
+            Ok(exec)
+        }
+        _ => {
+            checked.diags.retain(ebt_lang::Diagnostic::is_error);
+            Err(Error::diagnosed(
+                checked,
+                Some("the tree does not ground in the world".into()),
+            ))
+        }
+    }
 }
 
 /// Reads a sweep result back with the types `ebt sweep` wrote it with: at least one

@@ -139,3 +139,81 @@ fn check_with_a_world_grounds_every_parameter() {
     ]);
     assert_eq!(lib.code, 0, "{}", lib.stderr);
 }
+
+/// The world a lint corpus file names on its first line: `# world: PATH`, relative to it.
+fn named_world(text: &str) -> Option<&str> {
+    text.lines().next()?.strip_prefix("# world:").map(str::trim)
+}
+
+#[test]
+fn the_stricter_checks_warn_or_refuse_with_their_snapshot() {
+    let dir = root().join("tests/integration/lint_corpus");
+    let mut count = 0;
+    insta::glob!("lint_corpus/*.skill", |path| {
+        count += 1;
+        let name = path.file_name().unwrap().to_string_lossy().into_owned();
+        let text = std::fs::read_to_string(path).unwrap();
+        let mut args = vec!["check", name.as_str()];
+        let world = named_world(&text);
+        if let Some(w) = world {
+            args.extend(["--world", w]);
+        }
+        let run = ebt_in(&dir, &args);
+        assert!(
+            run.stdout.is_empty() || run.code == 0,
+            "{name}: {}",
+            run.stdout
+        );
+        insta::assert_snapshot!(format!("exit {}\n{}", run.code, run.stderr));
+        // `run` prints the warnings `check` prints, before its own report.
+        if let (Some(w), 0) = (world, run.code) {
+            let ran = ebt_in(&dir, &["run", &name, "--world", w, "--max-time", "0.2s"]);
+            assert!(ran.code == 0 || ran.code == 1, "{name}: {}", ran.stderr);
+            for line in run
+                .stderr
+                .lines()
+                .filter(|l| l.contains("ebt::") || l.contains('×'))
+            {
+                assert!(
+                    ran.stderr.contains(line),
+                    "{name}: run does not print `{line}`:\n{}",
+                    ran.stderr
+                );
+            }
+        }
+    });
+    assert!(count >= 6);
+}
+
+#[test]
+fn a_misspelt_set_key_gets_a_suggestion() {
+    for (set, near) in [
+        ("robot.masss=2kg", "did you mean `mass`?"),
+        ("grippr.position.z=1cm", "did you mean `gripper`?"),
+        ("gripper.positon.z=1cm", "did you mean `position`?"),
+    ] {
+        let run = ebt_in(
+            &root(),
+            &[
+                "check",
+                "skills/insert.skill",
+                "--world",
+                "worlds/block.yaml",
+            ],
+        );
+        assert_eq!(run.code, 0, "{}", run.stderr);
+        let run = ebt_in(
+            &root(),
+            &[
+                "run",
+                "skills/insert.skill",
+                "--world",
+                "worlds/block.yaml",
+                "--set",
+                set,
+            ],
+        );
+        assert_eq!(run.code, 2, "{set}");
+        assert!(run.stderr.contains(near), "--set {set}: {}", run.stderr);
+    }
+}

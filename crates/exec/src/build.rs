@@ -450,7 +450,19 @@ impl Builder<'_> {
                         Some(l) => format!("type {ty} and label `{l}`"),
                         None => format!("type {ty}"),
                     };
-                    let help = if found.is_empty() {
+                    // A label close to one an object of the type carries is a likely typo.
+                    let near_label = label.as_deref().filter(|_| found.is_empty()).and_then(|l| {
+                        let labels = self
+                            .world
+                            .objects
+                            .iter()
+                            .filter(|o| o.ty == ty)
+                            .map(|o| o.label.as_str());
+                        ebt_lang::did_you_mean(l, labels)
+                    });
+                    let help = if let Some(near) = near_label {
+                        near
+                    } else if found.is_empty() {
                         let mut types: Vec<&str> =
                             self.world.objects.iter().map(|o| o.ty.as_str()).collect();
                         types.sort_unstable();
@@ -542,10 +554,11 @@ impl Builder<'_> {
 
 /// `ebt check --world`: the diagnostics of grounding the program in `world`, without running it.
 /// A program with a root is expanded and grounded; a library's object parameters must
-/// each find an object of their type.
+/// each find an object of their type. [`world_lint`](crate::world_lint)'s verdicts come first.
 pub fn ground_check(program: &Program, world: &World) -> Vec<Diagnostic> {
     use ebt_lang::ParamType;
-    match program.root {
+    let mut diags = crate::world_lint(program, world);
+    diags.extend(match program.root {
         Some(root) => build(program, root, world).err().unwrap_or_default(),
         None => program
             .skills
@@ -569,6 +582,7 @@ pub fn ground_check(program: &Program, world: &World) -> Vec<Diagnostic> {
                 }
                 _ => None,
             })
-            .collect(),
-    }
+            .collect::<Vec<_>>(),
+    });
+    diags
 }

@@ -8,7 +8,7 @@
 //!
 //! | what | items |
 //! |---|---|
-//! | build | [`build`] a checked program's tree under a root, grounded in a world → [`Executor`]; [`ground_check`] for `ebt check --world` |
+//! | build | [`build`] a checked program's tree under a root, grounded in a world → [`Executor`]; [`ground_check`] for `ebt check --world`, with [`world_lint`] (what only a world tells) |
 //! | tick | [`Executor::tick`] with a [`TickInput`] → [`Status`]; [`Executor::merge`] of the contributions alive |
 //! | the instance tree | [`Node`], [`NodeKind`], [`Guard`] and its [`Test`], [`ResolvedSetting`], [`Input`] |
 //! | explanations | [`Executor::cause`] of a failed root, [`Executor::why`] of one node ([`Cause`], [`Reading`]), [`Executor::running_leaves`] at a time-out |
@@ -17,6 +17,7 @@
 mod build;
 mod executor;
 mod explain;
+mod lint;
 mod tick;
 
 pub use build::{build, ground_check};
@@ -25,3 +26,4 @@ pub use executor::{
     Test, TickInput,
 };
 pub use explain::{Cause, Reading};
+pub use lint::world_lint;

@@ -109,6 +109,10 @@ pub enum Code {
     RetryCount,
     /// A ConfigMotion parameter set twice in one call.
     SetTwice,
+    /// A constant force or torque above the limit the motion generator saturates at.
+    ForceLimit,
+    /// Two `MotionCtrl` under one cooperative Parallel.
+    TwoMotionCtrl,
     /// A file with several candidate roots and no `--skill`.
     SeveralRoots,
     /// Text the grammar does not accept.
@@ -129,6 +133,8 @@ pub enum Code {
     UnknownChild,
     /// A condition form the language does not have.
     UnknownCondition,
+    /// A compared property no runtime senses (and, with a world, no object declares).
+    UnknownProperty,
     /// A ConfigMotion parameter not in Table I.
     UnknownConfig,
     /// A `robot.constants` rule other than `override` or `sum`.
@@ -223,6 +229,9 @@ impl Code {
             Code::UnknownAxis => "unknown-axis",
             Code::UnknownChild => "unknown-child",
             Code::UnknownCondition => "unknown-condition",
+            Code::ForceLimit => "force-limit",
+            Code::TwoMotionCtrl => "two-motion-ctrl",
+            Code::UnknownProperty => "unknown-property",
             Code::UnknownConfig => "unknown-config",
             Code::UnknownConstantRule => "unknown-constant-rule",
             Code::UnknownParam => "unknown-param",

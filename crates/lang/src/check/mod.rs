@@ -14,7 +14,7 @@ use std::collections::HashMap;
 pub(crate) use program::*;
 pub use report::{CheckReport, FileReport, RefusalReport};
 
-use crate::diag::{Diagnostic, FileId};
+use crate::diag::{Diagnostic, FileId, Span};
 use crate::syntax::Loaded;
 
 /// What the checker is asked.
@@ -135,6 +135,9 @@ pub fn check(loaded: Loaded, opts: &Options) -> Checked {
     blackboard_types(&program, &reached, &mut diags);
     if let Some(root) = program.root {
         motion_without_ctrl(&program, root, &reached, &mut diags);
+    }
+    if clean {
+        two_motion_ctrls(&program, &mut diags);
     }
     crate::diag::finish(&mut diags);
     Checked {
@@ -400,6 +403,44 @@ fn motion_without_ctrl(p: &Program, root: SkillId, reached: &[bool], diags: &mut
                 .label(at, "this contribution reaches no MotionCtrl")
                 .help("add `MotionCtrl` beside the configuring branches under a `Parallel`, as in the paper's Fig. 6"),
         );
+    }
+}
+
+/// Two MotionCtrl in one cooperative Parallel run the generator twice in a tick.
+fn two_motion_ctrls(p: &Program, diags: &mut Vec<Diagnostic>) {
+    for s in &p.skills {
+        let SkillBody::Compound {
+            processor: Processor::Parallel,
+            children,
+        } = &s.body
+        else {
+            continue;
+        };
+        let ctrls: Vec<Span> = children
+            .iter()
+            .filter(|c| match c {
+                Child::Builtin(b) => matches!(b.kind, BuiltinKind::MotionCtrl),
+                Child::Skill { id, .. } => matches!(
+                    &p.skill(*id).body,
+                    SkillBody::Primitive(Builtin {
+                        kind: BuiltinKind::MotionCtrl,
+                        ..
+                    })
+                ),
+            })
+            .map(Child::span)
+            .collect();
+        if let [first, second, ..] = ctrls.as_slice() {
+            diags.push(
+                Diagnostic::warning(
+                    Code::TwoMotionCtrl,
+                    format!("`{}` runs {} MotionCtrl side by side", s.name, ctrls.len()),
+                )
+                .label(*second, "a second MotionCtrl in the same Parallel")
+                .label(*first, "the first")
+                .help("one MotionCtrl runs the generator with every branch's contribution; remove the others"),
+            );
+        }
     }
 }
 

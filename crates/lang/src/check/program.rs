@@ -370,3 +370,10 @@ pub struct Setting {
     pub value: Operand,
     pub(crate) span: Span,
 }
+
+impl Setting {
+    /// Where it was written: `c_F.z: -80 N`.
+    pub fn span(&self) -> Span {
+        self.span
+    }
+}

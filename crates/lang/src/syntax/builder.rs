@@ -298,7 +298,19 @@ impl Builder<'_> {
         let span = self.span(&pair);
         let mut inner = pair.into_inner();
         let number = inner.next().expect("number");
-        let mut value = self.build_number(number.as_str(), self.span(&number));
+        let mut value = if number.as_rule() == Rule::non_finite {
+            self.diags.push(
+                Diagnostic::error(
+                    Code::NumberRange,
+                    format!("`{}` is not a finite number", number.as_str()),
+                )
+                .label(self.span(&number), "not finite")
+                .help("every number in a skill is finite: write the value, with a unit prefix if it is large"),
+            );
+            0.0
+        } else {
+            self.build_number(number.as_str(), self.span(&number))
+        };
         let mut dim = None;
         if let Some(unit) = inner.next() {
             let (factor, d) = self.build_unit(unit);

@@ -134,7 +134,8 @@ pub(super) fn pest_error(
 /// themselves, the rest by what they begin; empty for tokens that only continue a word.
 pub(super) fn token_name(token: &str) -> String {
     match token {
-        "_" => String::new(),
+        // `_` only continues a word; `nan` and `inf` are parsed only to be refused.
+        "_" | "NAN" | "INF" | "INFINITY" => String::new(),
         "!=" | "<=" | "<" | "=" | ">=" | ">" => "a comparison operator".into(),
         "\"" | "+" | "-" | "[" | "true" | "false" => "a value".into(),
         "children" | "exec" | "params" | "post" | "pre" | "processor" => {

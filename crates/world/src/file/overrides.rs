@@ -138,21 +138,22 @@ pub(super) fn apply_set(raw: &mut WorldFile, set: &str) -> Result<(), Diagnostic
                         Some(b) => {
                             let b = &mut b.value;
                             let slot = match *what {
-                                "mass" => &mut b.mass,
-                                "friction" => &mut b.friction,
-                                "radius" => &mut b.radius,
-                                "height" => &mut b.height,
-                                "chamfer" => &mut b.chamfer,
-                                "edge_radius" => &mut b.edge_radius,
-                                "segments" => &mut b.segments,
-                                _ => {
-                                    return Err(bad(
-                                        SetProblem::NoBodyField(what.to_string()).to_string()
-                                    ));
-                                }
+                                "mass" => Some(&mut b.mass),
+                                "friction" => Some(&mut b.friction),
+                                "radius" => Some(&mut b.radius),
+                                "height" => Some(&mut b.height),
+                                "chamfer" => Some(&mut b.chamfer),
+                                "edge_radius" => Some(&mut b.edge_radius),
+                                "segments" => Some(&mut b.segments),
+                                _ => None,
                             };
-                            *slot = Some(num(&value));
-                            Ok(())
+                            match slot {
+                                Some(slot) => {
+                                    *slot = Some(num(&value));
+                                    Ok(())
+                                }
+                                None => Err(SetProblem::NoBodyField(what.to_string())),
+                            }
                         }
                     },
                     _ => Err(SetProblem::NoObjectField {
@@ -164,8 +165,51 @@ pub(super) fn apply_set(raw: &mut WorldFile, set: &str) -> Result<(), Diagnostic
         },
         _ => Err(SetProblem::UnknownKey(key.to_string())),
     };
-    result.map_err(|why| bad(why.to_string()).help("keys are `robot.FIELD`, `OBJECT.position.x`, `OBJECT.error.position.x`, `values.NAME`, ... (docs/world.md)"))
+    result.map_err(|why| {
+        let near = match &why {
+            SetProblem::NoRobotSetting(f) => ebt_lang::did_you_mean(f, ROBOT_FIELDS),
+            SetProblem::NoObject(o) => ebt_lang::did_you_mean(o, raw.objects.keys().map(String::as_str)),
+            SetProblem::NoObjectField { field, .. } => {
+                ebt_lang::did_you_mean(field.split('.').next().unwrap_or(field), OBJECT_FIELDS)
+            }
+            SetProblem::NoBodyField(f) => ebt_lang::did_you_mean(f, BODY_FIELDS),
+            SetProblem::NoErrorField(f) => ebt_lang::did_you_mean(f, ["position", "orientation"]),
+            _ => None,
+        };
+        bad(why.to_string()).help(near.unwrap_or_else(|| "keys are `robot.FIELD`, `OBJECT.position.x`, `OBJECT.error.position.x`, `values.NAME`, ... (docs/world.md)".into()))
+    })
 }
+
+/// What `--set robot.FIELD` accepts, for suggestions.
+const ROBOT_FIELDS: [&str; 15] = [
+    "mass",
+    "inertia",
+    "v_max",
+    "a_max",
+    "omega_max",
+    "alpha_max",
+    "tick_rate",
+    "controller_rate",
+    "settle_speed",
+    "settle_time",
+    "max_time",
+    "tolerance",
+    "stiffness",
+    "constants",
+    "angular_stiffness",
+];
+/// What `--set OBJECT.FIELD` accepts.
+const OBJECT_FIELDS: [&str; 6] = ["id", "position", "orientation", "size", "error", "body"];
+/// What `--set OBJECT.body.FIELD` accepts.
+const BODY_FIELDS: [&str; 7] = [
+    "mass",
+    "friction",
+    "radius",
+    "height",
+    "chamfer",
+    "edge_radius",
+    "segments",
+];
 
 /// Why a `--set` key or value does not apply; the message follows "cannot apply `--set ...`: ".
 #[derive(Debug, Clone, PartialEq, Eq)]

@@ -12,8 +12,14 @@ pub(super) fn yaml_error(file: FileId, text: &str, e: &serde_saphyr::Error) -> D
         let at = span_of(file, text, &loc);
         d = d.label(at, "here");
     }
-    if message.contains("unknown field") {
-        d = d.help("see docs/world.md for the keys a world file may have");
+    if let Some(rest) = message.strip_prefix("unknown field `") {
+        // serde's message: unknown field `positon`, expected one of `id`, `type`, ...
+        let (word, rest) = rest.split_once('`').unwrap_or((rest, ""));
+        let keys: Vec<&str> = rest.split('`').skip(1).step_by(2).collect();
+        d = d.help(
+            ebt_lang::did_you_mean(word, keys)
+                .unwrap_or_else(|| "see docs/world.md for the keys a world file may have".into()),
+        );
     }
     d
 }

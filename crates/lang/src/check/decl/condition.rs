@@ -110,6 +110,23 @@ impl Resolver<'_, '_> {
                 };
                 let x = self.object_ref(object, params);
                 let value = literal(v);
+                if sensed::parse(&property.text).is_none() {
+                    let names = sensed::SENSED.iter().map(|s| s.1);
+                    self.err(
+                        Diagnostic::warning(
+                            Code::UnknownProperty,
+                            format!("no runtime senses `{}`", property.text),
+                        )
+                        .label(property.span, "not a sensed property")
+                        .help(match did_you_mean(&property.text, names) {
+                            Some(near) => near,
+                            None => format!(
+                                "the sensed properties are {}; any other must be declared under the object's `properties:` in the world (check with `--world`)",
+                                sensed::SENSED.iter().map(|s| s.1).collect::<Vec<_>>().join(", ")
+                            ),
+                        }),
+                    );
+                }
                 if let (Some(known), Some(given)) = (sensed::dimension(&property.text), value.dim())
                     && known != given
                 {
