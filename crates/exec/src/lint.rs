@@ -3,8 +3,7 @@
 //! decided), and a constant force or torque the motion generator would saturate.
 
 use ebt_lang::{
-    BuiltinKind, Child, Code, CondKind, Diagnostic, Literal, Operand, Program, SkillBody,
-    params::MgParam, sensed,
+    BuiltinKind, Code, CondKind, Diagnostic, Literal, Operand, Program, params::MgParam, sensed,
 };
 use ebt_world::World;
 
@@ -40,17 +39,7 @@ pub fn world_lint(program: &Program, world: &World) -> Vec<Diagnostic> {
                 })),
             );
         }
-        let builtins: Vec<&ebt_lang::Builtin> = match &skill.body {
-            SkillBody::Primitive(b) => vec![b],
-            SkillBody::Compound { children, .. } => children
-                .iter()
-                .filter_map(|c| match c {
-                    Child::Builtin(b) => Some(b),
-                    Child::Skill { .. } => None,
-                })
-                .collect(),
-        };
-        for b in builtins {
+        for b in skill.builtins() {
             if let BuiltinKind::ConfigMotion(settings) = &b.kind {
                 saturation(settings, world, &mut diags);
             }

@@ -377,17 +377,7 @@ fn motion_without_ctrl(p: &Program, root: SkillId, reached: &[bool], diags: &mut
         if !reached[i] {
             continue;
         }
-        let builtins: Vec<&Builtin> = match &s.body {
-            SkillBody::Primitive(b) => vec![b],
-            SkillBody::Compound { children, .. } => children
-                .iter()
-                .filter_map(|c| match c {
-                    Child::Builtin(b) => Some(b),
-                    Child::Skill { .. } => None,
-                })
-                .collect(),
-        };
-        for b in builtins {
+        for b in s.builtins() {
             match b.kind {
                 BuiltinKind::ConfigMotion(_) => {
                     config.get_or_insert(b.span);

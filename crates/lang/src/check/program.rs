@@ -59,6 +59,22 @@ pub struct Skill {
     pub body: SkillBody,
 }
 
+impl Skill {
+    /// The built-ins it runs itself: a primitive's function, or a compound's built-in children.
+    pub fn builtins(&self) -> Vec<&Builtin> {
+        match &self.body {
+            SkillBody::Primitive(b) => vec![b],
+            SkillBody::Compound { children, .. } => children
+                .iter()
+                .filter_map(|c| match c {
+                    Child::Builtin(b) => Some(b),
+                    Child::Skill { .. } => None,
+                })
+                .collect(),
+        }
+    }
+}
+
 /// What a skill does.
 #[derive(Debug)]
 pub enum SkillBody {
