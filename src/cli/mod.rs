@@ -13,6 +13,7 @@ mod enumerate;
 mod error;
 mod fmt;
 mod load;
+mod lsp;
 mod map;
 mod merge;
 mod run;
@@ -54,6 +55,8 @@ enum Command {
     Sweep(sweep::SweepArgs),
     /// Rewrite skill files in the canonical layout, comments kept (`--check`: only list those that differ).
     Fmt(fmt::FmtArgs),
+    /// Serve the Language Server Protocol on stdin and stdout: diagnostics, hover, definitions, completion, symbols, formatting.
+    Lsp(lsp::LspArgs),
     /// Draw the tree of a skill file (the paper's Fig. 6 as text or Graphviz).
     Tree(tree::TreeArgs),
     /// Put the shards of a sweep (`sweep --shard I/N`) back together: the whole sweep's result.
@@ -74,6 +77,7 @@ impl Command {
             Command::Sweep(a) => a.format,
             Command::Tree(_)
             | Command::Fmt(_)
+            | Command::Lsp(_)
             | Command::Curve(_)
             | Command::Map(_)
             | Command::Merge(_) => {
@@ -108,6 +112,7 @@ pub(crate) fn main(args: impl IntoIterator<Item = impl Into<OsString> + Clone>) 
         Command::Enumerate(a) => on_big_stack(move || enumerate::run(&a, limit)),
         Command::Sweep(a) => sweep::run(&a, limit),
         Command::Fmt(a) => fmt::run(&a, limit),
+        Command::Lsp(a) => lsp::run(&a),
         Command::Tree(a) => tree::run(&a, limit),
         Command::Curve(a) => curve::run(&a, limit),
         Command::Map(a) => map::run(&a, limit),

@@ -7,7 +7,7 @@ use std::collections::{BTreeMap, BTreeSet};
 use crate::binary::root;
 
 /// The layer crates, bottom first.
-const LAYERS: [&str; 7] = [
+const LAYERS: [&str; 8] = [
     "lang",
     "world",
     "motion",
@@ -15,10 +15,11 @@ const LAYERS: [&str; 7] = [
     "sim",
     "enumerate",
     "report",
+    "lsp",
 ];
 
 /// What each crate may depend on: the crates drawn below it in docs/architecture.md.
-const BELOW: [(&str, &[&str]); 7] = [
+const BELOW: [(&str, &[&str]); 8] = [
     ("lang", &[]),
     ("world", &["lang"]),
     ("motion", &["lang", "world"]),
@@ -26,6 +27,7 @@ const BELOW: [(&str, &[&str]); 7] = [
     ("sim", &["lang", "world", "motion", "exec"]),
     ("enumerate", &["lang", "world", "motion", "exec"]),
     ("report", &["lang", "world", "motion", "exec", "sim"]),
+    ("lsp", &["lang", "world", "exec"]),
 ];
 
 #[test]

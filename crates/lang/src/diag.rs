@@ -80,6 +80,11 @@ impl SourceFile {
         }
     }
 
+    /// The name it was loaded under (its path as given).
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
     /// 1-based line and column (in characters) of a byte offset.
     pub fn line_col(&self, offset: usize) -> (usize, usize) {
         let offset = offset.min(self.text.len());

@@ -31,7 +31,8 @@ pub use check::program::{
     ParamIdx, ParamType, Processor, Program, Relation, Setting, Skill, SkillBody, SkillId,
 };
 pub use check::{
-    CheckReport, Checked, FileReport, Options, RefusalReport, check, check_bytes, check_path,
+    CheckReport, Checked, FileReport, Options, RefusalReport, check, check_bytes, check_edited,
+    check_path,
 };
 pub use diag::{
     Code, Diagnostic, DiagnosticReport, FileId, Label, LabelReport, Place, Severity, SourceFile,
@@ -39,5 +40,7 @@ pub use diag::{
 };
 pub use read::{MAX_FILE_BYTES, ReadError, read_file};
 pub use suggest::{closest, did_you_mean};
-pub use syntax::{FormatError, Loaded, WIDTH, ast, format, load, load_limited, load_str};
+pub use syntax::{
+    FormatError, Loaded, WIDTH, ast, format, load, load_edited, load_limited, load_str,
+};
 pub use vocab::{allen, params, sensed, units};

@@ -465,6 +465,14 @@ pub fn check_path(path: &std::path::Path, opts: &Options) -> Checked {
     check(crate::syntax::load_limited(path, opts.max_file_bytes), opts)
 }
 
+/// Checks the text of `path` as an editor holds it; the files it `use`s are read from disk.
+pub fn check_edited(path: &std::path::Path, text: &[u8], opts: &Options) -> Checked {
+    check(
+        crate::syntax::load_edited(path, text, opts.max_file_bytes),
+        opts,
+    )
+}
+
 /// Checks text that is not in a file; `use` is not followed.
 pub fn check_bytes(name: &str, bytes: &[u8], opts: &Options) -> Checked {
     check(crate::syntax::load_str(name, bytes), opts)

@@ -255,3 +255,23 @@ impl ArgValue {
         }
     }
 }
+
+/// Where each node was written, for tools that point into the text (the language server).
+macro_rules! spanned {
+    ($($t:ty),*) => {$(
+        impl $t {
+            /// Where it was written.
+            pub fn span(&self) -> Span {
+                self.span
+            }
+        }
+    )*};
+}
+spanned!(Ident, Use, Str, Quantity, ProcExpr, Call, Arg);
+
+impl Decl {
+    /// Where the whole declaration was written, keyword to closing brace.
+    pub fn span(&self) -> Span {
+        self.span
+    }
+}

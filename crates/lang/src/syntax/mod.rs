@@ -37,6 +37,16 @@ pub fn load(path: &Path) -> Loaded {
 
 /// [`load`], refusing any file larger than `max_bytes`.
 pub fn load_limited(path: &Path, max_bytes: u64) -> Loaded {
+    load_from(path, None, max_bytes)
+}
+
+/// [`load`] of a file whose text is being edited: `text` stands for `path`'s
+/// contents, and the files it `use`s are read from disk (an editor's buffer).
+pub fn load_edited(path: &Path, text: &[u8], max_bytes: u64) -> Loaded {
+    load_from(path, Some(text), max_bytes)
+}
+
+fn load_from(path: &Path, mut entry: Option<&[u8]>, max_bytes: u64) -> Loaded {
     let mut loaded = Loaded::default();
     let mut seen: Vec<PathBuf> = Vec::new();
     let mut queue: Vec<(PathBuf, String, Option<Span>)> =
@@ -47,7 +57,11 @@ pub fn load_limited(path: &Path, max_bytes: u64) -> Loaded {
             continue;
         }
         seen.push(key);
-        let text = match crate::read::read_file(&path, max_bytes) {
+        let read = match entry.take() {
+            Some(text) => Ok(text.to_vec()),
+            None => crate::read::read_file(&path, max_bytes),
+        };
+        let text = match read {
             Ok(bytes) => bytes,
             Err(why) => {
                 let mut d =

@@ -306,7 +306,12 @@ impl ParamInfo {
     pub fn param(&self) -> MgParam {
         self.param
     }
-    /// Its dimension.
+    /// What it does, after Table I.
+    pub fn meaning(&self) -> &'static str {
+        self.meaning
+    }
+
+    /// Its dimension (`N/m` for `k`).
     pub fn dim(&self) -> Dim {
         self.dim
     }
