@@ -1,4 +1,5 @@
-//! `ebt tree FILE`: draw the tree (the paper's Fig. 6) as text or Graphviz.
+//! `ebt tree FILE`: draw the tree (the paper's Fig. 6) as text or Graphviz, or
+//! export it as BehaviorTree.CPP v4 XML.
 
 use std::path::PathBuf;
 
@@ -14,7 +15,7 @@ pub(crate) struct TreeArgs {
     /// The root skill to draw from.
     #[arg(long, value_name = "NAME")]
     skill: Option<String>,
-    /// Text for a terminal, or Graphviz `dot`.
+    /// Text for a terminal, Graphviz `dot`, or BehaviorTree.CPP v4 XML (`btcpp`).
     #[arg(long, value_enum, default_value_t = TreeFormat::Ascii)]
     format: TreeFormat,
     /// Levels below this depth are summarised (text format only).
@@ -26,6 +27,7 @@ pub(crate) struct TreeArgs {
 enum TreeFormat {
     Ascii,
     Dot,
+    Btcpp,
 }
 
 pub(crate) fn run(a: &TreeArgs, limit: u64) -> Outcome {
@@ -35,6 +37,7 @@ pub(crate) fn run(a: &TreeArgs, limit: u64) -> Outcome {
             ebt_report::tree_text(&checked.program, &checked.sources, root, a.max_depth)
         }
         TreeFormat::Dot => ebt_report::tree_dot(&checked.program, &checked.sources, root),
+        TreeFormat::Btcpp => ebt_report::tree_btcpp(&checked.program, &checked.sources, root),
     };
     out!("{text}");
     Ok(Exit::Success)

@@ -102,22 +102,26 @@ skill c { children { ConfigMotion(x_g: target, k.z: 0 N/m, kappa.z: 0 N*m/rad, c
 fn formatting_is_idempotent_and_keeps_the_tree_and_the_comments() {
     let mut formatted = 0;
     for (name, text) in samples() {
-        let Some(before) = tree(&text) else {
-            let refused = ebt_lang::format("t.skill", text.as_bytes());
-            assert!(
-                refused.is_err(),
-                "{name}: a file that does not parse is refused"
-            );
+        let loaded = ebt_lang::load_str("t.skill", text.as_bytes());
+        let parses = !loaded
+            .diags
+            .iter()
+            .any(|d| d.code == ebt_lang::Code::Syntax);
+        let Ok(once) = ebt_lang::format(&name, text.as_bytes()) else {
+            assert!(!parses, "{name}: a file that parses is formatted");
             continue;
         };
-        let once = ebt_lang::format(&name, text.as_bytes()).unwrap();
+        assert!(parses, "{name}: a file that does not parse is refused");
         let twice = ebt_lang::format(&name, once.as_bytes()).unwrap();
         assert_eq!(once, twice, "{name}: fmt(fmt(x)) = fmt(x)\n{once}");
-        assert_eq!(
-            tree(&once).as_ref(),
-            Some(&before),
-            "{name}: same tree\n{once}"
-        );
+        // A file with other errors (a bad escape) has no tree to compare, but is laid out.
+        if let Some(before) = tree(&text) {
+            assert_eq!(
+                tree(&once).as_ref(),
+                Some(&before),
+                "{name}: same tree\n{once}"
+            );
+        }
         assert_eq!(
             comments(&once),
             comments(&text),

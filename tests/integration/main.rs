@@ -3,6 +3,7 @@
 
 mod bad_input;
 mod binary;
+mod btcpp;
 mod cli;
 mod corpus;
 mod docs;

@@ -3,13 +3,14 @@
 //!
 //! | what | items |
 //! |---|---|
-//! | a checked tree | [`tree_text`], [`tree_dot`] (Graphviz); [`MAX_DEPTH_LIMIT`] |
+//! | a checked tree | [`tree_text`], [`tree_dot`] (Graphviz), [`tree_btcpp`] (BehaviorTree.CPP v4 XML); [`MAX_DEPTH_LIMIT`] |
 //! | a run's ticks | [`Trace`] in a [`TraceFormat`] (CSV or JSON lines, [`COLUMNS`]); [`McapTrace`] for Foxglove and Rerun |
 //! | a run as a figure | [`Recording`] of the rows, drawn as the paper's Fig. 8 |
 //! | sweeps as curves | [`curves`] of [`Curve`]s and their [`CurveBin`]s, with [`wilson`] intervals; [`PlotError`] |
 //! | units for people | [`Unit`]: mm, deg, N in plots and tables; files stay SI |
 //! | a grid over two keys | [`heat_map`] of a [`Map`]'s [`MapCell`]s: the success rate per cell, as colour and text |
 
+mod btcpp;
 mod curve;
 mod map;
 mod mcap;
@@ -18,6 +19,7 @@ mod trace;
 mod tree;
 mod unit;
 
+pub use btcpp::btcpp as tree_btcpp;
 pub use curve::{Curve, CurveBin, curves, wilson};
 pub use map::{Map, MapCell, heat_map};
 pub use mcap::{McapError, McapTrace};

@@ -18,17 +18,7 @@ pub(super) struct Builder<'d> {
 impl Builder<'_> {
     pub(super) fn span(&self, pair: &Pair<Rule>) -> Span {
         let s = pair.as_span();
-        let len = match pair.as_rule() {
-            // Rules that end in an optional part also take the blanks and comments
-            // before it when it is absent; the span should not.
-            Rule::proc_expr
-            | Rule::call
-            | Rule::object_type
-            | Rule::vector
-            | Rule::param
-            | Rule::arg => significant_len(pair.as_str()),
-            _ => s.end() - s.start(),
-        };
+        let len = pair_len(pair);
         Span::new(
             self.file,
             self.base + s.start(),
@@ -400,6 +390,21 @@ impl Builder<'_> {
 }
 
 /// The length of `text` without its trailing blanks and comments.
+/// A pair's length without the blanks and comments that rules ending in an
+/// optional part take before it when it is absent (a `value` may end in a vector).
+pub(super) fn pair_len(pair: &Pair<Rule>) -> usize {
+    match pair.as_rule() {
+        Rule::proc_expr
+        | Rule::call
+        | Rule::object_type
+        | Rule::vector
+        | Rule::param
+        | Rule::arg
+        | Rule::value => significant_len(pair.as_str()),
+        _ => pair.as_span().end() - pair.as_span().start(),
+    }
+}
+
 pub(super) fn significant_len(text: &str) -> usize {
     let (mut end, mut in_string, mut in_comment, mut escaped) = (0, false, false, false);
     for (i, c) in text.char_indices() {

@@ -119,7 +119,7 @@ fn parse_range(file: FileId, src: &str, start: usize, end: usize) -> (File, Vec<
 }
 
 /// Refuses nesting deeper than [`MAX_NESTING`], outside comments and strings.
-fn check_nesting(file: FileId, src: &str) -> Option<Diagnostic> {
+pub(super) fn check_nesting(file: FileId, src: &str) -> Option<Diagnostic> {
     let bytes = src.as_bytes();
     let mut depth = 0usize;
     let mut i = 0;
@@ -158,7 +158,7 @@ fn check_nesting(file: FileId, src: &str) -> Option<Diagnostic> {
 }
 
 /// The start of the next line, from `from` on, that begins a top-level item.
-fn resync(src: &str, from: usize) -> Option<usize> {
+pub(super) fn resync(src: &str, from: usize) -> Option<usize> {
     let mut at = from.min(src.len());
     while !src.is_char_boundary(at) {
         at += 1;

@@ -38,20 +38,105 @@ pub struct FormatError {
 /// assert_eq!(out, "skill a {\n    children { MotionCtrl }\n}  # end\n");
 /// ```
 pub fn format(name: &str, bytes: &[u8]) -> Result<String, FormatError> {
-    let mut loaded = super::load_str(name, bytes);
-    if loaded.diags.iter().any(Diagnostic::is_error) {
+    let formatted = std::str::from_utf8(bytes).ok().and_then(|src| {
+        if super::parser::check_nesting(FileId(0), src).is_some() {
+            return None;
+        }
+        format_text(src)
+    });
+    formatted.ok_or_else(|| {
+        // Refused: the loader's own pass reports every error, as `ebt check` does.
+        let mut loaded = super::load_str(name, bytes);
         loaded.diags.retain(Diagnostic::is_error);
-        return Err(FormatError {
+        FormatError {
             sources: loaded.sources,
             diags: loaded.diags,
-        });
-    }
-    let src = loaded.sources.get(FileId(0)).text.clone();
-    Ok(format_valid(&src))
+        }
+    })
 }
 
-/// Formats text the parser accepts.
-fn format_valid(src: &str) -> String {
+/// Files from this size on are formatted in two halves on two threads.
+const PARALLEL_BYTES: usize = 1 << 20;
+
+/// The formatted text, or `None` if the text does not parse.
+fn format_text(src: &str) -> Option<String> {
+    let whole = || format_range(src, 0, src.len());
+    let Some(mid) = (src.len() >= PARALLEL_BYTES)
+        .then(|| split_point(src, src.len() / 2))
+        .flatten()
+    else {
+        return whole().map(Formatted::text);
+    };
+    halves(src, mid).or_else(|| whole().map(Formatted::text))
+}
+
+/// The file formatted as two halves cut at `mid`, on two threads; `None` if a half
+/// does not parse (a cut in an odd place: a line starting with `skill` inside a string).
+fn halves(src: &str, mid: usize) -> Option<String> {
+    let (a, b) = std::thread::scope(|s| {
+        let second = s.spawn(|| format_range(src, mid, src.len()));
+        (format_range(src, 0, mid), second.join().ok().flatten())
+    });
+    let (mut a, b) = (a?, b?);
+    // The blank line the one pass would have written between the halves.
+    if let (Some(last), Some((first_at, first_decl))) = (a.last_decl, b.first)
+        && (last || first_decl || Text::new(src).blank_above(first_at))
+    {
+        a.lines.push(String::new());
+    }
+    a.lines.extend(b.lines);
+    Some(a.text())
+}
+
+/// Where to cut the file for two threads: right after the line that ends an
+/// item, when the next item follows after only blank lines and comment lines
+/// (they all lead it, as in one pass) and that line holds no comment.
+fn split_point(src: &str, from: usize) -> Option<usize> {
+    let mut at = from;
+    loop {
+        at = super::parser::resync(src, at)?;
+        let mut end = at;
+        let found = loop {
+            let Some(nl) = src[..end.saturating_sub(1)].rfind('\n') else {
+                break None;
+            };
+            let line = &src[nl + 1..end];
+            let t = line.trim();
+            if t.is_empty() || t.starts_with('#') {
+                end = nl + 1;
+                continue;
+            }
+            break (!line.contains('#')).then_some(end);
+        };
+        if let Some(cut) = found {
+            return Some(cut);
+        }
+        at += 1;
+    }
+}
+
+/// A formatted stretch of the file's items.
+struct Formatted {
+    lines: Vec<String>,
+    /// The first item: where its first row starts, and whether it is a declaration.
+    first: Option<(usize, bool)>,
+    /// Whether the last item is a declaration (`None` without items).
+    last_decl: Option<bool>,
+}
+
+impl Formatted {
+    fn text(self) -> String {
+        let mut text = self.lines.join("\n");
+        if !text.is_empty() {
+            text.push('\n');
+        }
+        text
+    }
+}
+
+/// Formats the items of `src[from..to]` (`from` starts the file or follows an item);
+/// `None` if one does not parse.
+fn format_range(src: &str, from: usize, to: usize) -> Option<Formatted> {
     let mut p = Printer {
         text: Text::new(src),
         comments: comments::scan(src),
@@ -60,8 +145,11 @@ fn format_valid(src: &str) -> String {
     };
     p.used = vec![false; p.comments.len()];
     let mut out: Vec<String> = Vec::new();
-    let (mut pos, mut prev_end, mut prev_decl) = (0, None::<usize>, false);
-    while let Ok(mut pairs) = SkillParser::parse(Rule::step, &src[pos..]) {
+    let mut first = None;
+    let (mut pos, mut prev_end, mut prev_decl) = (from, None::<usize>, false);
+    let part = &src[..to];
+    loop {
+        let mut pairs = SkillParser::parse(Rule::step, &part[pos..]).ok()?;
         let step = pairs.next().expect("the step rule always yields one pair");
         let step_end = pos + step.as_span().end();
         let Some(item) = step.into_inner().find(|i| i.as_rule() != Rule::EOI) else {
@@ -70,11 +158,12 @@ fn format_valid(src: &str) -> String {
         p.base = pos;
         let (start, end) = p.range(&item);
         let decl = matches!(item.as_rule(), Rule::skill | Rule::primitive);
-        let mut rows = p.gap(prev_end.unwrap_or(0), start, prev_end, &mut out);
+        let mut rows = p.gap(prev_end.unwrap_or(from), start, prev_end, &mut out);
         let lines = rules::item(&mut p, item);
         rows.extend(p.strays(start, end));
-        let first = rows.first().map_or(start, |&c| p.comments[c].start);
-        if prev_end.is_some() && (decl || prev_decl || p.text.blank_above(first)) {
+        let first_row = rows.first().map_or(start, |&c| p.comments[c].start);
+        first.get_or_insert((first_row, decl));
+        if prev_end.is_some() && (decl || prev_decl || p.text.blank_above(first_row)) {
             out.push(String::new());
         }
         p.push_rows(&mut out, &rows, 0);
@@ -82,21 +171,21 @@ fn format_valid(src: &str) -> String {
             out.push(String::new());
         }
         out.extend(lines);
-        if step_end == pos {
+        (prev_end, prev_decl, pos) = (Some(end), decl, step_end);
+        if pos >= to {
             break;
         }
-        (prev_end, prev_decl, pos) = (Some(end), decl, step_end);
     }
-    let rows = p.gap(prev_end.unwrap_or(0), src.len(), prev_end, &mut out);
+    let rows = p.gap(prev_end.unwrap_or(from), to, prev_end, &mut out);
     if !rows.is_empty() && prev_end.is_some() && p.text.blank_above(p.comments[rows[0]].start) {
         out.push(String::new());
     }
     p.push_rows(&mut out, &rows, 0);
-    let mut text = out.join("\n");
-    if !text.is_empty() {
-        text.push('\n');
-    }
-    text
+    Some(Formatted {
+        lines: out,
+        first,
+        last_decl: prev_end.map(|_| prev_decl),
+    })
 }
 
 /// One element of a list: its comments and its lines (the first without indentation).
@@ -154,13 +243,10 @@ struct Printer<'s> {
 }
 
 impl Printer<'_> {
-    /// The pair's offsets in the file, without the blanks and comments some rules end with.
+    /// The pair's offsets in the file, without trailing blanks and comments.
     fn range(&self, pair: &pest::iterators::Pair<Rule>) -> (usize, usize) {
         let start = self.base + pair.as_span().start();
-        (
-            start,
-            start + super::builder::significant_len(pair.as_str()),
-        )
+        (start, start + super::builder::pair_len(pair))
     }
 
     /// The offset of the bracket `c` at or after `from`, past blanks and comments.
@@ -379,4 +465,37 @@ impl Printer<'_> {
 /// The columns a line takes: its characters, not its bytes (`µm`).
 fn cols(s: &str) -> usize {
     s.chars().count()
+}
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn two_halves_format_as_the_one_pass() {
+        // Items led by comment blocks, blank lines, uses and trailing comments.
+        let mut src = String::new();
+        let mut i = 0;
+        while src.len() < 200_000 {
+            let lead = [
+                "# about s\n",
+                "\n# one\n\n# two\n",
+                "",
+                "use \"x.skill\"  # u\n",
+            ][i % 4];
+            let tail = if i % 3 == 0 { "  # end" } else { "" };
+            src.push_str(&format!(
+                "{lead}skill s{i} {{ children {{ ConfigMotion(k.z: {i} N/m), Wait(1 s) }} }}{tail}\n"
+            ));
+            i += 1;
+        }
+        let whole = format_range(&src, 0, src.len()).unwrap().text();
+        assert_eq!(format_text(&src).unwrap(), whole);
+        // Cuts next to every kind of neighbour.
+        let mut from = src.len() / 2;
+        for _ in 0..12 {
+            let mid = split_point(&src, from).expect("a cut exists");
+            assert_eq!(halves(&src, mid).unwrap(), whole, "cut at {mid}");
+            from = mid + 1;
+        }
+    }
 }
