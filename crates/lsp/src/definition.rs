@@ -42,6 +42,15 @@ pub(crate) fn of(hit: &Hit, a: &Analysis, doc_dir: Option<&Path>) -> Option<Targ
             let p = decl.params.iter().find(|p| p.name.text == *name)?;
             Some(in_source(p.name.span()))
         }
+        Hit::Binding { callee, name } => {
+            let s = a
+                .checked
+                .program
+                .skills
+                .iter()
+                .find(|s| s.name == *callee)?;
+            Some(in_source(s.params.iter().find(|p| p.name == *name)?.span))
+        }
         Hit::Use(path) => Some(Target::File(doc_dir.unwrap_or(Path::new("")).join(path))),
         _ => None,
     }

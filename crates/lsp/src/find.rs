@@ -11,6 +11,8 @@ pub(crate) enum Hit<'a> {
     Param { decl: &'a ast::Decl, name: &'a str },
     /// A ConfigMotion parameter, with its axis (`c_F.z`).
     Setting(&'a str),
+    /// The name of a binding in a use of a skill: `target` in `push(target: hole)`.
+    Binding { callee: &'a str, name: &'a str },
     /// A condition's name (`relation`).
     Condition(&'a str),
     /// An Allen relation or scene relation name (`dx`, `contain`).
@@ -108,7 +110,14 @@ pub(crate) fn at(file: &ast::File, offset: usize) -> Option<(Hit<'_>, Span)> {
             if let Some(n) = &a.name
                 && inside(n.span(), offset)
             {
-                return Some((Hit::Setting(&n.text), n.span()));
+                let hit = match call.name.text.as_str() {
+                    "ConfigMotion" | "MotionCtrl" | "Wait" => Hit::Setting(&n.text),
+                    callee => Hit::Binding {
+                        callee,
+                        name: &n.text,
+                    },
+                };
+                return Some((hit, n.span()));
             }
             if let ast::ArgValue::Name(n) = &a.value
                 && inside(n.span(), offset)

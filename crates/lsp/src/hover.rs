@@ -29,6 +29,15 @@ pub(crate) fn text(
             format!("`{name}`: parameter of `{}`, {what}", decl.name.text)
         }
         Hit::Setting(name) => setting(name)?,
+        Hit::Binding { callee, name } => {
+            let s = program.skills.iter().find(|s| s.name == *callee)?;
+            let p = s.params.iter().find(|p| p.name == *name)?;
+            let what = match &p.kind {
+                ParamType::Object { ty, .. } => format!("an object of type `{ty}`"),
+                ParamType::Value(_) => "a value".into(),
+            };
+            format!("`{name}`: parameter of `{callee}`, {what}; bound here")
+        }
         Hit::Condition(name) => condition(name)?.to_string(),
         Hit::Relation(name) => relation(name)?,
         Hit::Property(name) => property(name, world),

@@ -306,3 +306,27 @@ fn a_world_named_in_the_file_decides_an_unknown_property() {
             .contains("no runtime senses it")
     );
 }
+
+#[test]
+fn a_binding_goes_to_the_parameter_it_binds() {
+    let mut c = Client::start(Value::Null);
+    let text = "skill outer {\n    params { hole: Cylinder }\n    processor: Parallel\n    children { reach(target: hole), MotionCtrl }\n}\n\nskill reach {\n    params { target: Cylinder }\n    children { ConfigMotion(x_g: target) }\n}\n";
+    let u = "untitled:binding.skill";
+    c.open(u, text);
+    assert_eq!(c.diagnostics(u), Vec::<Value>::new());
+    let (l, ch) = pos(text, "target: hole", 1);
+    let h = c.at("textDocument/hover", u, l, ch);
+    let h = h["contents"]["value"].as_str().unwrap();
+    assert!(
+        h.contains("parameter of `reach`") && h.contains("Cylinder"),
+        "{h}"
+    );
+    let d = c.at("textDocument/definition", u, l, ch);
+    let (dl, dc) = pos(text, "target: Cylinder", 0);
+    assert_eq!(d["uri"], u);
+    assert_eq!(d["range"]["start"], json!({"line": dl, "character": dc}));
+    // The bound value goes to the caller's own parameter.
+    let (l, ch) = pos(text, "target: hole", 9);
+    let d = c.at("textDocument/definition", u, l, ch);
+    assert_eq!(d["range"]["start"], json!({"line": 1, "character": 13}));
+}
