@@ -193,7 +193,7 @@ module.exports = grammar({
       )),
     ),
 
-    // pest: value = { boolean | vector | quantity | string }
+    // pest: value = { quantity | vector | string | boolean }
     _value: $ => choice($.boolean, $.vector, $.quantity, $.string),
 
     // pest: quantity = ${ (number | non_finite) ~ (" "* ~ unit)? }

@@ -41,6 +41,7 @@ pub use diag::{
 pub use read::{MAX_FILE_BYTES, ReadError, read_file};
 pub use suggest::{closest, did_you_mean};
 pub use syntax::{
-    FormatError, Loaded, WIDTH, ast, format, load, load_edited, load_limited, load_str,
+    Brackets, FormatError, Loaded, Reparse, WIDTH, ast, brackets, format, load, load_edited,
+    load_limited, load_str, reload,
 };
 pub use vocab::{allen, params, sensed, units};

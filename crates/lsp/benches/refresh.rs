@@ -1,6 +1,7 @@
 //! `ebt lsp`: the time from a `didChange` to its `publishDiagnostics`, in
-//! process, for skills/insert.skill and a generated 1 MB file (each edit adds a
-//! blank, so every refresh checks the whole text again). Figures in docs/performance.md.
+//! process, for skills/insert.skill and a generated 1 MB file (each edit adds or
+//! removes a blank in the middle of the text: the declaration there is parsed
+//! again, the rest reused, and the whole program checked). Figures in docs/performance.md.
 
 use std::time::Duration;
 
@@ -58,7 +59,12 @@ fn refresh(c: &mut Criterion) {
         group.bench_function(BenchmarkId::from_parameter(name), |b| {
             b.iter(|| {
                 version += 1;
-                let edited = format!("{text}{}", " ".repeat(version % 2));
+                // A blank in the middle of the file, on and off: the server parses
+                // again what an edit touched, and the halves either side move or stay.
+                let mid = text.len() / 2;
+                let mid = mid + text[mid..].find('\n').unwrap_or(0);
+                let blank = " ".repeat(version % 2);
+                let edited = format!("{}{blank}{}", &text[..mid], &text[mid..]);
                 send("textDocument/didChange", json!({"textDocument": {"uri": uri, "version": version}, "contentChanges": [{"text": edited}]}));
                 published()
             });

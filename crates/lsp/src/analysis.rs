@@ -6,8 +6,8 @@
 use std::path::{Path, PathBuf};
 
 use ebt_lang::{
-    Checked, Code, Diagnostic, DiagnosticReport, FileId, Severity, Span, ast, check, load_edited,
-    load_str,
+    Checked, Code, Diagnostic, DiagnosticReport, FileId, Reparse, Severity, Span, ast, check,
+    reload,
 };
 use lsp_types as lsp;
 
@@ -42,17 +42,16 @@ pub(crate) fn named_world(text: &str) -> Option<(&str, usize)> {
     None
 }
 
-/// Checks `text`, the contents of the document `name` (its file `path`, if it has one).
+/// Checks `text`, the contents of the document `name` (its file `path`, if it has
+/// one), parsing again only what changed since the version `last` saw.
 pub(crate) fn analyse(
     name: &str,
     path: Option<&Path>,
     text: &str,
     setting: Option<&Path>,
+    last: &mut Reparse,
 ) -> Analysis {
-    let loaded = match path {
-        Some(p) => load_edited(p, text.as_bytes(), ebt_lang::MAX_FILE_BYTES),
-        None => load_str(name, text.as_bytes()),
-    };
+    let loaded = reload(path, name, text.as_bytes(), last);
     let ast = loaded
         .files
         .iter()

@@ -28,33 +28,15 @@ enum Place {
 fn place(text: &str, offset: usize) -> Place {
     let b = &text.as_bytes()[..offset.min(text.len())];
     let mut open: Vec<usize> = Vec::new();
-    let mut i = 0;
-    let mut in_string = None;
-    while i < b.len() {
-        match b[i] {
-            b'#' => {
-                while i < b.len() && b[i] != b'\n' {
-                    i += 1;
-                }
-            }
-            b'"' => {
-                let start = i;
-                i += 1;
-                while i < b.len() && b[i] != b'"' && b[i] != b'\n' {
-                    i += if b[i] == b'\\' { 2 } else { 1 };
-                }
-                if i >= b.len() {
-                    in_string = Some(start);
-                }
-            }
-            b'{' | b'(' | b'[' => open.push(i),
-            b'}' | b')' | b']' => {
-                open.pop();
-            }
-            _ => {}
+    let mut scan = ebt_lang::brackets(b, 0);
+    for (i, c) in scan.by_ref() {
+        if matches!(c, b'{' | b'(' | b'[') {
+            open.push(i);
+        } else {
+            open.pop();
         }
-        i += 1;
     }
+    let in_string = scan.open_string();
     let line_start = text[..offset].rfind('\n').map_or(0, |n| n + 1);
     let line = text[line_start..offset].trim_start();
     if line.starts_with("processor")

@@ -8,6 +8,8 @@ use lsp_server::{Connection, Message, Notification, Request, Response};
 use lsp_types as lsp;
 use lsp_types::notification::Notification as _;
 
+use ebt_lang::Reparse;
+
 use crate::analysis::{Analysis, analyse};
 use crate::lines::Lines;
 use crate::{ServerError, completion, definition, find, hover, symbols};
@@ -21,6 +23,8 @@ struct Document {
     /// The file it is, when its URI is a `file:` one.
     path: Option<PathBuf>,
     analysis: Analysis,
+    /// Its last parse, so that the next version is parsed again only where it changed.
+    reparse: Reparse,
 }
 
 pub(crate) struct Server<'c> {
@@ -112,7 +116,18 @@ impl<'c> Server<'c> {
         let name = path
             .as_ref()
             .map_or_else(|| key.clone(), |p| p.display().to_string());
-        let analysis = analyse(&name, path.as_deref(), &text, self.world.as_deref());
+        let mut reparse = self
+            .docs
+            .remove(&key)
+            .map(|d| d.reparse)
+            .unwrap_or_default();
+        let analysis = analyse(
+            &name,
+            path.as_deref(),
+            &text,
+            self.world.as_deref(),
+            &mut reparse,
+        );
         let uri_key = uri.clone();
         let mut others = Vec::new();
         for (file, diags) in &analysis.diagnostics {
@@ -142,6 +157,7 @@ impl<'c> Server<'c> {
                 lines,
                 path,
                 analysis,
+                reparse,
             },
         );
         Ok(())

@@ -4,14 +4,19 @@
 //! and syntax diagnostics.
 
 pub mod ast;
+mod brackets;
 mod builder;
 mod format;
 mod parser;
 mod pest_error;
+mod reparse;
+mod shift;
 mod unclosed;
 
+pub use brackets::{Brackets, brackets};
 pub use format::{FormatError, WIDTH, format};
 pub(crate) use parser::parse;
+pub use reparse::Reparse;
 
 use crate::Code;
 use std::path::{Path, PathBuf};
@@ -37,16 +42,44 @@ pub fn load(path: &Path) -> Loaded {
 
 /// [`load`], refusing any file larger than `max_bytes`.
 pub fn load_limited(path: &Path, max_bytes: u64) -> Loaded {
-    load_from(path, None, max_bytes)
+    load_from(path, None, max_bytes, None)
 }
 
 /// [`load`] of a file whose text is being edited: `text` stands for `path`'s
 /// contents, and the files it `use`s are read from disk (an editor's buffer).
 pub fn load_edited(path: &Path, text: &[u8], max_bytes: u64) -> Loaded {
-    load_from(path, Some(text), max_bytes)
+    load_from(path, Some(text), max_bytes, None)
 }
 
-fn load_from(path: &Path, mut entry: Option<&[u8]>, max_bytes: u64) -> Loaded {
+/// [`load_edited`] (or [`load_str`] of `name`, without a path) of the next version
+/// of a text `last` saw: it is parsed again only from the first item an edit
+/// touched to the first one after it that starts where it did. The files it
+/// `use`s are read and parsed in full.
+pub fn reload(path: Option<&Path>, name: &str, text: &[u8], last: &mut Reparse) -> Loaded {
+    match path {
+        Some(path) => load_from(path, Some(text), crate::read::MAX_FILE_BYTES, Some(last)),
+        None => {
+            let mut loaded = Loaded::default();
+            let (id, text) = add_source(&mut loaded, name.to_string(), text.to_vec());
+            match text {
+                Some(text) => {
+                    let (file, diags) = last.parse(id, &text);
+                    loaded.diags.extend(diags);
+                    loaded.files.push((id, file));
+                }
+                None => last.forget(),
+            }
+            loaded
+        }
+    }
+}
+
+fn load_from(
+    path: &Path,
+    mut entry: Option<&[u8]>,
+    max_bytes: u64,
+    mut last: Option<&mut Reparse>,
+) -> Loaded {
     let mut loaded = Loaded::default();
     let mut seen: Vec<PathBuf> = Vec::new();
     let mut queue: Vec<(PathBuf, String, Option<Span>)> =
@@ -78,8 +111,18 @@ fn load_from(path: &Path, mut entry: Option<&[u8]>, max_bytes: u64) -> Loaded {
             }
         };
         let (id, text) = add_source(&mut loaded, name, text);
-        let Some(text) = text else { continue };
-        let (file, diags) = parse(id, &text);
+        // The entry file is the first one loaded.
+        let last = last.take();
+        let Some(text) = text else {
+            if let Some(last) = last {
+                last.forget();
+            }
+            continue;
+        };
+        let (file, diags) = match last {
+            Some(last) => last.parse(id, &text),
+            None => parse(id, &text),
+        };
         loaded.diags.extend(diags);
         let dir = path.parent().unwrap_or(Path::new(""));
         // Pushed in reverse so that uses load in the order they are written.

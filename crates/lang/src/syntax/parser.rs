@@ -21,138 +21,190 @@ pub(super) struct SkillParser;
 /// nests so deep, and the limit keeps the recursive parser far from the stack's end.
 pub(crate) const MAX_NESTING: usize = 64;
 
+/// One `step` of the parse: the next item (none at the end of the file or at a
+/// syntax error) with the diagnostics it gave, and the text it took.
+#[derive(Clone, Debug)]
+pub(super) struct Step {
+    /// Where the step began (its leading blanks and comments included).
+    pub(super) from: usize,
+    /// Where the next step begins.
+    pub(super) to: usize,
+    pub(super) item: Option<Item>,
+    pub(super) diags: Vec<Diagnostic>,
+    /// Whether the file ends here.
+    pub(super) last: bool,
+}
+
+/// A top-level item.
+#[derive(Clone, Debug)]
+pub(super) enum Item {
+    Use(Use),
+    Library(Span),
+    Decl(Box<Decl>),
+}
+
 /// Parses one file's text into its AST and the syntax errors found.
 pub(crate) fn parse(file: FileId, src: &str) -> (File, Vec<Diagnostic>) {
+    match steps(file, src) {
+        Ok(steps) => assemble(steps),
+        Err(d) => (File::default(), vec![d]),
+    }
+}
+
+/// The steps of the whole file; `Err` if its brackets nest too deep to parse.
+pub(super) fn steps(file: FileId, src: &str) -> Result<Vec<Step>, Diagnostic> {
     if let Some(d) = check_nesting(file, src) {
-        return (File::default(), vec![d]);
+        return Err(d);
     }
     // A large file is parsed in two halves, split where a top-level item starts, on
-    // two threads. Should either half fail, the whole file is parsed again in one
-    // piece, so that diagnostics never depend on where the split fell.
+    // two threads. A first half without diagnostics ends where the one-piece parse
+    // would begin the second half, so the second half's steps are the one-piece
+    // parse's. Should the first half have any, the whole file is parsed again in
+    // one piece: its error recovery may have run past the split, and its messages
+    // saw the text cut there.
     if src.len() >= PARALLEL_BYTES
         && let Some(mid) = resync(src, src.len() / 2)
     {
-        let (a, b) = std::thread::scope(|s| {
-            let second = s.spawn(|| parse_range(file, src, mid, src.len()));
-            (parse_range(file, src, 0, mid), second.join())
+        let (mut a, b) = std::thread::scope(|s| {
+            let second = s.spawn(|| steps_in(file, src, mid, src.len()));
+            (steps_in(file, src, 0, mid), second.join())
         });
-        if let (a, Ok(b)) = (a, b)
-            && a.1.is_empty()
-            && b.1.is_empty()
-            && b.0.library.is_none()
+        if let Ok(b) = b
+            && a.iter().all(|s| s.diags.is_empty())
         {
-            let (mut ast, other) = (a.0, b.0);
-            ast.uses.extend(other.uses);
-            ast.decls.extend(other.decls);
-            return (ast, Vec::new());
+            a.extend(b);
+            return Ok(a);
         }
     }
-    parse_range(file, src, 0, src.len())
+    Ok(steps_in(file, src, 0, src.len()))
 }
 
-/// Files from this size on are parsed on two threads.
-const PARALLEL_BYTES: usize = 1 << 20;
+/// Files from this size on are parsed on two threads (a 256 KiB file takes about
+/// 30 ms to parse, a thread about 50 us to start).
+const PARALLEL_BYTES: usize = 1 << 18;
 
-/// Parses the items of `src[start..end]`; spans are offsets in `src`.
-fn parse_range(file: FileId, src: &str, start: usize, end: usize) -> (File, Vec<Diagnostic>) {
+/// The steps of `src[start..end]`; spans are offsets in `src`.
+fn steps_in(file: FileId, src: &str, start: usize, end: usize) -> Vec<Step> {
+    let src = &src[..end];
+    let mut steps = Vec::new();
+    let mut pos = start;
+    loop {
+        let step = step_at(file, src, pos);
+        pos = step.to;
+        let last = step.last;
+        steps.push(step);
+        if last {
+            return steps;
+        }
+    }
+}
+
+/// The step that begins at `pos` of `src`.
+pub(super) fn step_at(file: FileId, src: &str, pos: usize) -> Step {
+    let mut diags = Vec::new();
+    match SkillParser::parse(Rule::step, &src[pos..]) {
+        Ok(mut pairs) => {
+            let step = pairs.next().expect("the step rule always yields one pair");
+            let end = pos + step.as_span().end();
+            let mut b = Builder {
+                file,
+                base: pos,
+                diags: &mut diags,
+            };
+            let mut item = None;
+            let mut at_end = true;
+            for pair in step.into_inner() {
+                at_end = false;
+                item = match pair.as_rule() {
+                    Rule::use_decl => Some(Item::Use(b.build_use(pair))),
+                    Rule::library_decl => Some(Item::Library(b.span(&pair))),
+                    Rule::skill | Rule::primitive => Some(Item::Decl(Box::new(b.build_decl(pair)))),
+                    Rule::EOI => {
+                        at_end = true;
+                        None
+                    }
+                    _ => unreachable!("step yields an item or EOI"),
+                };
+            }
+            Step {
+                from: pos,
+                to: end,
+                item,
+                diags,
+                last: at_end || end == pos,
+            }
+        }
+        Err(e) => {
+            // Detailed attempts (which tokens were expected where) cost time, so they
+            // are only recorded when parsing the failed item again.
+            pest::set_error_detail(true);
+            let detailed = SkillParser::parse(Rule::step, &src[pos..]).err();
+            pest::set_error_detail(false);
+            let d = pest_error(file, src, pos, detailed.unwrap_or(e));
+            let failed_at = d.primary().map_or(pos, |l| l.span.start as usize);
+            let next = resync(src, failed_at.max(pos + 1));
+            Step {
+                from: pos,
+                to: next.unwrap_or(src.len()),
+                item: None,
+                diags: vec![d],
+                last: next.is_none(),
+            }
+        }
+    }
+}
+
+/// The file the steps make, and their diagnostics in order.
+pub(super) fn assemble(steps: impl IntoIterator<Item = Step>) -> (File, Vec<Diagnostic>) {
     let mut ast = File::default();
     let mut diags = Vec::new();
-    let mut pos = start;
-    let src = &src[..end];
-    loop {
-        match SkillParser::parse(Rule::step, &src[pos..]) {
-            Ok(mut pairs) => {
-                let step = pairs.next().expect("the step rule always yields one pair");
-                let end = pos + step.as_span().end();
-                let mut b = Builder {
-                    file,
-                    base: pos,
-                    diags: &mut diags,
-                };
-                let mut at_end = true;
-                for item in step.into_inner() {
-                    at_end = false;
-                    match item.as_rule() {
-                        Rule::use_decl => ast.uses.push(b.build_use(item)),
-                        Rule::library_decl => {
-                            let span = b.span(&item);
-                            if let Some(first) = ast.library {
-                                b.diags.push(
-                                    Diagnostic::warning(
-                                        Code::RepeatedLibrary,
-                                        "`library` is written twice",
-                                    )
-                                    .label(span, "written again here")
-                                    .label(first, "first written here")
-                                    .help("remove one of them"),
-                                );
-                            }
-                            ast.library.get_or_insert(span);
-                        }
-                        Rule::skill | Rule::primitive => ast.decls.push(b.build_decl(item)),
-                        Rule::EOI => at_end = true,
-                        _ => unreachable!("step yields an item or EOI"),
-                    }
+    for step in steps {
+        diags.extend(step.diags);
+        match step.item {
+            Some(Item::Use(u)) => ast.uses.push(u),
+            Some(Item::Library(span)) => {
+                if let Some(first) = ast.library {
+                    diags.push(
+                        Diagnostic::warning(Code::RepeatedLibrary, "`library` is written twice")
+                            .label(span, "written again here")
+                            .label(first, "first written here")
+                            .help("remove one of them"),
+                    );
                 }
-                if at_end || end == pos {
-                    break;
-                }
-                pos = end;
+                ast.library.get_or_insert(span);
             }
-            Err(e) => {
-                // Detailed attempts (which tokens were expected where) cost time, so they
-                // are only recorded when parsing the failed item again.
-                pest::set_error_detail(true);
-                let detailed = SkillParser::parse(Rule::step, &src[pos..]).err();
-                pest::set_error_detail(false);
-                let d = pest_error(file, src, pos, detailed.unwrap_or(e));
-                let failed_at = d.primary().map_or(pos, |l| l.span.start as usize);
-                diags.push(d);
-                match resync(src, failed_at.max(pos + 1)) {
-                    Some(next) => pos = next,
-                    None => break,
-                }
-            }
+            Some(Item::Decl(d)) => ast.decls.push(*d),
+            None => {}
         }
     }
     (ast, diags)
 }
 
+/// The steps of `src[start..end]` made into a file (tests compare it with [`parse`]).
+#[cfg(test)]
+fn parse_range(file: FileId, src: &str, start: usize, end: usize) -> (File, Vec<Diagnostic>) {
+    assemble(steps_in(file, src, start, end))
+}
+
 /// Refuses nesting deeper than [`MAX_NESTING`], outside comments and strings.
 pub(super) fn check_nesting(file: FileId, src: &str) -> Option<Diagnostic> {
-    let bytes = src.as_bytes();
     let mut depth = 0usize;
-    let mut i = 0;
-    while i < bytes.len() {
-        match bytes[i] {
-            b'#' => {
-                while i < bytes.len() && bytes[i] != b'\n' {
-                    i += 1;
-                }
-            }
-            b'"' => {
-                i += 1;
-                while i < bytes.len() && bytes[i] != b'"' && bytes[i] != b'\n' {
-                    i += if bytes[i] == b'\\' { 2 } else { 1 };
-                }
-            }
-            b'(' | b'[' | b'{' => {
-                depth += 1;
-                if depth > MAX_NESTING {
-                    return Some(
-                        Diagnostic::error(
-                            Code::TooDeep,
-                            format!("brackets nest more than {MAX_NESTING} levels deep"),
-                        )
-                        .label(Span::new(file, i, i + 1), format!("level {depth} opens here"))
-                        .help("a tree gets its depth from children that name other skills, not from nested brackets"),
-                    );
-                }
-            }
-            b')' | b']' | b'}' => depth = depth.saturating_sub(1),
-            _ => {}
+    for (i, c) in super::brackets::brackets(src.as_bytes(), 0) {
+        if !super::brackets::opens(c) {
+            depth = depth.saturating_sub(1);
+            continue;
         }
-        i += 1;
+        depth += 1;
+        if depth > MAX_NESTING {
+            return Some(
+                Diagnostic::error(
+                    Code::TooDeep,
+                    format!("brackets nest more than {MAX_NESTING} levels deep"),
+                )
+                .label(Span::new(file, i, i + 1), format!("level {depth} opens here"))
+                .help("a tree gets its depth from children that name other skills, not from nested brackets"),
+            );
+        }
     }
     None
 }
@@ -183,8 +235,8 @@ pub(super) fn resync(src: &str, from: usize) -> Option<usize> {
 mod tests {
     use super::*;
 
-    #[test]
-    fn parsing_in_two_halves_gives_the_one_piece_result() {
+    /// A valid file of `skill s0`, `skill s1`, ... of twice the two-thread size.
+    fn big_file() -> String {
         let mut src = String::new();
         let mut i = 0;
         while src.len() < 2 * PARALLEL_BYTES {
@@ -193,12 +245,44 @@ mod tests {
             ));
             i += 1;
         }
-        let (whole, d1) = parse_range(FileId(0), &src, 0, src.len());
-        let (halves, d2) = parse(FileId(0), &src);
-        assert!(d1.is_empty() && d2.is_empty());
-        assert_eq!(whole, halves);
-        let last = halves.decls.last().unwrap();
-        assert_eq!(last.name.text, format!("s{}", i - 1));
+        src
+    }
+
+    /// Spans included (`Span`'s equality ignores them).
+    fn same(a: &(File, Vec<Diagnostic>), b: &(File, Vec<Diagnostic>)) -> bool {
+        format!("{a:?}") == format!("{b:?}")
+    }
+
+    #[test]
+    fn diagnostics_do_not_depend_on_the_split() {
+        let clean = big_file();
+        let (early, late) = (clean.len() / 5, clean.len() * 4 / 5);
+        let broken = |at: usize, what: &str| {
+            let line = at + clean[at..].find("\nskill").unwrap() + 1;
+            format!("{}{what}{}", &clean[..line], &clean[line..])
+        };
+        for src in [
+            broken(late, "skill x { children { Wait(1 s) }\n"),
+            broken(early, "skill x { children { Wait(1 s) }\n"),
+            broken(early, "skill x { children { Wait(1 s) }\n\"unclosed\n"),
+            broken(late, "library\n"),
+            broken(early, "library\n") + "library\n",
+            broken(late, "library\nlibrary\n"),
+            broken(late, "skill y : T { childs { Wait(1 s) } }\n"),
+        ] {
+            let whole = parse_range(FileId(0), &src, 0, src.len());
+            assert!(same(&whole, &parse(FileId(0), &src)));
+        }
+    }
+
+    #[test]
+    fn parsing_in_two_halves_gives_the_one_piece_result() {
+        let src = big_file();
+        let whole = parse_range(FileId(0), &src, 0, src.len());
+        let halves = parse(FileId(0), &src);
+        assert!(whole.1.is_empty() && same(&whole, &halves));
+        let last = halves.0.decls.last().unwrap();
+        assert_eq!(last.name.text, format!("s{}", halves.0.decls.len() - 1));
         assert_eq!(
             &src[last.name.span.range()],
             last.name.text.as_str(),

@@ -5,36 +5,18 @@
 /// the first whose `}` sits at another indentation than the line that opened it
 /// (it was meant for an outer bracket; then `true`), else the innermost still open at `to`.
 pub(super) fn unclosed(src: &str, from: usize, to: usize) -> Option<(usize, bool)> {
-    let b = &src.as_bytes()[..to.min(src.len())];
     let mut open: Vec<usize> = Vec::new();
     let mut suspect = None;
-    let mut i = from;
-    while i < b.len() {
-        match b[i] {
-            b'#' => {
-                while i < b.len() && b[i] != b'\n' {
-                    i += 1;
-                }
-            }
-            b'"' => {
-                i += 1;
-                while i < b.len() && b[i] != b'"' && b[i] != b'\n' {
-                    i += if b[i] == b'\\' { 2 } else { 1 };
-                }
-            }
-            b'{' | b'(' | b'[' => open.push(i),
-            b'}' | b')' | b']' => {
-                if let Some(o) = open.pop()
-                    && suspect.is_none()
-                    && first_on_line(src, i)
-                    && indentation(src, i) != indentation(src, o)
-                {
-                    suspect = Some(o);
-                }
-            }
-            _ => {}
+    for (i, c) in super::brackets::brackets(&src.as_bytes()[..to.min(src.len())], from) {
+        if super::brackets::opens(c) {
+            open.push(i);
+        } else if let Some(o) = open.pop()
+            && suspect.is_none()
+            && first_on_line(src, i)
+            && indentation(src, i) != indentation(src, o)
+        {
+            suspect = Some(o);
         }
-        i += 1;
     }
     if open.is_empty() {
         return None;

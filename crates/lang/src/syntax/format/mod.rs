@@ -56,7 +56,7 @@ pub fn format(name: &str, bytes: &[u8]) -> Result<String, FormatError> {
 }
 
 /// Files from this size on are formatted in two halves on two threads.
-const PARALLEL_BYTES: usize = 1 << 20;
+const PARALLEL_BYTES: usize = 1 << 18;
 
 /// The formatted text, or `None` if the text does not parse.
 fn format_text(src: &str) -> Option<String> {
