@@ -116,10 +116,11 @@ impl<'c> Server<'c> {
         let name = path
             .as_ref()
             .map_or_else(|| key.clone(), |p| p.display().to_string());
+        // Taken, not removed: should publishing fail, the document stays.
         let mut reparse = self
             .docs
-            .remove(&key)
-            .map(|d| d.reparse)
+            .get_mut(&key)
+            .map(|d| std::mem::take(&mut d.reparse))
             .unwrap_or_default();
         let analysis = analyse(
             &name,

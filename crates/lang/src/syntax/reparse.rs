@@ -63,13 +63,15 @@ fn again(file: FileId, old: &str, steps: Vec<Step>, src: &str) -> Vec<Step> {
     let mut out: Vec<Step> = old.by_ref().take(reused).collect();
     let rest: Vec<Step> = old.collect();
     // A step wholly in the kept end, from the start of its line on (an unclosed
-    // bracket's message compares indentations), gives what it gave before.
+    // bracket's message compares indentations), gives what it gave before: the
+    // line must begin there in the new text too, not have text glued before it.
     let starts_kept = |s: &Step| {
         let line = a[..s.from]
             .iter()
             .rposition(|&c| c == b'\n')
             .map_or(0, |i| i + 1);
-        line >= kept
+        let moved = line as isize + by;
+        line > kept || (line == kept && (moved == 0 || b[moved as usize - 1] == b'\n'))
     };
     loop {
         let at = pos as isize - by;
@@ -144,6 +146,25 @@ mod tests {
             seed ^= seed << 17;
             (seed % n.max(1) as u64) as usize
         };
+        // Text glued before the line a kept step starts on changes its indentation.
+        for (old, new) in [
+            (
+                " skill b { children { M\n }\n",
+                "skill a {} skill b { children { M\n }\n",
+            ),
+            (
+                "skill x\nskill b { children { M\n  }\n",
+                "skill x {\n  }skill b { children { M\n  }\n",
+            ),
+        ] {
+            let mut cache = Reparse::default();
+            cache.parse(FileId(0), old);
+            let again = cache.parse(FileId(0), new);
+            assert_eq!(
+                format!("{again:?}"),
+                format!("{:?}", parser::parse(FileId(0), new))
+            );
+        }
         for original in texts {
             let mut cache = Reparse::default();
             let mut text = original.clone();
