@@ -146,8 +146,10 @@ mod tests {
             seed ^= seed << 17;
             (seed % n.max(1) as u64) as usize
         };
-        // Text glued before the line a kept step starts on changes its indentation.
+        // Text glued before the line a kept step starts on changes its indentation;
+        // a letter right after `library` makes it a name (the keyword looks one further).
         for (old, new) in [
+            ("library\nskill a {}\n", "libraryx\nskill a {}\n"),
             (
                 " skill b { children { M\n }\n",
                 "skill a {} skill b { children { M\n }\n",
