@@ -42,6 +42,6 @@ pub use read::{MAX_FILE_BYTES, ReadError, read_file};
 pub use suggest::{closest, did_you_mean};
 pub use syntax::{
     Brackets, FormatError, Loaded, Reparse, WIDTH, ast, brackets, format, load, load_edited,
-    load_limited, load_str, reload,
+    load_limited, load_str, opens_bracket, reload,
 };
 pub use vocab::{allen, params, sensed, units};

@@ -30,7 +30,7 @@ fn place(text: &str, offset: usize) -> Place {
     let mut open: Vec<usize> = Vec::new();
     let mut scan = ebt_lang::brackets(b, 0);
     for (i, c) in scan.by_ref() {
-        if matches!(c, b'{' | b'(' | b'[') {
+        if ebt_lang::opens_bracket(c) {
             open.push(i);
         } else {
             open.pop();

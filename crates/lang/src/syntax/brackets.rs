@@ -62,8 +62,8 @@ impl Iterator for Brackets<'_> {
     }
 }
 
-/// Whether `c` opens a bracket.
-pub(crate) fn opens(c: u8) -> bool {
+/// Whether the bracket `c` opens (else it closes).
+pub fn opens(c: u8) -> bool {
     matches!(c, b'{' | b'(' | b'[')
 }
 

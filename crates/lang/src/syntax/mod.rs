@@ -13,7 +13,7 @@ mod reparse;
 mod shift;
 mod unclosed;
 
-pub use brackets::{Brackets, brackets};
+pub use brackets::{Brackets, brackets, opens as opens_bracket};
 pub use format::{FormatError, WIDTH, format};
 pub(crate) use parser::parse;
 pub use reparse::Reparse;
@@ -58,19 +58,7 @@ pub fn load_edited(path: &Path, text: &[u8], max_bytes: u64) -> Loaded {
 pub fn reload(path: Option<&Path>, name: &str, text: &[u8], last: &mut Reparse) -> Loaded {
     match path {
         Some(path) => load_from(path, Some(text), crate::read::MAX_FILE_BYTES, Some(last)),
-        None => {
-            let mut loaded = Loaded::default();
-            let (id, text) = add_source(&mut loaded, name.to_string(), text.to_vec());
-            match text {
-                Some(text) => {
-                    let (file, diags) = last.parse(id, &text);
-                    loaded.diags.extend(diags);
-                    loaded.files.push((id, file));
-                }
-                None => last.forget(),
-            }
-            loaded
-        }
+        None => load_text(name, text, Some(last)),
     }
 }
 
@@ -137,13 +125,25 @@ fn load_from(
 
 /// Parses text that did not come from a file (tests, fuzzing, stdin); `use` is not followed.
 pub fn load_str(name: &str, bytes: &[u8]) -> Loaded {
+    load_text(name, bytes, None)
+}
+
+/// One text without a file, parsed again where it changed if `last` saw its last version.
+fn load_text(name: &str, bytes: &[u8], last: Option<&mut Reparse>) -> Loaded {
     let mut loaded = Loaded::default();
     let (id, text) = add_source(&mut loaded, name.to_string(), bytes.to_vec());
-    if let Some(text) = text {
-        let (file, diags) = parse(id, &text);
-        loaded.diags.extend(diags);
-        loaded.files.push((id, file));
-    }
+    let (file, diags) = match (text, last) {
+        (Some(text), Some(last)) => last.parse(id, &text),
+        (Some(text), None) => parse(id, &text),
+        (None, last) => {
+            if let Some(last) = last {
+                last.forget();
+            }
+            return loaded;
+        }
+    };
+    loaded.diags.extend(diags);
+    loaded.files.push((id, file));
     loaded
 }
 
