@@ -75,9 +75,10 @@ impl Report {
 
 /// How long a run must hold still before it may end early (s).
 const REST_WINDOW: f64 = 1.0;
-/// How far the end effector may drift over that window and still be at rest (m): above
-/// the creep of rapier's soft contacts under static friction (about 3 um/s on the
-/// piston world's deck), a solver artifact that a held part does not physically have.
+/// How far the end effector may drift over that window and still be at rest (m): a
+/// margin over what the solver's soft contacts still move a held part (under 0.1 um
+/// over 20 s with Coulomb friction on the piston world's deck; rapier's default
+/// friction model crept 10 um/s, `rapier.rs`).
 const REST_DRIFT: f64 = 1e-5;
 
 /// One row of the trace: the state at a tick, and the contributions in force after it.

@@ -5,6 +5,7 @@
 //! never reached, and parameters that one blackboard key would carry with two types.
 
 mod decl;
+mod motion_ctrl;
 pub(crate) mod program;
 mod report;
 
@@ -14,7 +15,7 @@ use std::collections::HashMap;
 pub(crate) use program::*;
 pub use report::{CheckReport, FileReport, RefusalReport};
 
-use crate::diag::{Diagnostic, FileId, Span};
+use crate::diag::{Diagnostic, FileId};
 use crate::syntax::Loaded;
 
 /// What the checker is asked.
@@ -134,10 +135,10 @@ pub fn check(loaded: Loaded, opts: &Options) -> Checked {
     }
     blackboard_types(&program, &reached, &mut diags);
     if let Some(root) = program.root {
-        motion_without_ctrl(&program, root, &reached, &mut diags);
+        motion_ctrl::motion_without_ctrl(&program, root, &reached, &mut diags);
     }
     if clean {
-        two_motion_ctrls(&program, &mut diags);
+        motion_ctrl::two_motion_ctrls(&program, &mut diags);
     }
     crate::diag::finish(&mut diags);
     Checked {
@@ -366,71 +367,6 @@ fn key_type(kind: &ParamType) -> String {
         }
         ParamType::Value(Literal::Str(_)) => "a string".into(),
         ParamType::Value(Literal::Bool(_)) => "a boolean".into(),
-    }
-}
-
-/// ConfigMotion contributions do nothing unless a MotionCtrl runs the motion generator.
-fn motion_without_ctrl(p: &Program, root: SkillId, reached: &[bool], diags: &mut Vec<Diagnostic>) {
-    let mut config = None;
-    let mut ctrl = false;
-    for (i, s) in p.skills.iter().enumerate() {
-        if !reached[i] {
-            continue;
-        }
-        for b in s.builtins() {
-            match b.kind {
-                BuiltinKind::ConfigMotion(_) => {
-                    config.get_or_insert(b.span);
-                }
-                BuiltinKind::MotionCtrl => ctrl = true,
-                BuiltinKind::Wait(_) => {}
-            }
-        }
-    }
-    if let (Some(at), false) = (config, ctrl) {
-        diags.push(
-            Diagnostic::warning(Code::NoMotionCtrl, format!("the tree of `{}` configures motion but never runs it", p.skill(root).name))
-                .label(at, "this contribution reaches no MotionCtrl")
-                .help("add `MotionCtrl` beside the configuring branches under a `Parallel`, as in the paper's Fig. 6"),
-        );
-    }
-}
-
-/// Two MotionCtrl in one cooperative Parallel run the generator twice in a tick.
-fn two_motion_ctrls(p: &Program, diags: &mut Vec<Diagnostic>) {
-    for s in &p.skills {
-        let SkillBody::Compound {
-            processor: Processor::Parallel,
-            children,
-        } = &s.body
-        else {
-            continue;
-        };
-        let ctrls: Vec<Span> = children
-            .iter()
-            .filter(|c| match c {
-                Child::Builtin(b) => matches!(b.kind, BuiltinKind::MotionCtrl),
-                Child::Skill { id, .. } => matches!(
-                    &p.skill(*id).body,
-                    SkillBody::Primitive(Builtin {
-                        kind: BuiltinKind::MotionCtrl,
-                        ..
-                    })
-                ),
-            })
-            .map(Child::span)
-            .collect();
-        if let [first, second, ..] = ctrls.as_slice() {
-            diags.push(
-                Diagnostic::warning(
-                    Code::TwoMotionCtrl,
-                    format!("`{}` runs {} MotionCtrl side by side", s.name, ctrls.len()),
-                )
-                .label(*second, "a second MotionCtrl in the same Parallel")
-                .label(*first, "the first")
-                .help("one MotionCtrl runs the generator with every branch's contribution; remove the others"),
-            );
-        }
     }
 }
 

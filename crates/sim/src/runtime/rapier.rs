@@ -216,6 +216,11 @@ impl Rapier {
         p.normalized_prediction_distance = 0.0005 / p.length_unit.max(1e-9);
         p.normalized_max_corrective_velocity = 0.1;
         p.num_solver_iterations = 4;
+        // Full Coulomb friction (two tangent constraints per contact point): the
+        // default `Simplified` model (one per four contacts, plus a twist) lets a
+        // peg held by static friction creep about 10 um/s toward its lateral set
+        // point, so a stuck trial never comes to rest (docs/reproduction.md).
+        p.friction_model = FrictionModel::Coulomb;
         let robot = world.robot.clone();
         let ee_pose = truth[ee_obj];
         // The end effector: the MG's apparent mass and inertia; the robot carries its weight.

@@ -1,0 +1,146 @@
+//! The tree's MotionCtrl: one must run what the tree configures, and only one at a time.
+
+use super::{Builtin, BuiltinKind, Child, Processor, Program, SkillBody, SkillId, child_skills};
+use crate::Code;
+use crate::diag::{Diagnostic, Span};
+
+/// ConfigMotion contributions do nothing unless a MotionCtrl runs the motion generator.
+pub(super) fn motion_without_ctrl(
+    p: &Program,
+    root: SkillId,
+    reached: &[bool],
+    diags: &mut Vec<Diagnostic>,
+) {
+    let mut config = None;
+    let mut ctrl = false;
+    for (i, s) in p.skills.iter().enumerate() {
+        if !reached[i] {
+            continue;
+        }
+        for b in s.builtins() {
+            match b.kind {
+                BuiltinKind::ConfigMotion(_) => {
+                    config.get_or_insert(b.span);
+                }
+                BuiltinKind::MotionCtrl => ctrl = true,
+                BuiltinKind::Wait(_) => {}
+            }
+        }
+    }
+    if let (Some(at), false) = (config, ctrl) {
+        diags.push(
+            Diagnostic::warning(Code::NoMotionCtrl, format!("the tree of `{}` configures motion but never runs it", p.skill(root).name))
+                .label(at, "this contribution reaches no MotionCtrl")
+                .help("add `MotionCtrl` beside the configuring branches under a `Parallel`, as in the paper's Fig. 6"),
+        );
+    }
+}
+
+/// Two MotionCtrl that one Parallel ticks in the same tick run the generator twice:
+/// each of its children that is, or holds anywhere below it, a MotionCtrl.
+/// Only called on a program without errors, so without cycles.
+pub(super) fn two_motion_ctrls(p: &Program, diags: &mut Vec<Diagnostic>) {
+    let holds = holds_motion_ctrl(p);
+    for s in &p.skills {
+        let SkillBody::Compound {
+            processor,
+            children,
+        } = &s.body
+        else {
+            continue;
+        };
+        if !ticks_every_child(processor) {
+            continue;
+        }
+        // Each child running a MotionCtrl, and the skill it is nested in (none: the child itself).
+        let ctrls: Vec<(Span, Option<&str>)> = children
+            .iter()
+            .filter_map(|c| match c {
+                Child::Builtin(b) => is_ctrl(b).then_some((b.span, None)),
+                Child::Skill { id, span, .. } => {
+                    let used = p.skill(*id);
+                    match &used.body {
+                        SkillBody::Primitive(b) => is_ctrl(b).then_some((*span, None)),
+                        SkillBody::Compound { .. } => {
+                            holds[id.0 as usize].then_some((*span, Some(used.name.as_str())))
+                        }
+                    }
+                }
+            })
+            .collect();
+        if let [(first, first_in), (second, second_in), ..] = ctrls.as_slice() {
+            let first_label = match first_in {
+                None => "the first".to_string(),
+                Some(name) => format!("the first, inside `{name}`"),
+            };
+            let second_label = match second_in {
+                None => format!("a second MotionCtrl in the same {}", processor.name()),
+                Some(name) => format!(
+                    "a second, inside `{name}`, in the same {}",
+                    processor.name()
+                ),
+            };
+            diags.push(
+                Diagnostic::warning(
+                    Code::TwoMotionCtrl,
+                    format!("`{}` runs {} MotionCtrl side by side", s.name, ctrls.len()),
+                )
+                .label(*second, second_label)
+                .label(*first, first_label)
+                .help("one MotionCtrl runs the generator with every branch's contribution; remove the others"),
+            );
+        }
+    }
+}
+
+fn is_ctrl(b: &Builtin) -> bool {
+    matches!(b.kind, BuiltinKind::MotionCtrl)
+}
+
+/// A processor that ticks all its children in one tick: a parallel, possibly wrapped.
+fn ticks_every_child(p: &Processor) -> bool {
+    match p {
+        Processor::Parallel | Processor::ParallelFf | Processor::ParallelFs => true,
+        Processor::NoFail(inner)
+        | Processor::RetryOnFail(inner, _)
+        | Processor::Timeout(inner, _) => ticks_every_child(inner),
+        Processor::Serial { .. } | Processor::Selector { .. } => false,
+    }
+}
+
+/// For each skill, whether a MotionCtrl runs in it or anywhere below it. Iterative
+/// (a tree may nest 20,000 levels); a skill met again while open (a cycle) counts
+/// as holding none.
+fn holds_motion_ctrl(p: &Program) -> Vec<bool> {
+    #[derive(Clone, Copy, PartialEq)]
+    enum Seen {
+        New,
+        Open,
+        Done,
+    }
+    let mut holds = vec![false; p.skills.len()];
+    let mut seen = vec![Seen::New; p.skills.len()];
+    for start in 0..p.skills.len() {
+        let mut stack = vec![(start, false)];
+        while let Some((v, children_done)) = stack.pop() {
+            if children_done {
+                let s = &p.skills[v];
+                holds[v] = s.builtins().into_iter().any(is_ctrl)
+                    || child_skills(s).any(|(c, _)| holds[c.0 as usize]);
+                seen[v] = Seen::Done;
+                continue;
+            }
+            if seen[v] != Seen::New {
+                continue;
+            }
+            seen[v] = Seen::Open;
+            stack.push((v, true));
+            for (c, _) in child_skills(&p.skills[v]) {
+                if seen[c.0 as usize] == Seen::New {
+                    stack.push((c.0 as usize, false));
+                }
+            }
+        }
+    }
+    holds
+}
