@@ -182,6 +182,81 @@ fn the_tables_quote_their_data() {
     assert!(tables >= 2, "{tables} tables with data");
 }
 
+/// What a row of a counts table quotes in one bin, from its label: `rod strikes`
+/// (strikes over trials), `B` (successes over trials) or `B among strikes` (the
+/// strikes that succeeded over the strikes, `-` without any).
+fn counts_cell(label: &str, bin: &serde_json::Value) -> String {
+    let strike = &bin["contacts"]["rod_strike"];
+    let strikes = strike["trials"].as_u64().unwrap_or(0);
+    let n = bin["trials"].as_u64().unwrap();
+    match label {
+        "rod strikes" => format!("{strikes}/{n}"),
+        l if l.ends_with(" among strikes") && strikes == 0 => "-".into(),
+        l if l.ends_with(" among strikes") => {
+            format!("{}/{strikes}", strike["successes"].as_u64().unwrap())
+        }
+        _ => format!("{}/{n}", bin["successes"].as_u64().unwrap()),
+    }
+}
+
+#[test]
+fn the_count_tables_quote_their_data() {
+    let doc = std::fs::read_to_string(root().join("docs/reproduction.md")).unwrap();
+    let mut tables = 0;
+    let mut lines = doc.lines();
+    while let Some(line) = lines.next() {
+        // `<!-- counts: docs/data/offset_{}.json -->` precedes a table with a column
+        // per bin and rows `rod strikes`, `A`, `B among strikes`, ...: plain counts.
+        let Some(pattern) = line
+            .strip_prefix("<!-- counts: ")
+            .and_then(|l| l.strip_suffix(" -->"))
+        else {
+            continue;
+        };
+        tables += 1;
+        let file = |x: &str| root().join(pattern.replace("{}", x));
+        let rows: Vec<&str> = lines
+            .by_ref()
+            .skip_while(|l| !l.starts_with('|'))
+            .take_while(|l| l.starts_with('|'))
+            .skip(2)
+            .collect();
+        for row in &rows {
+            let cells: Vec<&str> = row.split('|').map(str::trim).collect();
+            let label = cells[1];
+            // The strikes are the same trials in every experiment (identical physics
+            // until a branch acts): read them from the first file.
+            let letter = match label {
+                "rod strikes" => ["a", "b", "c"]
+                    .into_iter()
+                    .find(|x| file(x).exists())
+                    .unwrap(),
+                l => &l[..1].to_ascii_lowercase(),
+            };
+            assert!(
+                file(letter).exists(),
+                "{pattern}: no data for the row `{label}`"
+            );
+            let data = data(&pattern.replace("{}", letter));
+            let bins = data["bins"].as_array().unwrap();
+            assert_eq!(
+                cells.len(),
+                bins.len() + 3,
+                "{pattern}: a column per bin: {row}"
+            );
+            for (i, bin) in bins.iter().enumerate() {
+                assert_eq!(
+                    cells[2 + i],
+                    counts_cell(label, bin),
+                    "{pattern} bin {i}: {row}"
+                );
+            }
+        }
+        assert!(rows.len() >= 2, "{pattern}: {} rows", rows.len());
+    }
+    assert!(tables >= 3, "{tables} count tables");
+}
+
 #[test]
 fn the_sensitivity_tables_quote_their_maps() {
     let doc = std::fs::read_to_string(root().join("docs/reproduction.md")).unwrap();
