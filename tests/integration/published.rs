@@ -129,26 +129,40 @@ fn cell(text: &str) -> Option<(u64, u64, u64, u64, u64)> {
     ))
 }
 
-#[test]
-fn the_tables_quote_their_data() {
+/// The tables of docs/reproduction.md that follow a `<!-- KIND: PATTERN -->` line:
+/// each table's pattern and its body rows (the header and the rule skipped).
+fn marked_tables(kind: &str) -> Vec<(String, Vec<String>)> {
     let doc = std::fs::read_to_string(root().join("docs/reproduction.md")).unwrap();
-    let mut tables = 0;
+    let marker = format!("<!-- {kind}: ");
+    let mut tables = Vec::new();
     let mut lines = doc.lines();
     while let Some(line) = lines.next() {
-        // `<!-- data: docs/data/table2_{}.json -->` precedes a table whose rows
-        // start with the experiment's letter, one cell per bin.
         let Some(pattern) = line
-            .strip_prefix("<!-- data: ")
+            .strip_prefix(marker.as_str())
             .and_then(|l| l.strip_suffix(" -->"))
         else {
             continue;
         };
-        tables += 1;
+        let rows = lines
+            .by_ref()
+            .skip_while(|l| !l.starts_with('|'))
+            .take_while(|l| l.starts_with('|'))
+            .skip(2)
+            .map(String::from)
+            .collect();
+        tables.push((pattern.to_string(), rows));
+    }
+    tables
+}
+
+#[test]
+fn the_tables_quote_their_data() {
+    // `<!-- data: docs/data/table2_{}.json -->` precedes a table whose rows start
+    // with the experiment's letter, one `k/n (r %, lo-hi %)` cell per bin.
+    let tables = marked_tables("data");
+    for (pattern, table) in &tables {
         let mut rows = 0;
-        for row in lines.by_ref().skip_while(|l| !l.starts_with('|')) {
-            if !row.starts_with('|') {
-                break;
-            }
+        for row in table {
             let cells: Vec<&str> = row.split('|').map(str::trim).collect();
             let letter = cells[1].chars().next().unwrap_or(' ');
             if !"ABC".contains(letter) || cells[1].len() > 1 && !cells[1].contains(' ') {
@@ -179,7 +193,7 @@ fn the_tables_quote_their_data() {
             "{pattern}: a row per experiment with data"
         );
     }
-    assert!(tables >= 2, "{tables} tables with data");
+    assert!(tables.len() >= 2, "{} tables with data", tables.len());
 }
 
 /// What a row of a counts table quotes in one bin, from its label: `rod strikes`
@@ -201,27 +215,12 @@ fn counts_cell(label: &str, bin: &serde_json::Value) -> String {
 
 #[test]
 fn the_count_tables_quote_their_data() {
-    let doc = std::fs::read_to_string(root().join("docs/reproduction.md")).unwrap();
-    let mut tables = 0;
-    let mut lines = doc.lines();
-    while let Some(line) = lines.next() {
-        // `<!-- counts: docs/data/offset_{}.json -->` precedes a table with a column
-        // per bin and rows `rod strikes`, `A`, `B among strikes`, ...: plain counts.
-        let Some(pattern) = line
-            .strip_prefix("<!-- counts: ")
-            .and_then(|l| l.strip_suffix(" -->"))
-        else {
-            continue;
-        };
-        tables += 1;
+    // `<!-- counts: docs/data/offset_{}.json -->` precedes a table with a column per
+    // bin and rows `rod strikes`, `A`, `B among strikes`, ...: plain counts.
+    let tables = marked_tables("counts");
+    for (pattern, rows) in &tables {
         let file = |x: &str| root().join(pattern.replace("{}", x));
-        let rows: Vec<&str> = lines
-            .by_ref()
-            .skip_while(|l| !l.starts_with('|'))
-            .take_while(|l| l.starts_with('|'))
-            .skip(2)
-            .collect();
-        for row in &rows {
+        for row in rows {
             let cells: Vec<&str> = row.split('|').map(str::trim).collect();
             let label = cells[1];
             // The strikes are the same trials in every experiment (identical physics
@@ -254,25 +253,16 @@ fn the_count_tables_quote_their_data() {
         }
         assert!(rows.len() >= 2, "{pattern}: {} rows", rows.len());
     }
-    assert!(tables >= 3, "{tables} count tables");
+    assert!(tables.len() >= 3, "{} count tables", tables.len());
 }
 
 #[test]
 fn the_sensitivity_tables_quote_their_maps() {
-    let doc = std::fs::read_to_string(root().join("docs/reproduction.md")).unwrap();
-    let mut tables = 0;
-    let mut lines = doc.lines();
-    while let Some(line) = lines.next() {
-        // `<!-- grid: docs/data/map_NAME_{}.json -->` precedes a table with a row per
-        // bin of the second key, a column per misalignment bin, and in each cell the
-        // successes of A, B and C.
-        let Some(pattern) = line
-            .strip_prefix("<!-- grid: ")
-            .and_then(|l| l.strip_suffix(" -->"))
-        else {
-            continue;
-        };
-        tables += 1;
+    // `<!-- grid: docs/data/map_NAME_{}.json -->` precedes a table with a row per
+    // bin of the second key, a column per misalignment bin, and in each cell the
+    // successes of A, B and C.
+    let tables = marked_tables("grid");
+    for (pattern, rows) in &tables {
         let maps: Vec<serde_json::Value> = ["a", "b", "c"]
             .iter()
             .map(|x| data(&pattern.replace("{}", x)))
@@ -290,12 +280,6 @@ fn the_sensitivity_tables_quote_their_maps() {
             edges.len()
         };
         let (columns, rows_want) = (bins(0), bins(1));
-        let rows: Vec<&str> = lines
-            .by_ref()
-            .skip_while(|l| !l.starts_with('|'))
-            .take_while(|l| l.starts_with('|'))
-            .skip(2)
-            .collect();
         assert_eq!(
             rows.len(),
             rows_want,
@@ -319,7 +303,7 @@ fn the_sensitivity_tables_quote_their_maps() {
             }
         }
     }
-    assert!(tables >= 6, "{tables} sensitivity tables");
+    assert!(tables.len() >= 6, "{} sensitivity tables", tables.len());
 }
 
 #[test]
