@@ -193,7 +193,11 @@ fn the_tables_quote_their_data() {
             "{pattern}: a row per experiment with data"
         );
     }
-    assert!(tables.len() >= 2, "{} tables with data", tables.len());
+    assert_eq!(
+        tables.len(),
+        4,
+        "tables with data (Table II, still, sum, zones)"
+    );
 }
 
 /// What a row of a counts table quotes in one bin, from its label: `rod strikes`
@@ -201,7 +205,7 @@ fn the_tables_quote_their_data() {
 /// strikes that succeeded over the strikes, `-` without any).
 fn counts_cell(label: &str, bin: &serde_json::Value) -> String {
     let strike = &bin["contacts"]["rod_strike"];
-    let strikes = strike["trials"].as_u64().unwrap_or(0);
+    let strikes = strikes(bin);
     let n = bin["trials"].as_u64().unwrap();
     match label {
         "rod strikes" => format!("{strikes}/{n}"),
@@ -213,6 +217,14 @@ fn counts_cell(label: &str, bin: &serde_json::Value) -> String {
     }
 }
 
+/// A bin's rod strikes: the sweep writes every contact monitor of the world, so a
+/// missing one is an error, not zero.
+fn strikes(bin: &serde_json::Value) -> u64 {
+    bin["contacts"]["rod_strike"]["trials"]
+        .as_u64()
+        .expect("a bin's contacts.rod_strike.trials")
+}
+
 #[test]
 fn the_count_tables_quote_their_data() {
     // `<!-- counts: docs/data/offset_{}.json -->` precedes a table with a column per
@@ -220,18 +232,37 @@ fn the_count_tables_quote_their_data() {
     let tables = marked_tables("counts");
     for (pattern, rows) in &tables {
         let file = |x: &str| root().join(pattern.replace("{}", x));
+        let experiments: Vec<&str> = ["a", "b", "c"]
+            .into_iter()
+            .filter(|x| file(x).exists())
+            .collect();
+        // The strikes are the same trials in every experiment (identical physics
+        // until a branch acts), so one `rod strikes` row serves them all.
+        let strikes_of = |x: &str| -> Vec<u64> {
+            let data = data(&pattern.replace("{}", x));
+            data["bins"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(strikes)
+                .collect()
+        };
+        for x in &experiments {
+            assert_eq!(
+                strikes_of(x),
+                strikes_of(experiments[0]),
+                "{pattern}: {x}'s strikes"
+            );
+        }
         for row in rows {
             let cells: Vec<&str> = row.split('|').map(str::trim).collect();
             let label = cells[1];
-            // The strikes are the same trials in every experiment (identical physics
-            // until a branch acts): read them from the first file.
-            let letter = match label {
-                "rod strikes" => ["a", "b", "c"]
-                    .into_iter()
-                    .find(|x| file(x).exists())
-                    .unwrap(),
-                l => &l[..1].to_ascii_lowercase(),
+            let experiment = match label.strip_suffix(" among strikes").unwrap_or(label) {
+                "rod strikes" => experiments[0].to_string(),
+                x @ ("A" | "B" | "C") => x.to_ascii_lowercase(),
+                l => panic!("{pattern}: a row `{l}`: say `rod strikes`, `B` or `B among strikes`"),
             };
+            let letter = experiment.as_str();
             assert!(
                 file(letter).exists(),
                 "{pattern}: no data for the row `{label}`"
@@ -253,7 +284,7 @@ fn the_count_tables_quote_their_data() {
         }
         assert!(rows.len() >= 2, "{pattern}: {} rows", rows.len());
     }
-    assert!(tables.len() >= 3, "{} count tables", tables.len());
+    assert_eq!(tables.len(), 3, "count tables (offset, stiffness, swing)");
 }
 
 #[test]
@@ -303,7 +334,7 @@ fn the_sensitivity_tables_quote_their_maps() {
             }
         }
     }
-    assert!(tables.len() >= 6, "{} sensitivity tables", tables.len());
+    assert_eq!(tables.len(), 6, "sensitivity tables (one per study)");
 }
 
 #[test]

@@ -111,7 +111,7 @@ pub enum Code {
     SetTwice,
     /// A constant force or torque above the limit the motion generator saturates at.
     ForceLimit,
-    /// Two `MotionCtrl` under one cooperative Parallel.
+    /// Two children of one parallel that each are, or hold below them, a `MotionCtrl`.
     TwoMotionCtrl,
     /// A file with several candidate roots and no `--skill`.
     SeveralRoots,

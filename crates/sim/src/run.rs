@@ -76,7 +76,7 @@ impl Report {
 /// How long a run must hold still before it may end early (s).
 const REST_WINDOW: f64 = 1.0;
 /// How far the end effector may drift over that window and still be at rest (m): a
-/// margin over what the solver's soft contacts still move a held part (under 0.1 um
+/// margin over how far the solver's soft contacts still move a held part (under 0.1 um
 /// over 20 s with Coulomb friction on the piston world's deck; rapier's default
 /// friction model crept 10 um/s, `rapier.rs`).
 const REST_DRIFT: f64 = 1e-5;

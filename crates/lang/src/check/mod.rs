@@ -138,7 +138,7 @@ pub fn check(loaded: Loaded, opts: &Options) -> Checked {
         motion_ctrl::motion_without_ctrl(&program, root, &reached, &mut diags);
     }
     if clean {
-        motion_ctrl::two_motion_ctrls(&program, &mut diags);
+        motion_ctrl::two_motion_ctrls(&program, &reached, &mut diags);
     }
     crate::diag::finish(&mut diags);
     Checked {

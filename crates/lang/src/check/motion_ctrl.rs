@@ -36,12 +36,13 @@ pub(super) fn motion_without_ctrl(
     }
 }
 
-/// Two MotionCtrl that one Parallel ticks in the same tick run the generator twice:
-/// each of its children that is, or holds anywhere below it, a MotionCtrl.
-/// Only called on a program without errors, so without cycles.
-pub(super) fn two_motion_ctrls(p: &Program, diags: &mut Vec<Diagnostic>) {
+/// Warns when a parallel (possibly wrapped) has two children that each are, or hold
+/// below them, a MotionCtrl: both may tick in one tick, though one already runs the
+/// generator on every branch's contribution. Only skills the root reaches count;
+/// called on a program without errors, so without cycles.
+pub(super) fn two_motion_ctrls(p: &Program, reached: &[bool], diags: &mut Vec<Diagnostic>) {
     let holds = holds_motion_ctrl(p);
-    for s in &p.skills {
+    for (i, s) in p.skills.iter().enumerate() {
         let SkillBody::Compound {
             processor,
             children,
@@ -49,47 +50,48 @@ pub(super) fn two_motion_ctrls(p: &Program, diags: &mut Vec<Diagnostic>) {
         else {
             continue;
         };
-        if !ticks_every_child(processor) {
+        let Some(parallel) = parallel_of(processor).filter(|_| reached[i]) else {
             continue;
-        }
-        // Each child running a MotionCtrl, and the skill it is nested in (none: the child itself).
+        };
+        // Each child running a MotionCtrl, and the compound skill it is nested in
+        // (none: the child is the MotionCtrl, or a primitive running it).
         let ctrls: Vec<(Span, Option<&str>)> = children
             .iter()
             .filter_map(|c| match c {
                 Child::Builtin(b) => is_ctrl(b).then_some((b.span, None)),
-                Child::Skill { id, span, .. } => {
+                Child::Skill { id, span, .. } => holds[id.0 as usize].then(|| {
                     let used = p.skill(*id);
-                    match &used.body {
-                        SkillBody::Primitive(b) => is_ctrl(b).then_some((*span, None)),
-                        SkillBody::Compound { .. } => {
-                            holds[id.0 as usize].then_some((*span, Some(used.name.as_str())))
-                        }
-                    }
-                }
+                    let nested = matches!(used.body, SkillBody::Compound { .. });
+                    (*span, nested.then_some(used.name.as_str()))
+                }),
             })
             .collect();
-        if let [(first, first_in), (second, second_in), ..] = ctrls.as_slice() {
-            let first_label = match first_in {
-                None => "the first".to_string(),
-                Some(name) => format!("the first, inside `{name}`"),
-            };
-            let second_label = match second_in {
-                None => format!("a second MotionCtrl in the same {}", processor.name()),
-                Some(name) => format!(
-                    "a second, inside `{name}`, in the same {}",
-                    processor.name()
-                ),
-            };
-            diags.push(
-                Diagnostic::warning(
-                    Code::TwoMotionCtrl,
-                    format!("`{}` runs {} MotionCtrl side by side", s.name, ctrls.len()),
-                )
-                .label(*second, second_label)
-                .label(*first, first_label)
-                .help("one MotionCtrl runs the generator with every branch's contribution; remove the others"),
-            );
-        }
+        let [(first, first_in), (second, second_in), ..] = ctrls.as_slice() else {
+            continue;
+        };
+        let parallel = parallel.name();
+        let first_label = match first_in {
+            None => "the first".to_string(),
+            Some(name) => format!("the first, inside `{name}`"),
+        };
+        let second_label = match second_in {
+            None => format!("a second MotionCtrl in the same {parallel}"),
+            Some(name) => format!("a second, inside `{name}`, in the same {parallel}"),
+        };
+        let help = if first_in.is_none() && second_in.is_none() {
+            "one MotionCtrl runs the generator with every branch's contribution; remove the others"
+        } else {
+            "one MotionCtrl runs the generator with every branch's contribution; under this parallel, use the configuring part of a skill that runs its own MotionCtrl"
+        };
+        diags.push(
+            Diagnostic::warning(
+                Code::TwoMotionCtrl,
+                format!("`{}` runs {} MotionCtrl side by side", s.name, ctrls.len()),
+            )
+            .label(*second, second_label)
+            .label(*first, first_label)
+            .help(help),
+        );
     }
 }
 
@@ -97,14 +99,15 @@ fn is_ctrl(b: &Builtin) -> bool {
     matches!(b.kind, BuiltinKind::MotionCtrl)
 }
 
-/// A processor that ticks all its children in one tick: a parallel, possibly wrapped.
-fn ticks_every_child(p: &Processor) -> bool {
+/// The parallel under a processor's wrappers, if it is one: its running children
+/// all tick in the same tick.
+fn parallel_of(p: &Processor) -> Option<&Processor> {
     match p {
-        Processor::Parallel | Processor::ParallelFf | Processor::ParallelFs => true,
+        Processor::Parallel | Processor::ParallelFf | Processor::ParallelFs => Some(p),
         Processor::NoFail(inner)
         | Processor::RetryOnFail(inner, _)
-        | Processor::Timeout(inner, _) => ticks_every_child(inner),
-        Processor::Serial { .. } | Processor::Selector { .. } => false,
+        | Processor::Timeout(inner, _) => parallel_of(inner),
+        Processor::Serial { .. } | Processor::Selector { .. } => None,
     }
 }
 

@@ -218,7 +218,7 @@ impl Rapier {
         p.num_solver_iterations = 4;
         // Full Coulomb friction (two tangent constraints per contact point): the
         // default `Simplified` model (one per four contacts, plus a twist) lets a
-        // peg held by static friction creep about 10 um/s toward its lateral set
+        // piston held by static friction creep about 10 um/s toward its lateral set
         // point, so a stuck trial never comes to rest (docs/reproduction.md).
         p.friction_model = FrictionModel::Coulomb;
         let robot = world.robot.clone();
