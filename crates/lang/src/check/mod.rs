@@ -106,7 +106,7 @@ pub fn check(loaded: Loaded, opts: &Options) -> Checked {
         library,
     };
 
-    cycles(&program, &mut diags);
+    let finished = cycles(&program, &mut diags);
     let mut graph_diags = Vec::new();
     program.root = root(&program, &files, entry, opts, &mut graph_diags);
     // Roots are only worth discussing in a file without errors: an unknown child or
@@ -138,7 +138,7 @@ pub fn check(loaded: Loaded, opts: &Options) -> Checked {
         motion_ctrl::motion_without_ctrl(&program, root, &reached, &mut diags);
     }
     if clean {
-        motion_ctrl::two_motion_ctrls(&program, &reached, &mut diags);
+        motion_ctrl::two_motion_ctrls(&program, &finished, &reached, &mut diags);
     }
     crate::diag::finish(&mut diags);
     Checked {
@@ -160,8 +160,10 @@ fn child_skills(s: &Skill) -> impl Iterator<Item = (SkillId, &Child)> {
 }
 
 /// Reports each cycle of the skill graph once, at the child reference that closes it.
-/// Iterative, so that a chain of 20,000 skills does not exhaust the stack.
-fn cycles(p: &Program, diags: &mut Vec<Diagnostic>) {
+/// Iterative, so that a chain of 20,000 skills does not exhaust the stack. Returns
+/// the skills in the order their search finished: without a cycle, every skill
+/// after all its children.
+fn cycles(p: &Program, diags: &mut Vec<Diagnostic>) -> Vec<usize> {
     #[derive(Clone, Copy, PartialEq)]
     enum Mark {
         New,
@@ -170,6 +172,7 @@ fn cycles(p: &Program, diags: &mut Vec<Diagnostic>) {
     }
     let n = p.skills.len();
     let mut mark = vec![Mark::New; n];
+    let mut finished = Vec::with_capacity(n);
     for start in 0..n {
         if mark[start] != Mark::New {
             continue;
@@ -183,6 +186,7 @@ fn cycles(p: &Program, diags: &mut Vec<Diagnostic>) {
             match child {
                 None => {
                     mark[u] = Mark::Done;
+                    finished.push(u);
                     stack.pop();
                 }
                 Some((v, c)) => {
@@ -222,6 +226,7 @@ fn cycles(p: &Program, diags: &mut Vec<Diagnostic>) {
             }
         }
     }
+    finished
 }
 
 fn root(

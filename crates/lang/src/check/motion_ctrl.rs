@@ -39,9 +39,15 @@ pub(super) fn motion_without_ctrl(
 /// Warns when a parallel (possibly wrapped) has two children that each are, or hold
 /// below them, a MotionCtrl: both may tick in one tick, though one already runs the
 /// generator on every branch's contribution. Only skills the root reaches count;
-/// called on a program without errors, so without cycles.
-pub(super) fn two_motion_ctrls(p: &Program, reached: &[bool], diags: &mut Vec<Diagnostic>) {
-    let holds = holds_motion_ctrl(p);
+/// called on a program without errors, so without cycles, `finished` in the order
+/// the cycle search finished the skills.
+pub(super) fn two_motion_ctrls(
+    p: &Program,
+    finished: &[usize],
+    reached: &[bool],
+    diags: &mut Vec<Diagnostic>,
+) {
+    let holds = holds_motion_ctrl(p, finished);
     for (i, s) in p.skills.iter().enumerate() {
         let SkillBody::Compound {
             processor,
@@ -111,39 +117,14 @@ fn parallel_of(p: &Processor) -> Option<&Processor> {
     }
 }
 
-/// For each skill, whether a MotionCtrl runs in it or anywhere below it. Iterative
-/// (a tree may nest 20,000 levels); a skill met again while open (a cycle) counts
-/// as holding none.
-fn holds_motion_ctrl(p: &Program) -> Vec<bool> {
-    #[derive(Clone, Copy, PartialEq)]
-    enum Seen {
-        New,
-        Open,
-        Done,
-    }
+/// For each skill, whether a MotionCtrl runs in it or anywhere below it, computed
+/// in `finished` order (the cycle search's: every skill after its children).
+fn holds_motion_ctrl(p: &Program, finished: &[usize]) -> Vec<bool> {
     let mut holds = vec![false; p.skills.len()];
-    let mut seen = vec![Seen::New; p.skills.len()];
-    for start in 0..p.skills.len() {
-        let mut stack = vec![(start, false)];
-        while let Some((v, children_done)) = stack.pop() {
-            if children_done {
-                let s = &p.skills[v];
-                holds[v] = s.builtins().into_iter().any(is_ctrl)
-                    || child_skills(s).any(|(c, _)| holds[c.0 as usize]);
-                seen[v] = Seen::Done;
-                continue;
-            }
-            if seen[v] != Seen::New {
-                continue;
-            }
-            seen[v] = Seen::Open;
-            stack.push((v, true));
-            for (c, _) in child_skills(&p.skills[v]) {
-                if seen[c.0 as usize] == Seen::New {
-                    stack.push((c.0 as usize, false));
-                }
-            }
-        }
+    for &v in finished {
+        let s = &p.skills[v];
+        holds[v] = s.builtins().into_iter().any(is_ctrl)
+            || child_skills(s).any(|(c, _)| holds[c.0 as usize]);
     }
     holds
 }
