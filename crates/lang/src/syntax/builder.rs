@@ -406,6 +406,10 @@ pub(super) fn pair_len(pair: &Pair<Rule>) -> usize {
 }
 
 pub(super) fn significant_len(text: &str) -> usize {
+    // Without a comment, what ends the text is blanks only (its strings are closed).
+    if !text.contains('#') {
+        return text.trim_end().len();
+    }
     let (mut end, mut in_string, mut in_comment, mut escaped) = (0, false, false, false);
     for (i, c) in text.char_indices() {
         if in_comment {

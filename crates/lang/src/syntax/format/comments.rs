@@ -7,10 +7,11 @@ pub(super) struct Comment<'s> {
     pub(super) text: &'s str,
 }
 
-/// Every comment of `src` in order: `#` outside a string, to the end of its line.
-pub(super) fn scan(src: &str) -> Vec<Comment<'_>> {
-    let b = src.as_bytes();
-    let (mut out, mut i) = (Vec::new(), 0);
+/// Every comment of `src[from..to]` in order: `#` outside a string, to the end
+/// of its line. `from` must lie outside a string (an item's start does).
+pub(super) fn scan(src: &str, from: usize, to: usize) -> Vec<Comment<'_>> {
+    let b = &src.as_bytes()[..to];
+    let (mut out, mut i) = (Vec::new(), from);
     while i < b.len() {
         match b[i] {
             b'"' => {

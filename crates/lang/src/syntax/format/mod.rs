@@ -139,7 +139,7 @@ impl Formatted {
 fn format_range(src: &str, from: usize, to: usize) -> Option<Formatted> {
     let mut p = Printer {
         text: Text::new(src),
-        comments: comments::scan(src),
+        comments: comments::scan(src, from, to),
         used: Vec::new(),
         base: 0,
     };
