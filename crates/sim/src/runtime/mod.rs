@@ -7,6 +7,7 @@
 
 mod convert;
 mod free;
+mod fresh_contacts;
 mod rapier;
 mod scene_error;
 

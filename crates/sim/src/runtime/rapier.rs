@@ -206,6 +206,10 @@ impl Rapier {
         let ee_obj = world.ee.ok_or(SceneError::NoEndEffector)?;
         let truth = world.true_poses();
         let mut pw = PhysicsWorld::new();
+        // Contacts found afresh each step: parry's reuse tolerance (1 mm) is larger
+        // than the bore's clearance and chamfer (fresh_contacts.rs).
+        pw.narrow_phase
+            .set_query_dispatcher(super::fresh_contacts::FreshContacts);
         pw.gravity = Vector::new(0.0, 0.0, -9.81);
         let p = &mut pw.integration_parameters;
         p.dt = 1.0 / world.robot.controller_rate;
