@@ -292,6 +292,56 @@ fn shakes_search_radius_is_the_lateral_impedance_response() {
     }
 }
 
+/// Shake on the deck: the piston pressed down with 80 N, 8 mm from the bore (its
+/// rod hangs in the bore, clear of the wall), Shake's 10 N turning at 2 Hz. In
+/// steady circular motion Coulomb friction, mu N = 0.05 x 80 N, opposes the
+/// velocity: (k - m w^2)^2 r^2 + (b w r + mu N)^2 = A^2, r = 2.78 mm. Before the
+/// contact runtime limited parry's reuse of contact points (up to 1 mm of drift;
+/// `crates/sim/src/runtime/fresh_contacts.rs`) this circle wandered between
+/// 0.55 and 2.98 mm about its centre.
+#[test]
+fn shake_on_the_deck_circles_at_the_radius_friction_leaves() {
+    let rows = traced(
+        "skill deck : Deck {
+    params { target: Cylinder }
+    processor: Parallel
+    children { ConfigMotion(x_g: target, k.z: 0 N/m, c_F.z: -80 N, A_F.x: 10 N, A_F.y: 10 N, f_F.x: 2 Hz, f_F.y: 2 Hz, phi_F.y: 90 deg), MotionCtrl }
+}
+",
+        "rapier",
+        &["misalignment=8mm", "swing=0"],
+        "7",
+    );
+    let (k, m, b, w) = (
+        1000.0f64,
+        2.0f64,
+        2.0 * 100.0 / (2.0 * 0.6),
+        std::f64::consts::TAU * 2.0,
+    );
+    let (a, friction) = (10.0f64, 0.05 * 80.0);
+    let (qa, qb, qc) = (
+        (k - m * w * w).powi(2) + (b * w).powi(2),
+        2.0 * b * w * friction,
+        friction * friction - a * a,
+    );
+    let expected = (-qb + (qb * qb - 4.0 * qa * qc).sqrt()) / (2.0 * qa);
+    // On the deck by 1 s; the circle from 3 s, about its own centre (0.1 mm from the
+    // set point).
+    let circle: Vec<&[f64; 5]> = rows.iter().filter(|r| r[0] > 3.0).collect();
+    let n = circle.len() as f64;
+    let centre = [1, 2].map(|i| circle.iter().map(|r| r[i]).sum::<f64>() / n);
+    for r in circle {
+        let radius = (r[1] - centre[0]).hypot(r[2] - centre[1]);
+        assert!(
+            (radius / expected - 1.0).abs() < 0.05,
+            "at {} s: radius {radius:.5} m, closed form {expected:.5} m",
+            r[0]
+        );
+        // The crown 60 mm above the deck (0.36 m): standing on it.
+        assert!((r[3] - 0.42).abs() < 1e-4, "at {} s: z {}", r[0], r[3]);
+    }
+}
+
 /// The robot carries the hanging rod's weight and its force sensor is tared with
 /// it: a still rod neither pulls the gripper down nor reads as a force.
 #[test]
