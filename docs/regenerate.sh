@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates every published number and plot: docs/data/*.json and docs/plots/*.svg.
-# Run from the project's root: `bash docs/regenerate.sh` (39 min 51 s on 2 cores, 2026-12-17).
+# Run from the project's root: `bash docs/regenerate.sh` (91 min 49 s on 2 cores, 2026-12-17).
 # docs/reproduction.md shows each command where it discusses its result, and
 # tests/integration/published.rs keeps the two in step: it re-runs one bin of every
 # sweep below with its seed and checks the counts equal the file's.
