@@ -236,8 +236,16 @@ fn the_count_tables_quote_their_data() {
             .into_iter()
             .filter(|x| file(x).exists())
             .collect();
-        // The strikes are the same trials in every experiment (identical physics
-        // until a branch acts), so one `rod strikes` row serves them all.
+        // B and C strike in the same trials (identical physics until C's retreat,
+        // which a strike starts), so one `rod strikes` row serves both. A parts from
+        // B once Shake acts, and its rod may strike later or not at all: the row
+        // quotes B's strikes, A's are only its own `A among strikes`.
+        let strikers: Vec<&str> = experiments.iter().copied().filter(|x| *x != "a").collect();
+        let strikers = if strikers.is_empty() {
+            experiments.clone()
+        } else {
+            strikers
+        };
         let strikes_of = |x: &str| -> Vec<u64> {
             let data = data(&pattern.replace("{}", x));
             data["bins"]
@@ -247,10 +255,10 @@ fn the_count_tables_quote_their_data() {
                 .map(strikes)
                 .collect()
         };
-        for x in &experiments {
+        for x in &strikers {
             assert_eq!(
                 strikes_of(x),
-                strikes_of(experiments[0]),
+                strikes_of(strikers[0]),
                 "{pattern}: {x}'s strikes"
             );
         }
@@ -258,7 +266,7 @@ fn the_count_tables_quote_their_data() {
             let cells: Vec<&str> = row.split('|').map(str::trim).collect();
             let label = cells[1];
             let experiment = match label.strip_suffix(" among strikes").unwrap_or(label) {
-                "rod strikes" => experiments[0].to_string(),
+                "rod strikes" => strikers[0].to_string(),
                 x @ ("A" | "B" | "C") => x.to_ascii_lowercase(),
                 l => panic!("{pattern}: a row `{l}`: say `rod strikes`, `B` or `B among strikes`"),
             };
