@@ -12,10 +12,17 @@ mod comments;
 mod rules;
 
 use pest::Parser as _;
+use smallvec::{SmallVec, smallvec};
 
 use super::parser::{Rule, SkillParser};
 use crate::diag::{Diagnostic, FileId, SourceMap};
 use comments::{Comment, Text};
+
+/// Formatted lines: most elements of a list take one, which then needs no allocation of its own.
+type Lines = SmallVec<[String; 1]>;
+/// The elements of a list, and what separates them on one line: few enough, mostly, to stay on the stack.
+type Elems<'p> = SmallVec<[pest::iterators::Pair<'p, Rule>; 8]>;
+type Seps = SmallVec<[&'static str; 8]>;
 
 /// The column a formatted line should not pass.
 pub const WIDTH: usize = 100;
@@ -117,7 +124,7 @@ fn split_point(src: &str, from: usize) -> Option<usize> {
 
 /// A formatted stretch of the file's items.
 struct Formatted {
-    lines: Vec<String>,
+    lines: Lines,
     /// The first item: where its first row starts, and whether it is a declaration.
     first: Option<(usize, bool)>,
     /// Whether the last item is a declaration (`None` without items).
@@ -144,7 +151,7 @@ fn format_range(src: &str, from: usize, to: usize) -> Option<Formatted> {
         base: 0,
     };
     p.used = vec![false; p.comments.len()];
-    let mut out: Vec<String> = Vec::new();
+    let mut out = Lines::new();
     let mut first = None;
     let (mut pos, mut prev_end, mut prev_decl) = (from, None::<usize>, false);
     let part = &src[..to];
@@ -191,7 +198,7 @@ fn format_range(src: &str, from: usize, to: usize) -> Option<Formatted> {
 /// One element of a list: its comments and its lines (the first without indentation).
 struct Piece {
     leading: Vec<usize>,
-    lines: Vec<String>,
+    lines: Lines,
     trailing: Option<usize>,
     start: usize,
 }
@@ -297,6 +304,14 @@ impl Printer<'_> {
         found
     }
 
+    /// Whether an unused comment starts in `from..to`.
+    fn any_unused(&self, from: usize, to: usize) -> bool {
+        let first = self.comments.partition_point(|c| c.start < from);
+        (first..self.comments.len())
+            .take_while(|&k| self.comments[k].start < to)
+            .any(|k| !self.used[k])
+    }
+
     fn unused_in(&self, from: usize, to: usize) -> Vec<usize> {
         let first = self.comments.partition_point(|c| c.start < from);
         (first..self.comments.len())
@@ -307,7 +322,7 @@ impl Printer<'_> {
 
     /// Comments on lines of their own at `indent`, keeping a blank line above each
     /// but the first that had one (the caller decides about the first).
-    fn push_rows(&self, out: &mut Vec<String>, rows: &[usize], indent: usize) {
+    fn push_rows(&self, out: &mut Lines, rows: &[usize], indent: usize) {
         for (j, &k) in rows.iter().enumerate() {
             let c = &self.comments[k];
             if j > 0 && self.text.blank_above(c.start) {
@@ -317,32 +332,52 @@ impl Printer<'_> {
         }
     }
 
-    /// A bracketed list of `elems` between the brackets at `open` and `close`, its
-    /// first line to be written at column `col` of a line indented by `indent`.
-    /// `seps` separate the elements on one line.
+    /// `head` and a bracketed list of `elems` between the brackets at `open` and
+    /// `close`, its first line to be written at column `col` of a line indented by
+    /// `indent` (`col` counts `head`). `seps` separate the elements on one line.
+    #[allow(clippy::too_many_arguments)]
     fn list<'p>(
         &mut self,
+        head: &str,
         (open, close): (usize, usize),
-        elems: Vec<pest::iterators::Pair<'p, Rule>>,
+        elems: Elems<'p>,
         (indent, col): (usize, usize),
         shape: &Shape,
         seps: &[&str],
-        render: impl Fn(&mut Self, pest::iterators::Pair<'p, Rule>, usize) -> Vec<String>,
-    ) -> Vec<String> {
+        render: impl Fn(&mut Self, pest::iterators::Pair<'p, Rule>, usize) -> Lines,
+    ) -> Lines {
         let inner = indent + INDENT;
-        let ranges: Vec<(usize, usize)> = elems.iter().map(|e| self.range(e)).collect();
+        // No comment between the brackets (the common case): none to place, and
+        // the elements' ends (a scan of their text for comments) are not needed.
+        let quiet = !self.any_unused(open + 1, close);
+        let ranges: SmallVec<[(usize, usize); 8]> = elems
+            .iter()
+            .map(|e| {
+                if quiet {
+                    let start = self.base + e.as_span().start();
+                    (start, start)
+                } else {
+                    self.range(e)
+                }
+            })
+            .collect();
         let mut pieces: Vec<Piece> = ranges
             .iter()
             .map(|&(start, _)| Piece {
                 leading: Vec::new(),
-                lines: Vec::new(),
+                lines: Lines::new(),
                 trailing: None,
                 start,
             })
             .collect();
         let mut dangling = Vec::new();
         // Comments between the elements.
-        for k in self.unused_in(open + 1, close) {
+        let between = if quiet {
+            Vec::new()
+        } else {
+            self.unused_in(open + 1, close)
+        };
+        for k in between {
             let at = self.comments[k].start;
             if ranges.iter().any(|&(s, e)| s <= at && at < e) {
                 continue;
@@ -359,7 +394,9 @@ impl Printer<'_> {
         }
         for ((piece, elem), &(start, end)) in pieces.iter_mut().zip(elems).zip(&ranges) {
             piece.lines = render(self, elem, inner);
-            piece.leading.extend(self.strays(start, end));
+            if !quiet {
+                piece.leading.extend(self.strays(start, end));
+            }
         }
         let plain = dangling.is_empty()
             && (!shape.always_break || pieces.is_empty())
@@ -367,12 +404,18 @@ impl Printer<'_> {
                 .iter()
                 .all(|p| p.lines.len() == 1 && p.leading.is_empty() && p.trailing.is_none());
         if plain {
-            let mut one = String::from(shape.open);
             let pad = if shape.pad && !pieces.is_empty() {
                 " "
             } else {
                 ""
             };
+            let len = head.len()
+                + 2 * (pad.len() + 1)
+                + pieces.iter().map(|p| p.lines[0].len()).sum::<usize>()
+                + seps.iter().map(|s| s.len()).sum::<usize>();
+            let mut one = String::with_capacity(len);
+            one.push_str(head);
+            one.push_str(shape.open);
             one.push_str(pad);
             for (i, p) in pieces.iter().enumerate() {
                 if i > 0 {
@@ -382,13 +425,13 @@ impl Printer<'_> {
             }
             one.push_str(pad);
             one.push_str(shape.close);
-            if col + cols(&one) <= WIDTH {
-                return vec![one];
+            if col + cols(&one[head.len()..]) <= WIDTH {
+                return smallvec![one];
             }
         }
-        let mut out = vec![shape.open.to_string()];
+        let mut out: Lines = smallvec![format!("{head}{}", shape.open)];
         let widths = self.aligned(&pieces, shape);
-        for (i, p) in pieces.iter().enumerate() {
+        for (i, p) in pieces.iter_mut().enumerate() {
             let first = p
                 .leading
                 .first()
@@ -401,12 +444,8 @@ impl Printer<'_> {
                 out.push(String::new());
             }
             let n = p.lines.len();
-            for (j, line) in p.lines.iter().enumerate() {
-                let mut row = if j == 0 {
-                    format!("{:inner$}{line}", "")
-                } else {
-                    line.clone()
-                };
+            for (j, line) in std::mem::take(&mut p.lines).into_iter().enumerate() {
+                let mut row = if j == 0 { indented(inner, &line) } else { line };
                 if j + 1 == n {
                     row.push_str(shape.line_sep);
                     if let Some(k) = p.trailing {
@@ -460,6 +499,14 @@ impl Printer<'_> {
         }
         widths
     }
+}
+
+/// `line` after `indent` blanks.
+fn indented(indent: usize, line: &str) -> String {
+    let mut row = String::with_capacity(indent + line.len());
+    row.extend(std::iter::repeat_n(' ', indent));
+    row.push_str(line);
+    row
 }
 
 /// The columns a line takes: its characters, not its bytes (`µm`).

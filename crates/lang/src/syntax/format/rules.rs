@@ -4,32 +4,34 @@
 
 use pest::iterators::Pair;
 
-use super::{BODY, BRACES, PARENS, Printer, cols};
+use smallvec::smallvec;
+
+use super::{BODY, BRACES, Elems, Lines, PARENS, Printer, Seps, cols};
 use crate::syntax::parser::Rule;
 
 /// How an element of a list is laid out at an indentation.
-type Render = fn(&mut Printer, Pair<Rule>, usize) -> Vec<String>;
+type Render = fn(&mut Printer, Pair<Rule>, usize) -> Lines;
 
 /// A line made of `head` and a list: `head` + the list's first line, then the rest.
-fn join(head: String, mut lines: Vec<String>) -> Vec<String> {
+fn join(head: String, mut lines: Lines) -> Lines {
     lines[0] = head + &lines[0];
     lines
 }
 
 /// A `use`, `library`, `skill` or `primitive` item at the top level.
-pub(super) fn item(p: &mut Printer, pair: Pair<Rule>) -> Vec<String> {
+pub(super) fn item(p: &mut Printer, pair: Pair<Rule>) -> Lines {
     match pair.as_rule() {
         Rule::use_decl => {
             let path = pair.into_inner().nth(1).expect("use has a path");
-            vec![format!("use {}", path.as_str())]
+            smallvec![format!("use {}", path.as_str())]
         }
-        Rule::library_decl => vec!["library".to_string()],
+        Rule::library_decl => smallvec!["library".to_string()],
         _ => decl(p, pair),
     }
 }
 
 /// `skill name : Type {` with one field per line, `}`.
-fn decl(p: &mut Printer, pair: Pair<Rule>) -> Vec<String> {
+fn decl(p: &mut Printer, pair: Pair<Rule>) -> Lines {
     let mut head = String::new();
     let mut body = None;
     for part in pair.into_inner() {
@@ -48,15 +50,22 @@ fn decl(p: &mut Printer, pair: Pair<Rule>) -> Vec<String> {
     }
     let body = body.expect("a declaration has a body");
     let (open, close) = p.range(&body);
-    let fields: Vec<_> = body.into_inner().collect();
-    let seps = vec![" "; fields.len().saturating_sub(1)];
-    let lines = p.list((open, close - 1), fields, (0, 0), &BODY, &seps, field);
+    let fields: Elems = body.into_inner().collect();
+    let seps: Seps = smallvec![" "; fields.len().saturating_sub(1)];
     head.push(' ');
-    join(head, lines)
+    p.list(
+        &head,
+        (open, close - 1),
+        fields,
+        (0, 0),
+        &BODY,
+        &seps,
+        field,
+    )
 }
 
 /// A field of a declaration's body.
-fn field(p: &mut Printer, pair: Pair<Rule>, indent: usize) -> Vec<String> {
+fn field(p: &mut Printer, pair: Pair<Rule>, indent: usize) -> Lines {
     let rule = pair.as_rule();
     let (start, end) = p.range(&pair);
     let mut inner = pair.into_inner();
@@ -65,31 +74,31 @@ fn field(p: &mut Printer, pair: Pair<Rule>, indent: usize) -> Vec<String> {
     match rule {
         Rule::processor => {
             let e = inner.next().expect("processor: has an expression");
-            vec![format!("processor: {}", proc_expr(e))]
+            smallvec![format!("processor: {}", proc_expr(e))]
         }
         Rule::exec => {
             let c = inner.next().expect("exec: has a call");
             join("exec: ".to_string(), call(p, c, indent + 6))
         }
         _ => {
-            let elems: Vec<_> = inner.collect();
+            let elems: Elems = inner.collect();
             let (sep, render): (&str, Render) = match rule {
-                Rule::params => (", ", |_, e, _| vec![param(e)]),
+                Rule::params => (", ", |_, e, _| smallvec![param(e)]),
                 Rule::children => (", ", call),
                 _ => ("  ", condition),
             };
-            let seps = vec![sep; elems.len().saturating_sub(1)];
+            let seps: Seps = smallvec![sep; elems.len().saturating_sub(1)];
             let open = p.bracket(start + head.len(), b'{');
             let col = indent + head.len() + 1;
-            let lines = p.list(
+            p.list(
+                &format!("{head} "),
                 (open, end - 1),
                 elems,
                 (indent, col),
                 &BRACES,
                 &seps,
                 render,
-            );
-            join(head + " ", lines)
+            )
         }
     }
 }
@@ -115,10 +124,10 @@ fn param(pair: Pair<Rule>) -> String {
 
 /// `not`* `name(args)`; after a comparator the arguments are separated by blanks,
 /// as the paper writes `property(> gripper[ForceNorm] 10 N)`.
-fn condition(p: &mut Printer, pair: Pair<Rule>, indent: usize) -> Vec<String> {
+fn condition(p: &mut Printer, pair: Pair<Rule>, indent: usize) -> Lines {
     let (start, end) = p.range(&pair);
     let mut head = String::new();
-    let mut args = Vec::new();
+    let mut args = Elems::new();
     let mut name_end = start;
     for part in pair.into_inner() {
         match part.as_rule() {
@@ -133,7 +142,7 @@ fn condition(p: &mut Printer, pair: Pair<Rule>, indent: usize) -> Vec<String> {
     let spaced = args
         .first()
         .is_some_and(|a| a.as_rule() == Rule::comparator);
-    let seps: Vec<&str> = args
+    let seps: Seps = args
         .windows(2)
         .map(|w| {
             // A bare number then a name would read as a quantity with a unit.
@@ -146,15 +155,15 @@ fn condition(p: &mut Printer, pair: Pair<Rule>, indent: usize) -> Vec<String> {
         .collect();
     let open = p.bracket(name_end, b'(');
     let col = indent + cols(&head);
-    let lines = p.list(
+    p.list(
+        &head,
         (open, end - 1),
         args,
         (indent, col),
         &PARENS,
         &seps,
-        |_, a, _| vec![cond_arg(a)],
-    );
-    join(head, lines)
+        |_, a, _| smallvec![cond_arg(a)],
+    )
 }
 
 fn cond_arg(pair: Pair<Rule>) -> String {
@@ -185,32 +194,32 @@ fn proc_expr(pair: Pair<Rule>) -> String {
 }
 
 /// `name` or `name(args)`: a child, or an `exec:` target.
-fn call(p: &mut Printer, pair: Pair<Rule>, indent: usize) -> Vec<String> {
+fn call(p: &mut Printer, pair: Pair<Rule>, indent: usize) -> Lines {
     let (start, end) = p.range(&pair);
     let mut inner = pair.into_inner();
     let name = inner.next().expect("a call has a name");
-    let head = name.as_str().to_string();
-    let args: Vec<_> = inner.collect();
+    let head = name.as_str();
+    let args: Elems = inner.collect();
     if args.is_empty() {
-        return vec![head];
+        return smallvec![head.to_string()];
     }
     let open = p.bracket(start + head.len(), b'(');
-    let seps = vec![", "; args.len() - 1];
+    let seps: Seps = smallvec![", "; args.len() - 1];
     let col = indent + head.len();
-    let lines = p.list(
+    p.list(
+        head,
         (open, end - 1),
         args,
         (indent, col),
         &PARENS,
         &seps,
-        |_, a, _| vec![arg(a)],
-    );
-    join(head, lines)
+        |_, a, _| smallvec![arg(a)],
+    )
 }
 
 /// `name.axis: value` or a positional value.
 fn arg(pair: Pair<Rule>) -> String {
-    let mut out = String::new();
+    let mut out = String::with_capacity(pair.as_str().len() + 2);
     for part in pair.into_inner() {
         match part.as_rule() {
             Rule::arg_name => {
@@ -253,7 +262,14 @@ fn quantity(pair: Pair<Rule>) -> String {
     let mut parts = pair.into_inner();
     let number = parts.next().expect("a quantity has a number").as_str();
     match parts.next() {
-        Some(unit) => format!("{number} {}", unit.as_str()),
+        Some(unit) => {
+            let unit = unit.as_str();
+            let mut out = String::with_capacity(number.len() + 1 + unit.len());
+            out.push_str(number);
+            out.push(' ');
+            out.push_str(unit);
+            out
+        }
         None => number.to_string(),
     }
 }
