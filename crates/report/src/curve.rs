@@ -86,6 +86,9 @@ pub fn curves(path: &std::path::Path, title: &str, curves: &[Curve]) -> Result<(
         .draw()
         .map_err(err)?;
     let mut n = 0;
+    // Contact rates drawn so far: as with the success lines, each later one is
+    // thinner, so equal rates of two sweeps (a strike count both share) both show.
+    let mut dashes = 0u32;
     let mut keys: Vec<(String, RGBAColor, bool)> = Vec::new();
     // Each sweep's markers sit this much apart, so equal rates do not hide each other.
     let nudge = (hi - lo) * 0.012;
@@ -149,7 +152,9 @@ pub fn curves(path: &std::path::Path, title: &str, curves: &[Curve]) -> Result<(
             let colour = Palette99::pick(n).to_rgba();
             n += 1;
             let pts = steps(&|b| b.contacts.get(k).map_or(0.0, |m| m.1));
-            c.draw_series(DashedLineSeries::new(pts, 8, 5, colour.stroke_width(2)))
+            let width = 6u32.saturating_sub(2 * dashes).max(2);
+            dashes += 1;
+            c.draw_series(DashedLineSeries::new(pts, 8, 5, colour.stroke_width(width)))
                 .map_err(err)?;
             keys.push((format!("{}: {name} (dashed)", curve.label), colour, true));
         }
