@@ -20,7 +20,9 @@ pub fn closest<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str>) ->
         } else {
             strsim::jaro_winkler(&lower, &c.to_lowercase())
         };
-        if score >= 0.8 && best.is_none_or(|(s, _)| score > s) {
+        // Ties go to the first name in alphabetical order: the candidates may come
+        // from a hash map, whose order changes from run to run.
+        if score >= 0.8 && best.is_none_or(|(s, b)| score > s || (score == s && c < b)) {
             best = Some((score, c));
         }
     }
@@ -51,5 +53,15 @@ mod tests {
         assert_eq!(closest("isGrouded", names), Some("isGrounded"));
         assert_eq!(closest("Relation", names), Some("relation"));
         assert_eq!(closest("frobnicate", names), None);
+    }
+
+    #[test]
+    fn a_tie_does_not_depend_on_the_order_of_the_candidates() {
+        let names = ["guarded_search", "guarded_circle"];
+        let reversed = ["guarded_circle", "guarded_search"];
+        let score = |c| strsim::jaro_winkler("guarded_down", c);
+        assert_eq!(score(names[0]), score(names[1]), "the two are a tie");
+        assert_eq!(closest("guarded_down", names), Some("guarded_circle"));
+        assert_eq!(closest("guarded_down", reversed), Some("guarded_circle"));
     }
 }

@@ -37,12 +37,15 @@ pub(super) fn pest_error(
         for t in a.expected_tokens() {
             // Literal tokens display as themselves; ranges and built-ins say little to a user.
             let token = t.to_string();
+            let name = token_name(&token);
+            // But for `value_start`'s, whose ranges are named "a value".
+            let range = token.chars().count() == 4 && token.contains("..");
             let noise = matches!(
                 token.as_str(),
                 " " | "\n" | "\t" | "\r" | "#" | "BUILTIN_RULE"
-            ) || (token.chars().count() == 4 && token.contains(".."));
+            ) || (range && name != "a value");
             if !noise {
-                owned.push(token_name(&token));
+                owned.push(name);
             }
         }
         for stack in a.call_stacks() {
@@ -137,7 +140,8 @@ pub(super) fn token_name(token: &str) -> String {
         // `_` only continues a word; `nan` and `inf` are parsed only to be refused.
         "_" | "NAN" | "INF" | "INFINITY" => String::new(),
         "!=" | "<=" | "<" | "=" | ">=" | ">" => "a comparison operator".into(),
-        "\"" | "+" | "-" | "[" | "true" | "false" => "a value".into(),
+        // The ranges are `value_start`'s.
+        "\"" | "+" | "-" | "[" | "true" | "false" | "\"..\"" | "[..[" => "a value".into(),
         "children" | "exec" | "params" | "post" | "pre" | "processor" => {
             "a field (`params`, `pre`, `post`, `processor`, `children`, `exec`)".into()
         }

@@ -45,12 +45,7 @@ pub struct FormatError {
 /// assert_eq!(out, "skill a {\n    children { MotionCtrl }\n}  # end\n");
 /// ```
 pub fn format(name: &str, bytes: &[u8]) -> Result<String, FormatError> {
-    let formatted = std::str::from_utf8(bytes).ok().and_then(|src| {
-        if super::parser::check_nesting(FileId(0), src).is_some() {
-            return None;
-        }
-        format_text(src)
-    });
+    let formatted = std::str::from_utf8(bytes).ok().and_then(format_text);
     formatted.ok_or_else(|| {
         // Refused: the loader's own pass reports every error, as `ebt check` does.
         let mut loaded = super::load_str(name, bytes);
@@ -142,8 +137,13 @@ impl Formatted {
 }
 
 /// Formats the items of `src[from..to]` (`from` starts the file or follows an item);
-/// `None` if one does not parse.
+/// `None` if one does not parse, or its brackets nest too deep for the parser.
 fn format_range(src: &str, from: usize, to: usize) -> Option<Formatted> {
+    // Checked here, by each thread for its own part: what bounds the parser's
+    // recursion is the depth within the part it parses.
+    if super::parser::check_nesting(FileId(0), &src[from..to]).is_some() {
+        return None;
+    }
     let mut p = Printer {
         text: Text::new(src),
         comments: comments::scan(src, from, to),
