@@ -193,7 +193,8 @@ module.exports = grammar({
       )),
     ),
 
-    // pest: value = { quantity | vector | string | boolean }
+    // pest: value = { &value_start ~ (quantity | vector | string | boolean) }
+    // (value_start, a look at the first character, only spares pest tries)
     _value: $ => choice($.boolean, $.vector, $.quantity, $.string),
 
     // pest: quantity = ${ (number | non_finite) ~ (" "* ~ unit)? }
