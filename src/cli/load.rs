@@ -50,11 +50,17 @@ pub(crate) fn load_world(
     checked: &mut Checked,
 ) -> Result<ebt_world::World, Error> {
     ebt_world::load(path, sets, seed, limit, &mut checked.sources).map_err(|d| {
+        // A `--set` that names nothing in a valid world is the flag's fault, not the file's.
+        let summary = if d.iter().all(|d| d.code == ebt_lang::Code::BadSet) {
+            format!(
+                "the `--set` values do not apply to the world {}",
+                path.display()
+            )
+        } else {
+            format!("the world {} is not valid", path.display())
+        };
         checked.diags = d;
-        Error::diagnosed(
-            checked,
-            Some(format!("the world {} is not valid", path.display())),
-        )
+        Error::diagnosed(checked, Some(summary))
     })
 }
 
@@ -87,10 +93,16 @@ pub(crate) fn build_exec(
         }
         _ => {
             checked.diags.retain(ebt_lang::Diagnostic::is_error);
-            Err(Error::diagnosed(
-                checked,
-                Some("the tree does not ground in the world".into()),
-            ))
+            let summary = if checked
+                .diags
+                .iter()
+                .all(|d| d.code == ebt_lang::Code::BadSet)
+            {
+                "the `--set` values do not apply to the tree"
+            } else {
+                "the tree does not ground in the world"
+            };
+            Err(Error::diagnosed(checked, Some(summary.into())))
         }
     }
 }

@@ -32,7 +32,10 @@ use error::{Error, Outcome, exit_code};
 #[command(
     name = "ebt",
     version,
-    about = "Extended Behavior Trees driving an impedance motion generator"
+    about = "Extended Behavior Trees driving an impedance motion generator",
+    after_help = "Exit codes: 0 success (warnings allowed); 1 the task ran and did not succeed \
+                  (`run`), or `fmt --check` found files to change; 2 invalid input or usage \
+                  (a parse or validation error, an unreadable file, a bad flag). See docs/cli.md."
 )]
 struct Cli {
     #[command(subcommand)]

@@ -215,5 +215,35 @@ fn a_misspelt_set_key_gets_a_suggestion() {
         );
         assert_eq!(run.code, 2, "{set}");
         assert!(run.stderr.contains(near), "--set {set}: {}", run.stderr);
+        // The flag is at fault, not the world file.
+        assert!(
+            run.stderr
+                .contains("error: the `--set` values do not apply to the world worlds/block.yaml"),
+            "--set {set}: {}",
+            run.stderr
+        );
     }
+    let run = ebt_in(
+        &root(),
+        &[
+            "run",
+            "skills/insert.skill",
+            "--world",
+            "worlds/block.yaml",
+            "--set",
+            "skill.psuh.c_F.z=-50N",
+        ],
+    );
+    assert_eq!(run.code, 2);
+    assert!(
+        run.stderr.contains("did you mean `push`?"),
+        "{}",
+        run.stderr
+    );
+    assert!(
+        run.stderr
+            .contains("error: the `--set` values do not apply to the tree"),
+        "{}",
+        run.stderr
+    );
 }

@@ -11,13 +11,53 @@ use ebt_lang::{SourceMap, Span};
 /// Deeper levels than this are summarised, so that the output stays linear in the tree's size.
 pub const MAX_DEPTH_LIMIT: usize = 512;
 
-/// The source text of a span on one line, blanks collapsed.
+/// The source text of a span on one line: comments dropped, blanks collapsed,
+/// and none of the layout a list takes over several lines (`ConfigMotion(` then
+/// one argument a line, each with its comma), so a formatted file draws as the
+/// unformatted one.
 fn text(sources: &SourceMap, span: Span) -> String {
-    sources
-        .slice(span)
-        .split_whitespace()
-        .collect::<Vec<_>>()
-        .join(" ")
+    one_line(sources.slice(span))
+}
+
+fn one_line(src: &str) -> String {
+    let mut out = String::with_capacity(src.len());
+    let (mut in_string, mut escaped, mut in_comment, mut blank) = (false, false, false, false);
+    for c in src.chars() {
+        if in_comment {
+            in_comment = c != '\n';
+            continue;
+        }
+        if in_string {
+            out.push(c);
+            (in_string, escaped) = (escaped || c != '"', !escaped && c == '\\');
+            continue;
+        }
+        match c {
+            '#' => in_comment = true,
+            c if c.is_whitespace() => blank = true,
+            ')' | ']' | '}' => {
+                // `a, )` was a list broken over lines; `{ a }` keeps its blanks.
+                if out.ends_with(',') {
+                    out.pop();
+                }
+                if blank && c == '}' {
+                    out.push(' ');
+                }
+                out.push(c);
+                blank = false;
+            }
+            c => {
+                let after_open = out.ends_with('(') || out.ends_with('[');
+                if blank && !out.is_empty() && !after_open {
+                    out.push(' ');
+                }
+                out.push(c);
+                in_string = c == '"';
+                blank = false;
+            }
+        }
+    }
+    out
 }
 
 fn conditions(sources: &SourceMap, s: &Skill) -> String {
@@ -201,4 +241,27 @@ fn dot_escape_label(s: &str) -> String {
         prev = c;
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::one_line;
+
+    #[test]
+    fn a_list_broken_over_lines_draws_as_written_on_one() {
+        let broken = "ConfigMotion(\n    x_g: target,  # aim\n    k.z: 0 N/m,\n)";
+        assert_eq!(one_line(broken), "ConfigMotion(x_g: target, k.z: 0 N/m)");
+        let vector = "ConfigMotion( # in vector\n x_off: [0, 0, 0.2] m,\n)";
+        assert_eq!(one_line(vector), "ConfigMotion(x_off: [0, 0, 0.2] m)");
+        assert_eq!(
+            one_line("property(> gripper[ForceNorm]   10 N)"),
+            "property(> gripper[ForceNorm] 10 N)"
+        );
+    }
+
+    #[test]
+    fn strings_keep_their_text() {
+        let s = r#"isType(x, "a  # not, a comment \" )")"#;
+        assert_eq!(one_line(s), s);
+    }
 }

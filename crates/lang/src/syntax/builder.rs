@@ -394,7 +394,9 @@ impl Builder<'_> {
 /// optional part take before it when it is absent (a `value` may end in a vector).
 pub(super) fn pair_len(pair: &Pair<Rule>) -> usize {
     match pair.as_rule() {
-        Rule::proc_expr
+        Rule::processor
+        | Rule::exec
+        | Rule::proc_expr
         | Rule::call
         | Rule::object_type
         | Rule::vector

@@ -518,6 +518,13 @@ mod tests {
     use super::*;
 
     #[test]
+    fn a_comment_after_a_processor_or_exec_trails_it() {
+        // Their pairs end in an optional part, whose absence takes the blanks and comment.
+        let src = "skill a {\n    processor: Serial  # p\n    children { MotionCtrl }\n}\n\nprimitive b {\n    exec: ConfigMotion(stop: true)  # e\n}\n";
+        assert_eq!(format_text(src).unwrap(), src);
+    }
+
+    #[test]
     fn two_halves_format_as_the_one_pass() {
         // Items led by comment blocks, blank lines, uses and trailing comments.
         let mut src = String::new();
