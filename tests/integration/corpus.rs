@@ -187,21 +187,25 @@ fn the_stricter_checks_warn_or_refuse_with_their_snapshot() {
 
 #[test]
 fn a_misspelt_set_key_gets_a_suggestion() {
-    for (set, near) in [
-        ("robot.masss=2kg", "did you mean `mass`?"),
-        ("grippr.position.z=1cm", "did you mean `gripper`?"),
-        ("gripper.positon.z=1cm", "did you mean `position`?"),
+    let run = ebt_in(
+        &root(),
+        &[
+            "check",
+            "skills/insert.skill",
+            "--world",
+            "worlds/block.yaml",
+        ],
+    );
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    // The summary blames the flag, not the world file or the tree.
+    let world = "error: the `--set` values do not apply to the world worlds/block.yaml";
+    let tree = "error: the `--set` values do not apply to the tree";
+    for (set, near, summary) in [
+        ("robot.masss=2kg", "did you mean `mass`?", world),
+        ("grippr.position.z=1cm", "did you mean `gripper`?", world),
+        ("gripper.positon.z=1cm", "did you mean `position`?", world),
+        ("skill.psuh.c_F.z=-50N", "did you mean `push`?", tree),
     ] {
-        let run = ebt_in(
-            &root(),
-            &[
-                "check",
-                "skills/insert.skill",
-                "--world",
-                "worlds/block.yaml",
-            ],
-        );
-        assert_eq!(run.code, 0, "{}", run.stderr);
         let run = ebt_in(
             &root(),
             &[
@@ -215,35 +219,6 @@ fn a_misspelt_set_key_gets_a_suggestion() {
         );
         assert_eq!(run.code, 2, "{set}");
         assert!(run.stderr.contains(near), "--set {set}: {}", run.stderr);
-        // The flag is at fault, not the world file.
-        assert!(
-            run.stderr
-                .contains("error: the `--set` values do not apply to the world worlds/block.yaml"),
-            "--set {set}: {}",
-            run.stderr
-        );
+        assert!(run.stderr.contains(summary), "--set {set}: {}", run.stderr);
     }
-    let run = ebt_in(
-        &root(),
-        &[
-            "run",
-            "skills/insert.skill",
-            "--world",
-            "worlds/block.yaml",
-            "--set",
-            "skill.psuh.c_F.z=-50N",
-        ],
-    );
-    assert_eq!(run.code, 2);
-    assert!(
-        run.stderr.contains("did you mean `push`?"),
-        "{}",
-        run.stderr
-    );
-    assert!(
-        run.stderr
-            .contains("error: the `--set` values do not apply to the tree"),
-        "{}",
-        run.stderr
-    );
 }
