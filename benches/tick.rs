@@ -162,7 +162,11 @@ fn fig6() {
     let align = ids[2];
     let mut state = State::new(&world);
     windows(&world, &mut state);
-    let base = Config::defaults(&world.robot, Vector3::zeros(), UnitQuaternion::identity());
+    let base = Config::defaults(
+        &world.robot.impedance(),
+        Vector3::zeros(),
+        UnitQuaternion::identity(),
+    );
     let mut cfg = base.clone();
     // The end effector never settles: MotionCtrl runs on every tick, as in the peers' runs.
     let ee = EeState {
@@ -244,7 +248,11 @@ fn sized(branches: usize) {
     let (mut ex, world) = load(&src, Some("root"));
     let mut state = State::new(&world);
     windows(&world, &mut state);
-    let base = Config::defaults(&world.robot, Vector3::zeros(), UnitQuaternion::identity());
+    let base = Config::defaults(
+        &world.robot.impedance(),
+        Vector3::zeros(),
+        UnitQuaternion::identity(),
+    );
     let mut cfg = base.clone();
     let ee = EeState {
         x: Vector3::zeros(),

@@ -9,8 +9,8 @@ use crate::binary::root;
 /// The layer crates, bottom first.
 const LAYERS: [&str; 8] = [
     "lang",
-    "world",
     "motion",
+    "world",
     "exec",
     "sim",
     "enumerate",
@@ -21,9 +21,9 @@ const LAYERS: [&str; 8] = [
 /// What each crate may depend on: the crates drawn below it in docs/architecture.md.
 const BELOW: [(&str, &[&str]); 8] = [
     ("lang", &[]),
-    ("world", &["lang"]),
-    ("motion", &["lang", "world"]),
-    ("exec", &["lang", "world", "motion"]),
+    ("motion", &["lang"]),
+    ("world", &["lang", "motion"]),
+    ("exec", &["lang", "motion", "world"]),
     ("sim", &["lang", "world", "motion", "exec"]),
     ("enumerate", &["lang", "world", "motion", "exec"]),
     ("report", &["lang", "world", "motion", "exec", "sim"]),

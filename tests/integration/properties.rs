@@ -58,7 +58,7 @@ proptest! {
         v_max in 0.05f64..1.0,
         a_max in 1.0f64..200.0,
     ) {
-        let robot = Robot::default();
+        let robot = Robot::default().impedance();
         let mut cfg = Config::defaults(&robot, Vector3::zeros(), UnitQuaternion::identity());
         cfg.k = Vector3::from(k);
         cfg.x_g = Vector3::from(goal);

@@ -350,7 +350,11 @@ fn contributions_merge_in_tick_order() {
          skill b { children { ConfigMotion(k.z: 0 N/m, c_F.z: -20 N, A_F.x: 5 N, f_F.x: 1 Hz) } }",
     );
     assert_eq!(t.tick(), S);
-    let base = Config::defaults(&t.world.robot, Vector3::zeros(), UnitQuaternion::identity());
+    let base = Config::defaults(
+        &t.world.robot.impedance(),
+        Vector3::zeros(),
+        UnitQuaternion::identity(),
+    );
     let mut cfg = base.clone();
     let ee = EeState {
         x: Vector3::zeros(),

@@ -116,12 +116,12 @@ pub fn describe(
         settle_speed: world.robot.settle_speed,
         settle_time: world.robot.settle_time,
     };
-    let base = Config::defaults(&world.robot, ee.x, ee.q);
+    let base = Config::defaults(&world.robot.impedance(), ee.x, ee.q);
     let mut cfg = base.clone();
     ex.active.clear();
     ex.active.extend_from_slice(members);
     ex.merge(&base, &ctx, &mut cfg);
-    let (b, f_max) = cfg.damping(&world.robot);
+    let (b, f_max) = cfg.damping(&world.robot.impedance());
     let v3 = |v: &nalgebra::Vector3<f64>| [v.x, v.y, v.z];
     let terms = |osc: &[ebt_motion::Oscillation]| {
         osc.iter()

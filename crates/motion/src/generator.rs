@@ -8,7 +8,8 @@
 use nalgebra::{UnitQuaternion, Vector3};
 
 use ebt_lang::params::MgParam;
-use ebt_world::Robot;
+
+use crate::Impedance;
 
 /// A sinusoidal excitation on one axis: `A sin(2 pi f t + phi)`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -62,7 +63,7 @@ pub struct Config {
 
 impl Config {
     /// The defaults: hold `pose`, the robot's stiffnesses and limits, no excitation.
-    pub fn defaults(robot: &Robot, x: Vector3<f64>, q: UnitQuaternion<f64>) -> Config {
+    pub fn defaults(robot: &Impedance, x: Vector3<f64>, q: UnitQuaternion<f64>) -> Config {
         Config {
             x_g: x,
             q_g: q,
@@ -134,7 +135,7 @@ impl Config {
     }
 
     /// The derived damping and force limit: `b = m a_max / (2 v_max)`, `F_max = m a_max / 2`.
-    pub fn damping(&self, robot: &Robot) -> (f64, f64) {
+    pub fn damping(&self, robot: &Impedance) -> (f64, f64) {
         (
             robot.mass * self.a_max / (2.0 * self.v_max),
             robot.mass * self.a_max / 2.0,
@@ -142,7 +143,7 @@ impl Config {
     }
 
     /// The rotational damping and torque limit the angular limits imply: (beta, T_max).
-    pub fn angular_damping(&self, robot: &Robot) -> (f64, f64) {
+    pub fn angular_damping(&self, robot: &Impedance) -> (f64, f64) {
         (
             robot.inertia * self.alpha_max / (2.0 * self.omega_max),
             robot.inertia * self.alpha_max / 2.0,
@@ -190,7 +191,7 @@ fn saturate(f: Vector3<f64>, max: f64) -> Vector3<f64> {
 }
 
 /// Equations (3)-(5) and their rotational twins, at time `t`.
-pub fn command(cfg: &Config, robot: &Robot, s: &EeState, t: f64) -> Command {
+pub fn command(cfg: &Config, robot: &Impedance, s: &EeState, t: f64) -> Command {
     let (b, f_max) = cfg.damping(robot);
     let (b_rot, t_max) = cfg.angular_damping(robot);
     let goal = cfg.x_g + cfg.x_off;
@@ -213,7 +214,7 @@ pub fn command(cfg: &Config, robot: &Robot, s: &EeState, t: f64) -> Command {
 pub fn integrate(
     s: &mut EeState,
     cmd: &Command,
-    robot: &Robot,
+    robot: &Impedance,
     f_d: &Vector3<f64>,
     t_d: &Vector3<f64>,
     dt: f64,
@@ -229,8 +230,18 @@ pub fn integrate(
 mod tests {
     use super::*;
 
-    fn robot() -> Robot {
-        Robot::default()
+    /// The paper's piston insertion (the world's default robot).
+    fn robot() -> Impedance {
+        Impedance {
+            mass: 2.0,
+            inertia: 0.05,
+            v_max: 0.6,
+            a_max: 100.0,
+            omega_max: 1.5,
+            alpha_max: 20.0,
+            stiffness: Vector3::new(1000.0, 1000.0, 1000.0),
+            angular_stiffness: Vector3::new(0.5, 0.5, 0.5),
+        }
     }
 
     fn rest() -> EeState {

@@ -3,10 +3,13 @@
 //!
 //! | what | items |
 //! |---|---|
+//! | the robot | [`Impedance`] (mass, inertia, default stiffnesses and limits), which a world's robot produces |
 //! | configuration | [`Config`] (k, kappa, x_g, x_off, oscillations, constants, limits), [`Oscillation`] |
 //! | the law | [`command`]: state and time → [`Command`] (wrench, damping, saturation) |
 //! | free space | [`integrate`]: one step of m dv/dt = F - b v on an [`EeState`] |
 
 mod generator;
+mod impedance;
 
 pub use generator::{Command, Config, EeState, Oscillation, command, integrate};
+pub use impedance::Impedance;

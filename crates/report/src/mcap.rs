@@ -206,7 +206,7 @@ impl McapTrace {
             ns,
         );
         let c = r.config;
-        let (b, f_max) = c.damping(&r.world.robot);
+        let (b, f_max) = c.damping(&r.world.robot.impedance());
         let excitation = |o: &[ebt_motion::Oscillation]| {
             o.iter()
                 .map(|o| Excitation {

@@ -129,7 +129,7 @@ pub fn run(
     let mut ee = runtime.start();
     let mut state = State::new(world);
     state.move_ee(world, pose(&ee));
-    let base = Config::defaults(robot, ee.x, ee.q);
+    let base = Config::defaults(&robot.impedance(), ee.x, ee.q);
     let mut cfg = base.clone();
     let (mut force, mut torque) = (Vector3::zeros(), Vector3::zeros());
     let mut max_force: f64 = 0.0;
@@ -290,7 +290,7 @@ pub fn run(
                     t_d += torque;
                 }
             }
-            let cmd = ebt_motion::command(&cfg, robot, &ee, t);
+            let cmd = ebt_motion::command(&cfg, &robot.impedance(), &ee, t);
             let s = runtime.step(&cmd, &f_d, &t_d, dt);
             ee = s.ee;
             force = s.force;

@@ -71,7 +71,7 @@ impl Runtime for Free {
     }
 
     fn step(&mut self, cmd: &Command, f_d: &Vector3<f64>, t_d: &Vector3<f64>, dt: f64) -> Sensing {
-        ebt_motion::integrate(&mut self.state, cmd, &self.robot, f_d, t_d, dt);
+        ebt_motion::integrate(&mut self.state, cmd, &self.robot.impedance(), f_d, t_d, dt);
         Sensing {
             ee: self.state,
             force: *f_d,
