@@ -3,7 +3,7 @@
 //! Every node keeps its span; spans compare equal, so trees compare by structure.
 
 use crate::diag::Span;
-use crate::units::Dim;
+use crate::vocab::units::Dim;
 
 /// A name and where it was written.
 #[derive(Clone, Debug, PartialEq)]

@@ -1,12 +1,12 @@
 //! The AST builder: pest pairs into [`File`]s with spans; numbers and units resolved to SI.
 
-use crate::Code;
 use pest::iterators::Pair;
 
 use super::ast::*;
-use super::parser::Rule;
+use super::grammar::Rule;
+use crate::code::Code;
 use crate::diag::{Diagnostic, FileId, Span};
-use crate::units::{self, Dim};
+use crate::vocab::units::{self, Dim};
 
 /// Builds AST nodes from the pairs of one item; `base` is the item's offset in the file.
 pub(super) struct Builder<'d> {

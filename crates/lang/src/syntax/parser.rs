@@ -1,21 +1,19 @@
-//! The pest parser over `grammar/skill.pest`, its error adapter, and the AST builder.
+//! Parsing a file item by item with the pest parser of [`super::grammar`], its
+//! errors adapted by `pest_error.rs` and its pairs built into the AST by `builder.rs`.
 //!
 //! Naming rule: every `build_*` function turns one pest pair of the rule of the
 //! same name into one AST node. A file is parsed one item at a time, so that
 //! after a syntax error the parser resumes at the next top-level item and one
 //! run reports every broken skill.
 
-use crate::Code;
 use pest::Parser as _;
 
 use super::ast::*;
 use super::builder::Builder;
+use super::grammar::{Rule, SkillParser};
 use super::pest_error::pest_error;
+use crate::code::Code;
 use crate::diag::{Diagnostic, FileId, Span};
-
-#[derive(pest_derive::Parser)]
-#[grammar = "../../../grammar/skill.pest"]
-pub(super) struct SkillParser;
 
 /// Deeper bracket nesting than this is refused before parsing: no real skill
 /// nests so deep, and the limit keeps the recursive parser far from the stack's end.

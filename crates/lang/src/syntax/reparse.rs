@@ -102,10 +102,38 @@ fn again(file: FileId, old: &str, steps: Vec<Step>, src: &str) -> Vec<Step> {
 mod tests {
     use super::*;
 
-    /// Every version of a text edited at random parses, again only where it
-    /// changed, to exactly what parsing it whole gives: spans and diagnostics too.
+    /// `new` parsed again after `old`, and parsed whole, as their `Debug` texts.
+    fn again_and_whole(cache: &mut Reparse, new: &str) -> [String; 2] {
+        [
+            format!("{:?}", cache.parse(FileId(0), new)),
+            format!("{:?}", parser::parse(FileId(0), new)),
+        ]
+    }
+
+    /// Text glued before the line a kept step starts on changes its indentation;
+    /// a letter right after `library` makes it a name (the keyword looks one further).
     #[test]
-    fn an_edited_text_parses_as_the_whole_text_does() {
+    fn an_edit_next_to_a_kept_step_parses_it_again() {
+        for (old, new) in [
+            ("library\nskill a {}\n", "libraryx\nskill a {}\n"),
+            (
+                " skill b { children { M\n }\n",
+                "skill a {} skill b { children { M\n }\n",
+            ),
+            (
+                "skill x\nskill b { children { M\n  }\n",
+                "skill x {\n  }skill b { children { M\n  }\n",
+            ),
+        ] {
+            let mut cache = Reparse::default();
+            cache.parse(FileId(0), old);
+            let [again, whole] = again_and_whole(&mut cache, new);
+            assert_eq!(again, whole);
+        }
+    }
+
+    /// Sixty skills of a few lines each, each naming the next as a child.
+    fn generated() -> String {
         let mut generated = String::new();
         for i in 0..60 {
             generated.push_str(&format!(
@@ -113,11 +141,17 @@ mod tests {
                 i + 1
             ));
         }
-        let texts = [
-            include_str!("../../../../skills/insert.skill").to_string(),
-            generated,
-        ];
-        let pieces = [
+        generated
+    }
+
+    /// Random edits: a deletion of up to 20 bytes, or an insertion of a piece
+    /// of text that opens, closes or breaks something.
+    struct Edits {
+        seed: u64,
+    }
+
+    impl Edits {
+        const PIECES: [&str; 20] = [
             "{",
             "}",
             "(",
@@ -139,34 +173,44 @@ mod tests {
             "1e999 N",
             "nan",
         ];
-        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
-        let mut next = |n: usize| {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed % n.max(1) as u64) as usize
-        };
-        // Text glued before the line a kept step starts on changes its indentation;
-        // a letter right after `library` makes it a name (the keyword looks one further).
-        for (old, new) in [
-            ("library\nskill a {}\n", "libraryx\nskill a {}\n"),
-            (
-                " skill b { children { M\n }\n",
-                "skill a {} skill b { children { M\n }\n",
-            ),
-            (
-                "skill x\nskill b { children { M\n  }\n",
-                "skill x {\n  }skill b { children { M\n  }\n",
-            ),
-        ] {
-            let mut cache = Reparse::default();
-            cache.parse(FileId(0), old);
-            let again = cache.parse(FileId(0), new);
-            assert_eq!(
-                format!("{again:?}"),
-                format!("{:?}", parser::parse(FileId(0), new))
-            );
+
+        /// A pseudo-random number below `n` (xorshift).
+        fn next(&mut self, n: usize) -> usize {
+            self.seed ^= self.seed << 13;
+            self.seed ^= self.seed >> 7;
+            self.seed ^= self.seed << 17;
+            (self.seed % n.max(1) as u64) as usize
         }
+
+        /// Edits `text` once, at a random character boundary.
+        fn apply(&mut self, text: &mut String) {
+            let mut at = self.next(text.len() + 1);
+            while !text.is_char_boundary(at) {
+                at -= 1;
+            }
+            if self.next(3) == 0 {
+                let mut to = (at + 1 + self.next(20)).min(text.len());
+                while !text.is_char_boundary(to) {
+                    to += 1;
+                }
+                text.replace_range(at..to, "");
+            } else {
+                text.insert_str(at, Self::PIECES[self.next(Self::PIECES.len())]);
+            }
+        }
+    }
+
+    /// Every version of a text edited at random parses, again only where it
+    /// changed, to exactly what parsing it whole gives: spans and diagnostics too.
+    #[test]
+    fn an_edited_text_parses_as_the_whole_text_does() {
+        let texts = [
+            include_str!("../../../../skills/insert.skill").to_string(),
+            generated(),
+        ];
+        let mut edits = Edits {
+            seed: 0x9e37_79b9_7f4a_7c15_u64,
+        };
         for original in texts {
             let mut cache = Reparse::default();
             let mut text = original.clone();
@@ -174,32 +218,10 @@ mod tests {
                 if round % 97 == 96 {
                     text = original.clone();
                 } else {
-                    let mut at = next(text.len() + 1);
-                    while !text.is_char_boundary(at) {
-                        at -= 1;
-                    }
-                    if next(3) == 0 {
-                        let mut to = (at + 1 + next(20)).min(text.len());
-                        while !text.is_char_boundary(to) {
-                            to += 1;
-                        }
-                        text.replace_range(at..to, "");
-                    } else {
-                        text.insert_str(at, pieces[next(pieces.len())]);
-                    }
+                    edits.apply(&mut text);
                 }
-                let (ast, diags) = cache.parse(FileId(0), &text);
-                let (whole, whole_diags) = parser::parse(FileId(0), &text);
-                assert_eq!(
-                    format!("{ast:?}"),
-                    format!("{whole:?}"),
-                    "round {round}:\n{text}"
-                );
-                assert_eq!(
-                    format!("{diags:?}"),
-                    format!("{whole_diags:?}"),
-                    "round {round}:\n{text}"
-                );
+                let [again, whole] = again_and_whole(&mut cache, &text);
+                assert_eq!(again, whole, "round {round}:\n{text}");
             }
         }
     }

@@ -6,8 +6,8 @@ use pest::iterators::Pair;
 
 use smallvec::smallvec;
 
-use super::{BODY, BRACES, Elems, Lines, PARENS, Printer, Seps, cols};
-use crate::syntax::parser::Rule;
+use super::printer::{BODY, BRACES, Elems, Lines, List, PARENS, Printer, Seps, cols};
+use crate::syntax::grammar::Rule;
 
 /// How an element of a list is laid out at an indentation.
 type Render = fn(&mut Printer, Pair<Rule>, usize) -> Lines;
@@ -54,12 +54,14 @@ fn decl(p: &mut Printer, pair: Pair<Rule>) -> Lines {
     let seps: Seps = smallvec![" "; fields.len().saturating_sub(1)];
     head.push(' ');
     p.list(
-        &head,
-        (open, close - 1),
-        fields,
-        (0, 0),
-        &BODY,
-        &seps,
+        List {
+            head: &head,
+            brackets: (open, close - 1),
+            elems: fields,
+            at: (0, 0),
+            shape: &BODY,
+            seps: &seps,
+        },
         field,
     )
 }
@@ -91,12 +93,14 @@ fn field(p: &mut Printer, pair: Pair<Rule>, indent: usize) -> Lines {
             let open = p.bracket(start + head.len(), b'{');
             let col = indent + head.len() + 1;
             p.list(
-                &format!("{head} "),
-                (open, end - 1),
-                elems,
-                (indent, col),
-                &BRACES,
-                &seps,
+                List {
+                    head: &format!("{head} "),
+                    brackets: (open, end - 1),
+                    elems,
+                    at: (indent, col),
+                    shape: &BRACES,
+                    seps: &seps,
+                },
                 render,
             )
         }
@@ -156,12 +160,14 @@ fn condition(p: &mut Printer, pair: Pair<Rule>, indent: usize) -> Lines {
     let open = p.bracket(name_end, b'(');
     let col = indent + cols(&head);
     p.list(
-        &head,
-        (open, end - 1),
-        args,
-        (indent, col),
-        &PARENS,
-        &seps,
+        List {
+            head: &head,
+            brackets: (open, end - 1),
+            elems: args,
+            at: (indent, col),
+            shape: &PARENS,
+            seps: &seps,
+        },
         |_, a, _| smallvec![cond_arg(a)],
     )
 }
@@ -207,12 +213,14 @@ fn call(p: &mut Printer, pair: Pair<Rule>, indent: usize) -> Lines {
     let seps: Seps = smallvec![", "; args.len() - 1];
     let col = indent + head.len();
     p.list(
-        head,
-        (open, end - 1),
-        args,
-        (indent, col),
-        &PARENS,
-        &seps,
+        List {
+            head,
+            brackets: (open, end - 1),
+            elems: args,
+            at: (indent, col),
+            shape: &PARENS,
+            seps: &seps,
+        },
         |_, a, _| smallvec![arg(a)],
     )
 }
