@@ -1,13 +1,11 @@
 //! The layering of docs/architecture.md, kept true: each crate depends only on
-//! the layers below it, and inside a crate no two modules import each other
-//! (directly or through others).
-
-use std::collections::{BTreeMap, BTreeSet};
+//! the layers below it (the modules inside a crate: `modules.rs`), and no source
+//! file is over 600 lines.
 
 use crate::binary::root;
 
 /// The layer crates, bottom first.
-const LAYERS: [&str; 8] = [
+const LAYERS: [&str; 9] = [
     "lang",
     "motion",
     "world",
@@ -16,10 +14,11 @@ const LAYERS: [&str; 8] = [
     "enumerate",
     "report",
     "lsp",
+    "api",
 ];
 
 /// What each crate may depend on: the crates drawn below it in docs/architecture.md.
-const BELOW: [(&str, &[&str]); 8] = [
+const BELOW: [(&str, &[&str]); 9] = [
     ("lang", &[]),
     ("motion", &["lang"]),
     ("world", &["lang", "motion"]),
@@ -28,7 +27,30 @@ const BELOW: [(&str, &[&str]); 8] = [
     ("enumerate", &["lang", "world", "motion", "exec"]),
     ("report", &["lang", "world", "motion", "exec", "sim"]),
     ("lsp", &["lang", "world", "exec"]),
+    (
+        "api",
+        &[
+            "lang",
+            "world",
+            "motion",
+            "exec",
+            "sim",
+            "enumerate",
+            "report",
+        ],
+    ),
 ];
+
+#[test]
+fn every_crate_has_a_layer() {
+    for e in std::fs::read_dir(root().join("crates")).unwrap() {
+        let name = e.unwrap().file_name().to_string_lossy().into_owned();
+        assert!(
+            LAYERS.contains(&name.as_str()) && BELOW.iter().any(|(n, _)| *n == name),
+            "crates/{name} is not drawn in the layering (LAYERS and BELOW here, docs/architecture.md)"
+        );
+    }
+}
 
 #[test]
 fn crates_depend_only_on_lower_layers() {
@@ -43,117 +65,6 @@ fn crates_depend_only_on_lower_layers() {
             assert!(
                 below.contains(&dep),
                 "ebt-{name} depends on ebt-{dep}, which is not drawn below it"
-            );
-        }
-    }
-}
-
-/// `crate::m` references of each top-level module of a crate's `src/`.
-fn module_graph(src: &std::path::Path) -> BTreeMap<String, BTreeSet<String>> {
-    let mut files = Vec::new();
-    let mut stack = vec![src.to_path_buf()];
-    while let Some(d) = stack.pop() {
-        for e in std::fs::read_dir(&d).unwrap() {
-            let p = e.unwrap().path();
-            if p.is_dir() {
-                stack.push(p);
-            } else if p.extension().is_some_and(|x| x == "rs") {
-                files.push(p);
-            }
-        }
-    }
-    let top = |p: &std::path::Path| {
-        let rel = p.strip_prefix(src).unwrap();
-        let first = rel
-            .components()
-            .next()
-            .unwrap()
-            .as_os_str()
-            .to_string_lossy()
-            .into_owned();
-        first.trim_end_matches(".rs").to_string()
-    };
-    let modules: BTreeSet<String> = files.iter().map(|p| top(p)).collect();
-    let mut graph: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
-    for p in &files {
-        let from = top(p);
-        if from == "lib" || from == "main" {
-            continue;
-        }
-        let text = std::fs::read_to_string(p).unwrap();
-        // A file directly in the folder names its siblings `super::` too (`src/cli`).
-        let direct = p.parent() == Some(src);
-        let prefixes: &[&str] = if direct {
-            &["crate::", "super::"]
-        } else {
-            &["crate::"]
-        };
-        for (i, prefix) in prefixes
-            .iter()
-            .flat_map(|pre| text.match_indices(pre).map(move |(i, _)| (i, *pre)))
-        {
-            let rest = &text[i + prefix.len()..];
-            let names: Vec<&str> = if let Some(group) = rest.strip_prefix('{') {
-                group[..group.find('}').unwrap_or(0)]
-                    .split(',')
-                    .map(|n| n.trim().split("::").next().unwrap_or(""))
-                    .collect()
-            } else {
-                vec![
-                    rest.split(|c: char| !(c.is_alphanumeric() || c == '_'))
-                        .next()
-                        .unwrap(),
-                ]
-            };
-            for n in names {
-                if modules.contains(n) && n != from {
-                    graph.entry(from.clone()).or_default().insert(n.to_string());
-                }
-            }
-        }
-    }
-    graph
-}
-
-#[test]
-fn no_module_imports_itself_through_others() {
-    let mut dirs: Vec<_> = LAYERS
-        .iter()
-        .map(|l| root().join(format!("crates/{l}/src")))
-        .collect();
-    dirs.push(root().join("src/cli"));
-    for dir in dirs {
-        let graph = module_graph(&dir);
-        // Depth-first search for a back edge.
-        fn visit(
-            n: &str,
-            g: &BTreeMap<String, BTreeSet<String>>,
-            path: &mut Vec<String>,
-            done: &mut BTreeSet<String>,
-        ) -> Option<Vec<String>> {
-            if let Some(at) = path.iter().position(|p| p == n) {
-                return Some(path[at..].to_vec());
-            }
-            if done.contains(n) {
-                return None;
-            }
-            path.push(n.to_string());
-            for m in g.get(n).into_iter().flatten() {
-                if let Some(cycle) = visit(m, g, path, done) {
-                    return Some(cycle);
-                }
-            }
-            path.pop();
-            done.insert(n.to_string());
-            None
-        }
-        let mut done = BTreeSet::new();
-        for n in graph.keys() {
-            let cycle = visit(n, &graph, &mut Vec::new(), &mut done);
-            assert!(
-                cycle.is_none(),
-                "{}: modules import each other: {cycle:?}",
-                dir.display()
             );
         }
     }

@@ -15,6 +15,7 @@ mod fmt;
 mod grammar;
 mod grid;
 mod layering;
+mod modules;
 mod one_model;
 mod physics;
 mod piston;
