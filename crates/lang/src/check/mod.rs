@@ -16,7 +16,7 @@ pub(crate) use program::*;
 pub use report::{CheckReport, FileReport, RefusalReport};
 
 use crate::diag::{Diagnostic, FileId};
-use crate::syntax::Loaded;
+use crate::syntax::{Loaded, ast};
 
 /// What the checker is asked.
 #[derive(Debug, Clone)]
@@ -50,14 +50,66 @@ pub fn check(loaded: Loaded, opts: &Options) -> Checked {
 
     // Names and signatures first, so that each declaration can then be resolved
     // and dropped: a 10 MB file never has its AST and its program in memory whole.
-    let count = parsed.iter().map(|(_, f)| f.decls.len()).sum();
-    let mut ids: HashMap<String, SkillId> = HashMap::with_capacity(count);
-    let mut sigs: Vec<decl::Signature> = Vec::with_capacity(count);
-    let mut keep: Vec<bool> = Vec::with_capacity(count);
-    for d in parsed.iter().flat_map(|(_, f)| &f.decls) {
+    let names = Names::collect(&parsed, &mut diags);
+    let (skills, files) = names.resolve(parsed, &mut diags);
+    let mut program = Program {
+        skills,
+        root: None,
+        library,
+    };
+    let graph = Graph {
+        files: &files,
+        entry,
+        parsed_whole,
+        opts,
+    };
+    graph.check(&mut program, &mut diags);
+    crate::diag::finish(&mut diags);
+    Checked {
+        sources,
+        program,
+        diags,
+    }
+}
+
+/// Every declaration's name and signature, collected before any is resolved.
+struct Names {
+    ids: HashMap<String, SkillId>,
+    sigs: Vec<decl::Signature>,
+    /// Per declaration, in load order: whether its name was accepted.
+    keep: Vec<bool>,
+}
+
+impl Names {
+    /// The names of every file's declarations; a built-in's name or one declared
+    /// before is reported and that declaration left out.
+    fn collect(parsed: &[(FileId, ast::File)], diags: &mut Vec<Diagnostic>) -> Names {
+        let count = parsed.iter().map(|(_, f)| f.decls.len()).sum();
+        let mut names = Names {
+            ids: HashMap::with_capacity(count),
+            sigs: Vec::with_capacity(count),
+            keep: Vec::with_capacity(count),
+        };
+        for d in parsed.iter().flat_map(|(_, f)| &f.decls) {
+            let problem = names.refusal(d);
+            names.keep.push(problem.is_none());
+            match problem {
+                Some(p) => diags.push(p),
+                None => {
+                    let id = SkillId(names.sigs.len() as u32);
+                    names.ids.insert(d.name.text.to_string(), id);
+                    names.sigs.push(decl::signature(d));
+                }
+            }
+        }
+        names
+    }
+
+    /// Why `d`'s name cannot be a skill's: a built-in's, or already declared.
+    fn refusal(&self, d: &ast::Decl) -> Option<Diagnostic> {
         let name = d.name.text.as_str();
-        let problem = if decl::BUILTINS.contains(&name) {
-            Some(
+        if decl::BUILTINS.contains(&name) {
+            return Some(
                 Diagnostic::error(
                     Code::BuiltinName,
                     format!("`{name}` is a built-in primitive"),
@@ -67,61 +119,86 @@ pub fn check(loaded: Loaded, opts: &Options) -> Checked {
                     "name it after what it does, e.g. `my_{}`",
                     name.to_lowercase()
                 )),
-            )
-        } else {
-            ids.get(name).map(|first| {
-                Diagnostic::error(Code::DuplicateSkill, format!("`{name}` is declared twice"))
-                    .label(d.name.span, "declared again here")
-                    .label(sigs[first.0 as usize].name_span, "first declared here")
-                    .help("names are unique across a file and the files it uses; rename one")
-            })
-        };
-        keep.push(problem.is_none());
-        match problem {
-            Some(p) => diags.push(p),
-            None => {
-                ids.insert(name.to_string(), SkillId(sigs.len() as u32));
-                sigs.push(decl::signature(d));
-            }
+            );
         }
+        self.ids.get(name).map(|first| {
+            Diagnostic::error(Code::DuplicateSkill, format!("`{name}` is declared twice"))
+                .label(d.name.span, "declared again here")
+                .label(self.sigs[first.0 as usize].name_span, "first declared here")
+                .help("names are unique across a file and the files it uses; rename one")
+        })
     }
-    let scope = decl::Scope {
-        ids: &ids,
-        sigs: &sigs,
-    };
-    let mut skills = Vec::with_capacity(sigs.len());
-    let mut files = Vec::with_capacity(sigs.len());
-    let mut keep = keep.into_iter();
-    for (file, f) in parsed {
-        for d in f.decls {
-            if keep.next() == Some(true) {
-                skills.push(decl::resolve(&d, &scope, &mut diags));
-                files.push(file);
-            }
-        }
-    }
-    let mut program = Program {
-        skills,
-        root: None,
-        library,
-    };
 
-    let finished = cycles(&program, &mut diags);
-    let mut graph_diags = Vec::new();
-    program.root = root(&program, &files, entry, opts, &mut graph_diags);
-    // Roots are only worth discussing in a file without errors: an unknown child or
-    // a syntax error leaves skills unused that the author did mean to use.
-    let clean = parsed_whole && !diags.iter().any(Diagnostic::is_error);
-    if clean || opts.skill.is_some() {
-        diags.append(&mut graph_diags);
+    /// Resolves each kept declaration, dropping its AST as it goes; returns the skills
+    /// and the file of each.
+    fn resolve(
+        self,
+        parsed: Vec<(FileId, ast::File)>,
+        diags: &mut Vec<Diagnostic>,
+    ) -> (Vec<Skill>, Vec<FileId>) {
+        let scope = decl::Scope {
+            ids: &self.ids,
+            sigs: &self.sigs,
+        };
+        let mut skills = Vec::with_capacity(self.sigs.len());
+        let mut files = Vec::with_capacity(self.sigs.len());
+        let mut keep = self.keep.iter();
+        for (file, f) in parsed {
+            for d in f.decls {
+                if keep.next() == Some(&true) {
+                    skills.push(decl::resolve(&d, &scope, diags));
+                    files.push(file);
+                }
+            }
+        }
+        (skills, files)
     }
-    let reached = match program.root {
-        Some(root) => reach(&program, root),
-        None => vec![true; program.skills.len()],
-    };
-    if program.root.is_some() && opts.skill.is_none() && clean {
+}
+
+/// What the checks of the skill graph need besides the program.
+struct Graph<'a> {
+    /// The file of each skill.
+    files: &'a [FileId],
+    entry: Option<FileId>,
+    /// No syntax error: every skill the author wrote is there.
+    parsed_whole: bool,
+    opts: &'a Options,
+}
+
+impl Graph<'_> {
+    /// Cycles, the root, skills never reached, blackboard types and MotionCtrl; sets
+    /// the program's root.
+    fn check(&self, program: &mut Program, diags: &mut Vec<Diagnostic>) {
+        let opts = self.opts;
+        let finished = cycles(program, diags);
+        let mut graph_diags = Vec::new();
+        program.root = root(program, self.files, self.entry, opts, &mut graph_diags);
+        // Roots are only worth discussing in a file without errors: an unknown child or
+        // a syntax error leaves skills unused that the author did mean to use.
+        let clean = self.parsed_whole && !diags.iter().any(Diagnostic::is_error);
+        if clean || opts.skill.is_some() {
+            diags.append(&mut graph_diags);
+        }
+        let reached = match program.root {
+            Some(root) => reach(program, root),
+            None => vec![true; program.skills.len()],
+        };
+        if program.root.is_some() && opts.skill.is_none() && clean {
+            self.unreached(program, &reached, diags);
+        }
+        blackboard_types(program, &reached, diags);
+        if let Some(root) = program.root {
+            motion_ctrl::motion_without_ctrl(program, root, &reached, diags);
+        }
+        if clean {
+            motion_ctrl::two_motion_ctrls(program, &finished, &reached, diags);
+        }
+    }
+
+    /// Warns of each skill of the entry file that the root never reaches.
+    fn unreached(&self, program: &Program, reached: &[bool], diags: &mut Vec<Diagnostic>) {
         for (i, s) in program.skills.iter().enumerate() {
-            if !reached[i] && Some(files[i]) == entry {
+            if !reached[i] && Some(self.files[i]) == self.entry {
                 diags.push(
                     Diagnostic::warning(
                         Code::Unreachable,
@@ -132,19 +209,6 @@ pub fn check(loaded: Loaded, opts: &Options) -> Checked {
                 );
             }
         }
-    }
-    blackboard_types(&program, &reached, &mut diags);
-    if let Some(root) = program.root {
-        motion_ctrl::motion_without_ctrl(&program, root, &reached, &mut diags);
-    }
-    if clean {
-        motion_ctrl::two_motion_ctrls(&program, &finished, &reached, &mut diags);
-    }
-    crate::diag::finish(&mut diags);
-    Checked {
-        sources,
-        program,
-        diags,
     }
 }
 

@@ -8,7 +8,25 @@ impl Resolver<'_, '_> {
         if BUILTINS.contains(&name) {
             return self.builtin_call(call, params).map(Child::Builtin);
         }
-        let Some(&id) = self.scope.ids.get(name) else {
+        let id = self.child_skill(call)?;
+        let target = &self.scope.sigs[id.0 as usize];
+        let bindings = call
+            .args
+            .iter()
+            .filter_map(|arg| self.binding(name, target, arg, params))
+            .collect();
+        Some(Child::Skill {
+            id,
+            bindings,
+            span: call.span,
+        })
+    }
+
+    /// The skill a child calls, reported when no skill or primitive has its name.
+    fn child_skill(&mut self, call: &ast::Call) -> Option<SkillId> {
+        let name = call.name.text.as_str();
+        let found = self.scope.ids.get(name).copied();
+        if found.is_none() {
             let names = self.scope.ids.keys().map(String::as_str).chain(BUILTINS);
             self.err(
                 Diagnostic::error(Code::UnknownChild, format!("no skill or primitive is called `{name}`"))
@@ -17,92 +35,110 @@ impl Resolver<'_, '_> {
                         format!("declare `skill {name} {{ ... }}`, `use` the file that has it, or use a built-in: ConfigMotion, MotionCtrl, Wait")
                     })),
             );
+        }
+        found
+    }
+
+    /// One argument of a call of skill `name`: a parameter of `target` bound to one of
+    /// this skill's parameters or to a literal of its type.
+    fn binding(
+        &mut self,
+        name: &str,
+        target: &Signature,
+        arg: &ast::Arg,
+        params: &[Param],
+    ) -> Option<Binding> {
+        let pi = self.bound_param(name, target, arg)?;
+        let want = &target.params[pi];
+        let value = match &arg.value {
+            ast::ArgValue::Name(key) => self.bound_key(name, want, key, params)?,
+            ast::ArgValue::Value(v) => self.bound_literal(name, want, v)?,
+        };
+        Some(Binding { param: pi, value })
+    }
+
+    /// Which of `target`'s parameters an argument sets: it must be named, and the name declared.
+    fn bound_param(&mut self, name: &str, target: &Signature, arg: &ast::Arg) -> Option<ParamIdx> {
+        let Some(pname) = &arg.name else {
+            self.err(
+                Diagnostic::error(
+                    Code::PositionalBinding,
+                    format!("arguments to skill `{name}` must be named"),
+                )
+                .label(arg.span, "which parameter does this set?")
+                .help(format!("write `{name}(param: value)`")),
+            );
             return None;
         };
-        let target = &self.scope.sigs[id.0 as usize];
-        let mut bindings = Vec::new();
-        for arg in &call.args {
-            let Some(pname) = &arg.name else {
-                self.err(
-                    Diagnostic::error(
-                        Code::PositionalBinding,
-                        format!("arguments to skill `{name}` must be named"),
-                    )
-                    .label(arg.span, "which parameter does this set?")
-                    .help(format!("write `{name}(param: value)`")),
-                );
-                continue;
-            };
-            let Some(pi) = target.params.iter().position(|p| p.name == pname.text) else {
-                let names = target.params.iter().map(|p| p.name.as_str());
-                self.err(
-                    Diagnostic::error(
-                        Code::UnknownParam,
-                        format!("`{}` is not a parameter of `{name}`", pname.text),
-                    )
-                    .label(pname.span, "unknown parameter")
-                    .label(target.name_span, format!("`{name}` is declared here"))
-                    .help(did_you_mean(&pname.text, names).unwrap_or_else(|| {
-                        format!(
-                            "the parameters of `{name}` are: {}",
-                            target
-                                .params
-                                .iter()
-                                .map(|p| p.name.as_str())
-                                .collect::<Vec<_>>()
-                                .join(", ")
-                        )
-                    })),
-                );
-                continue;
-            };
-            let want = &target.params[pi];
-            let value = match &arg.value {
-                ast::ArgValue::Name(key) => {
-                    let Some(k) = self.param_ref(key, params, "the binding") else {
-                        continue;
-                    };
-                    let (have, want_t) = (type_of(&params[k].kind), want.ty.clone());
-                    if have != want_t {
-                        self.err(
-                            Diagnostic::error(
-                                Code::BindingType,
-                                format!(
-                                    "`{}` is {have}, but `{name}`'s `{}` is {want_t}",
-                                    key.text, pname.text
-                                ),
-                            )
-                            .label(key.span, have.clone())
-                            .label(want.span, format!("declared as {want_t} here"))
-                            .help("bind a parameter of the same type"),
-                        );
-                        continue;
-                    }
-                    Operand::Param(k)
-                }
-                ast::ArgValue::Value(v) => {
-                    let lit = literal(v);
-                    let want_t = want.ty.clone();
-                    let have = type_of(&ParamType::Value(lit.clone()));
-                    if have != want_t {
-                        self.err(
-                            Diagnostic::error(Code::BindingType, format!("`{name}`'s `{}` is {want_t}, given {have}", pname.text))
-                                .label(v.span(), have.clone())
-                                .label(want.span, format!("declared as {want_t} here"))
-                                .help("object parameters ground in the world and take no literal; give a value of the declared kind"),
-                        );
-                        continue;
-                    }
-                    Operand::Literal(lit)
-                }
-            };
-            bindings.push(Binding { param: pi, value });
+        if let Some(pi) = target.params.iter().position(|p| p.name == pname.text) {
+            return Some(pi);
         }
-        Some(Child::Skill {
-            id,
-            bindings,
-            span: call.span,
-        })
+        let names = target.params.iter().map(|p| p.name.as_str());
+        self.err(
+            Diagnostic::error(
+                Code::UnknownParam,
+                format!("`{}` is not a parameter of `{name}`", pname.text),
+            )
+            .label(pname.span, "unknown parameter")
+            .label(target.name_span, format!("`{name}` is declared here"))
+            .help(did_you_mean(&pname.text, names).unwrap_or_else(|| {
+                format!(
+                    "the parameters of `{name}` are: {}",
+                    target
+                        .params
+                        .iter()
+                        .map(|p| p.name.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )
+            })),
+        );
+        None
+    }
+
+    /// A parameter bound to one of this skill's, `key`, which must have its type.
+    fn bound_key(
+        &mut self,
+        name: &str,
+        want: &SigParam,
+        key: &ast::Ident,
+        params: &[Param],
+    ) -> Option<Operand> {
+        let k = self.param_ref(key, params, "the binding")?;
+        let (have, want_t) = (type_of(&params[k].kind), want.ty.clone());
+        if have != want_t {
+            self.err(
+                Diagnostic::error(
+                    Code::BindingType,
+                    format!(
+                        "`{}` is {have}, but `{name}`'s `{}` is {want_t}",
+                        key.text, want.name
+                    ),
+                )
+                .label(key.span, have.clone())
+                .label(want.span, format!("declared as {want_t} here"))
+                .help("bind a parameter of the same type"),
+            );
+            return None;
+        }
+        Some(Operand::Param(k))
+    }
+
+    /// A parameter bound to a literal, which must be a value of its type.
+    fn bound_literal(&mut self, name: &str, want: &SigParam, v: &ast::Value) -> Option<Operand> {
+        let lit = literal(v);
+        let want_t = want.ty.clone();
+        let have = type_of(&ParamType::Value(lit.clone()));
+        if have != want_t {
+            self.err(
+                Diagnostic::error(Code::BindingType, format!("`{name}`'s `{}` is {want_t}, given {have}", want.name))
+                    .label(v.span(), have.clone())
+                    .label(want.span, format!("declared as {want_t} here"))
+                    .help("object parameters ground in the world and take no literal; give a value of the declared kind"),
+            );
+            return None;
+        }
+        Some(Operand::Literal(lit))
     }
 
     pub(super) fn builtin_call(&mut self, call: &ast::Call, params: &[Param]) -> Option<Builtin> {
@@ -187,87 +223,99 @@ impl Resolver<'_, '_> {
         vector_ok: bool,
     ) -> Option<Operand> {
         match v {
-            ast::ArgValue::Value(val) => {
-                let lit = literal(val);
-                let ok_shape = match &lit {
-                    Literal::Number { .. } => true,
-                    Literal::Vector { .. } => vector_ok,
-                    _ => false,
-                };
-                if !ok_shape {
-                    self.err(
-                        Diagnostic::error(
-                            Code::ValueKind,
-                            format!(
-                                "expected {}, found {}",
-                                dim.describe(),
-                                describe_literal(&lit)
-                            ),
-                        )
-                        .label(val.span(), format!("expected {}", dim.describe()))
-                        .help(format!("write a number in {dim}")),
-                    );
-                    return None;
-                }
-                if !vector_dims_agree(val, self.diags) {
-                    return None;
-                }
-                if let Some(given) = lit.dim()
-                    && given != dim
-                {
+            ast::ArgValue::Value(val) => self.literal_operand(val, dim, vector_ok),
+            ast::ArgValue::Name(id) => self.param_operand(id, params, dim, vector_ok),
+        }
+    }
+
+    /// A literal operand: a number (or a vector where one is allowed) of dimension `dim`.
+    fn literal_operand(&mut self, val: &ast::Value, dim: Dim, vector_ok: bool) -> Option<Operand> {
+        let lit = literal(val);
+        let ok_shape = match &lit {
+            Literal::Number { .. } => true,
+            Literal::Vector { .. } => vector_ok,
+            _ => false,
+        };
+        if !ok_shape {
+            self.err(
+                Diagnostic::error(
+                    Code::ValueKind,
+                    format!(
+                        "expected {}, found {}",
+                        dim.describe(),
+                        describe_literal(&lit)
+                    ),
+                )
+                .label(val.span(), format!("expected {}", dim.describe()))
+                .help(format!("write a number in {dim}")),
+            );
+            return None;
+        }
+        if !vector_dims_agree(val, self.diags) {
+            return None;
+        }
+        if let Some(given) = lit.dim()
+            && given != dim
+        {
+            self.err(
+                Diagnostic::error(
+                    Code::Dimension,
+                    format!("expected {}, found {}", dim.describe(), given.describe()),
+                )
+                .label(val.span(), format!("this is {}", given.describe()))
+                .help(format!("write it in {dim}")),
+            );
+            return None;
+        }
+        Some(Operand::Literal(lit))
+    }
+
+    /// A parameter operand: a value parameter of dimension `dim` (a vector where one is allowed).
+    fn param_operand(
+        &mut self,
+        id: &ast::Ident,
+        params: &[Param],
+        dim: Dim,
+        vector_ok: bool,
+    ) -> Option<Operand> {
+        let i = self.param_ref(id, params, "the argument")?;
+        match &params[i].kind {
+            ParamType::Value(lit @ (Literal::Number { .. } | Literal::Vector { .. })) => {
+                let is_vec = matches!(lit, Literal::Vector { .. });
+                if (is_vec && !vector_ok) || lit.dim().is_some_and(|d| d != dim) {
+                    let declared = params[i].span;
                     self.err(
                         Diagnostic::error(
                             Code::Dimension,
-                            format!("expected {}, found {}", dim.describe(), given.describe()),
+                            format!(
+                                "expected {}, but `{}` is {}",
+                                dim.describe(),
+                                id.text,
+                                describe_literal(lit)
+                            ),
                         )
-                        .label(val.span(), format!("this is {}", given.describe()))
-                        .help(format!("write it in {dim}")),
+                        .label(id.span, format!("expected {}", dim.describe()))
+                        .label(declared, "declared here")
+                        .help("pass a parameter of the expected dimension"),
                     );
                     return None;
                 }
-                Some(Operand::Literal(lit))
+                Some(Operand::Param(i))
             }
-            ast::ArgValue::Name(id) => {
-                let i = self.param_ref(id, params, "the argument")?;
-                match &params[i].kind {
-                    ParamType::Value(lit @ (Literal::Number { .. } | Literal::Vector { .. })) => {
-                        let is_vec = matches!(lit, Literal::Vector { .. });
-                        if (is_vec && !vector_ok) || lit.dim().is_some_and(|d| d != dim) {
-                            let declared = params[i].span;
-                            self.err(
-                                Diagnostic::error(
-                                    Code::Dimension,
-                                    format!(
-                                        "expected {}, but `{}` is {}",
-                                        dim.describe(),
-                                        id.text,
-                                        describe_literal(lit)
-                                    ),
-                                )
-                                .label(id.span, format!("expected {}", dim.describe()))
-                                .label(declared, "declared here")
-                                .help("pass a parameter of the expected dimension"),
-                            );
-                            return None;
-                        }
-                        Some(Operand::Param(i))
-                    }
-                    other => {
-                        let what = match other {
-                            ParamType::Object { ty, .. } => format!("an object of type {ty}"),
-                            ParamType::Value(l) => describe_literal(l),
-                        };
-                        self.err(
-                            Diagnostic::error(
-                                Code::ValueKind,
-                                format!("expected {}, but `{}` is {what}", dim.describe(), id.text),
-                            )
-                            .label(id.span, format!("expected {}", dim.describe()))
-                            .help("only `x_g` and `q_g` take an object (its position or attitude)"),
-                        );
-                        None
-                    }
-                }
+            other => {
+                let what = match other {
+                    ParamType::Object { ty, .. } => format!("an object of type {ty}"),
+                    ParamType::Value(l) => describe_literal(l),
+                };
+                self.err(
+                    Diagnostic::error(
+                        Code::ValueKind,
+                        format!("expected {}, but `{}` is {what}", dim.describe(), id.text),
+                    )
+                    .label(id.span, format!("expected {}", dim.describe()))
+                    .help("only `x_g` and `q_g` take an object (its position or attitude)"),
+                );
+                None
             }
         }
     }

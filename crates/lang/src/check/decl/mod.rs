@@ -254,91 +254,95 @@ impl Resolver<'_, '_> {
         Some(i)
     }
 
+    /// What the skill does: a compound's processor and children, or a primitive's built-in.
     pub(super) fn body(&mut self, params: &[Param]) -> SkillBody {
-        let d = self.decl;
-        match d.kind {
-            ast::DeclKind::Skill => {
-                if let Some(exec) = &d.exec {
-                    self.err(
-                        Diagnostic::error(
-                            Code::ExecInSkill,
-                            format!("skill `{}` has an `exec`", d.name.text),
-                        )
-                        .label(exec.span, "only a primitive runs a built-in function")
-                        .label(d.keyword, "declared as a skill here")
-                        .help(
-                            "declare it `primitive`, or list the built-in under `children { ... }`",
-                        ),
-                    );
-                }
-                let processor = d
-                    .processor
-                    .as_ref()
-                    .and_then(|p| self.processor(p))
-                    .unwrap_or(Processor::Serial { memory: false });
-                let children = match &d.children {
-                    Some(c) if !c.is_empty() => {
-                        c.iter().filter_map(|c| self.child(c, params)).collect()
-                    }
-                    other => {
-                        let at = other.as_ref().map(|_| d.name.span).unwrap_or(d.name.span);
-                        self.err(
-                            Diagnostic::error(
-                                Code::NoChildren,
-                                format!("compound skill `{}` has no children", d.name.text),
-                            )
-                            .label(at, "a compound skill needs children to tick")
-                            .help(
-                                "add `children { ... }`, or declare it `primitive` with an `exec:`",
-                            ),
-                        );
-                        Vec::new()
-                    }
-                };
-                SkillBody::Compound {
-                    processor,
-                    children,
-                }
-            }
-            ast::DeclKind::Primitive => {
-                if let Some(p) = &d.processor {
-                    self.err(
-                        Diagnostic::error(
-                            Code::PrimitiveField,
-                            format!("primitive `{}` has a processor", d.name.text),
-                        )
-                        .label(p.span, "primitives are leaves: they have no processor")
-                        .help("remove it, or declare a `skill` with children"),
-                    );
-                }
-                if let Some(c) = d.children.as_ref().and_then(|c| c.first()) {
-                    self.err(
-                        Diagnostic::error(
-                            Code::PrimitiveField,
-                            format!("primitive `{}` has children", d.name.text),
-                        )
-                        .label(c.span, "primitives are leaves: they have no children")
-                        .help("declare a `skill` for a node with children"),
-                    );
-                }
-                let builtin = match &d.exec {
-                    Some(call) => self.builtin_call(call, params),
-                    None => {
-                        self.err(
-                            Diagnostic::error(Code::NoExec, format!("primitive `{}` has no `exec`", d.name.text))
-                                .label(d.name.span, "what should it run?")
-                                .help("add `exec: ConfigMotion(...)`, `exec: MotionCtrl` or `exec: Wait(...)`"),
-                        );
-                        None
-                    }
-                };
-                // A broken exec still yields a primitive, so that its uses resolve.
-                SkillBody::Primitive(builtin.unwrap_or(Builtin {
-                    kind: BuiltinKind::MotionCtrl,
-                    span: d.name.span,
-                }))
-            }
+        match self.decl.kind {
+            ast::DeclKind::Skill => self.compound(params),
+            ast::DeclKind::Primitive => self.primitive(params),
         }
+    }
+
+    /// A compound skill: no `exec`, a processor (Serial unless given) and children.
+    fn compound(&mut self, params: &[Param]) -> SkillBody {
+        let d = self.decl;
+        if let Some(exec) = &d.exec {
+            self.err(
+                Diagnostic::error(
+                    Code::ExecInSkill,
+                    format!("skill `{}` has an `exec`", d.name.text),
+                )
+                .label(exec.span, "only a primitive runs a built-in function")
+                .label(d.keyword, "declared as a skill here")
+                .help("declare it `primitive`, or list the built-in under `children { ... }`"),
+            );
+        }
+        let processor = d
+            .processor
+            .as_ref()
+            .and_then(|p| self.processor(p))
+            .unwrap_or(Processor::Serial { memory: false });
+        let children = match &d.children {
+            Some(c) if !c.is_empty() => c.iter().filter_map(|c| self.child(c, params)).collect(),
+            _ => {
+                self.err(
+                    Diagnostic::error(
+                        Code::NoChildren,
+                        format!("compound skill `{}` has no children", d.name.text),
+                    )
+                    .label(d.name.span, "a compound skill needs children to tick")
+                    .help("add `children { ... }`, or declare it `primitive` with an `exec:`"),
+                );
+                Vec::new()
+            }
+        };
+        SkillBody::Compound {
+            processor,
+            children,
+        }
+    }
+
+    /// A primitive: a leaf, without processor or children, that runs its `exec`.
+    fn primitive(&mut self, params: &[Param]) -> SkillBody {
+        let d = self.decl;
+        if let Some(p) = &d.processor {
+            self.err(
+                Diagnostic::error(
+                    Code::PrimitiveField,
+                    format!("primitive `{}` has a processor", d.name.text),
+                )
+                .label(p.span, "primitives are leaves: they have no processor")
+                .help("remove it, or declare a `skill` with children"),
+            );
+        }
+        if let Some(c) = d.children.as_ref().and_then(|c| c.first()) {
+            self.err(
+                Diagnostic::error(
+                    Code::PrimitiveField,
+                    format!("primitive `{}` has children", d.name.text),
+                )
+                .label(c.span, "primitives are leaves: they have no children")
+                .help("declare a `skill` for a node with children"),
+            );
+        }
+        let builtin = match &d.exec {
+            Some(call) => self.builtin_call(call, params),
+            None => {
+                self.err(
+                    Diagnostic::error(
+                        Code::NoExec,
+                        format!("primitive `{}` has no `exec`", d.name.text),
+                    )
+                    .label(d.name.span, "what should it run?")
+                    .help("add `exec: ConfigMotion(...)`, `exec: MotionCtrl` or `exec: Wait(...)`"),
+                );
+                None
+            }
+        };
+        // A broken exec still yields a primitive, so that its uses resolve.
+        SkillBody::Primitive(builtin.unwrap_or(Builtin {
+            kind: BuiltinKind::MotionCtrl,
+            span: d.name.span,
+        }))
     }
 }
 

@@ -4,22 +4,8 @@ use super::*;
 
 impl Resolver<'_, '_> {
     pub(super) fn processor(&mut self, p: &ast::ProcExpr) -> Option<Processor> {
-        let name = p.name.text.as_str();
-        let args = p.args.as_deref();
-        let simple = |proc: Processor, this: &mut Self| {
-            if let Some(a) = args {
-                this.err(
-                    Diagnostic::error(Code::Arity, format!("`{name}` takes no arguments"))
-                        .label(p.span, "arguments given here")
-                        .help(format!("write `processor: {name}`")),
-                );
-                if !a.is_empty() {
-                    return None;
-                }
-            }
-            Some(proc)
-        };
-        match name {
+        let simple = |proc: Processor, this: &mut Self| this.simple_processor(p, proc);
+        match p.name.text.as_str() {
             "Serial" | "->" => simple(Processor::Serial { memory: false }, self),
             "Serial*" | "->*" => simple(Processor::Serial { memory: true }, self),
             "Selector" | "?" => simple(Processor::Selector { memory: false }, self),
@@ -27,104 +13,142 @@ impl Resolver<'_, '_> {
             "ParallelFf" => simple(Processor::ParallelFf, self),
             "ParallelFs" => simple(Processor::ParallelFs, self),
             "Parallel" => simple(Processor::Parallel, self),
-            "NoFail" | "RetryOnFail" | "Timeout" => {
-                let form = match name {
-                    "NoFail" => "NoFail(Serial)",
-                    "RetryOnFail" => "RetryOnFail(Serial, 3)",
-                    _ => "Timeout(Serial, 5 s)",
-                };
-                let want = if name == "NoFail" { 1 } else { 2 };
-                let a = args.unwrap_or(&[]);
-                if a.len() != want {
-                    self.err(
-                        Diagnostic::error(
-                            Code::Arity,
-                            format!(
-                                "`{name}` takes {want} argument{}, found {}",
-                                if want == 1 { "" } else { "s" },
-                                a.len()
-                            ),
-                        )
-                        .label(p.span, format!("expected `{form}`"))
-                        .help(format!(
-                            "`{name}` decorates a processor: `processor: {form}`"
-                        )),
-                    );
-                    return None;
-                }
-                let inner = match &a[0] {
-                    ast::ProcArg::Proc(inner) => self.processor(inner)?,
-                    ast::ProcArg::Number { span, .. } => {
-                        self.err(
-                            Diagnostic::error(
-                                Code::ProcessorArg,
-                                format!("`{name}` decorates a processor, not a number"),
-                            )
-                            .label(*span, "expected a processor")
-                            .help(format!("write `processor: {form}`")),
-                        );
-                        return None;
-                    }
-                };
-                if name == "NoFail" {
-                    return Some(Processor::NoFail(Box::new(inner)));
-                }
-                if name == "Timeout" {
-                    return self.timeout(inner, &a[1]);
-                }
-                match &a[1] {
-                    ast::ProcArg::Number {
-                        value, dim: None, ..
-                    } if *value >= 1.0 && value.fract() == 0.0 && *value <= u32::MAX as f64 => {
-                        Some(Processor::RetryOnFail(Box::new(inner), *value as u32))
-                    }
-                    other => {
-                        let (span, timed) = match other {
-                            ast::ProcArg::Number { span, dim, .. } => (*span, dim.is_some()),
-                            ast::ProcArg::Proc(e) => (e.span, false),
-                        };
-                        self.err(
-                            Diagnostic::error(
-                                Code::RetryCount,
-                                "the number of tries must be a whole number of at least 1",
-                            )
-                            .label(span, "not a count of tries")
-                            .help(if timed {
-                                "a count has no unit; to bound the time, use `Timeout(Serial, 3 s)`"
-                            } else {
-                                "write `RetryOnFail(Serial, 3)` to try up to 3 times"
-                            }),
-                        );
-                        None
-                    }
-                }
-            }
+            "NoFail" | "RetryOnFail" | "Timeout" => self.decorator(p),
             _ => {
-                let hint = match name {
-                    "Sequence" | "ReactiveSequence" => {
-                        Some("did you mean `Serial`? (ebt uses the paper's names)".to_string())
-                    }
-                    "SequenceWithMemory" | "SequenceStar" | "SerialStar" => {
-                        Some("did you mean `Serial*`?".to_string())
-                    }
-                    "Fallback" | "ReactiveFallback" => {
-                        Some("did you mean `Selector`? (ebt uses the paper's names)".to_string())
-                    }
-                    "SelectorStar" => Some("did you mean `Selector*`?".to_string()),
-                    _ => did_you_mean(name, PROCESSORS),
-                };
+                self.unknown_processor(p);
+                None
+            }
+        }
+    }
+
+    /// A processor without arguments: any given are reported, and only a
+    /// non-empty list drops it.
+    fn simple_processor(&mut self, p: &ast::ProcExpr, proc: Processor) -> Option<Processor> {
+        let name = p.name.text.as_str();
+        if let Some(a) = p.args.as_deref() {
+            self.err(
+                Diagnostic::error(Code::Arity, format!("`{name}` takes no arguments"))
+                    .label(p.span, "arguments given here")
+                    .help(format!("write `processor: {name}`")),
+            );
+            if !a.is_empty() {
+                return None;
+            }
+        }
+        Some(proc)
+    }
+
+    /// `NoFail(p)`, `RetryOnFail(p, n)` or `Timeout(p, d)`: a processor decorated.
+    fn decorator(&mut self, p: &ast::ProcExpr) -> Option<Processor> {
+        let name = p.name.text.as_str();
+        let form = match name {
+            "NoFail" => "NoFail(Serial)",
+            "RetryOnFail" => "RetryOnFail(Serial, 3)",
+            _ => "Timeout(Serial, 5 s)",
+        };
+        let want = if name == "NoFail" { 1 } else { 2 };
+        let a = p.args.as_deref().unwrap_or(&[]);
+        if a.len() != want {
+            self.err(
+                Diagnostic::error(
+                    Code::Arity,
+                    format!(
+                        "`{name}` takes {want} argument{}, found {}",
+                        if want == 1 { "" } else { "s" },
+                        a.len()
+                    ),
+                )
+                .label(p.span, format!("expected `{form}`"))
+                .help(format!(
+                    "`{name}` decorates a processor: `processor: {form}`"
+                )),
+            );
+            return None;
+        }
+        let inner = self.decorated(name, form, &a[0])?;
+        match name {
+            "NoFail" => Some(Processor::NoFail(Box::new(inner))),
+            "Timeout" => self.timeout(inner, &a[1]),
+            _ => self.retry_on_fail(inner, &a[1]),
+        }
+    }
+
+    /// A decorator's first argument: the processor it decorates.
+    fn decorated(&mut self, name: &str, form: &str, arg: &ast::ProcArg) -> Option<Processor> {
+        match arg {
+            ast::ProcArg::Proc(inner) => self.processor(inner),
+            ast::ProcArg::Number { span, .. } => {
                 self.err(
-                    Diagnostic::error(Code::UnknownProcessor, format!("unknown processor `{name}`"))
-                        .label(p.name.span, "not a processor")
-                        .help(hint.unwrap_or_else(|| {
-                            "the processors are Serial, Serial*, Selector, Selector*, ParallelFf, ParallelFs, \
-                             Parallel, NoFail(p), RetryOnFail(p, n) and Timeout(p, d)"
-                                .into()
-                        })),
+                    Diagnostic::error(
+                        Code::ProcessorArg,
+                        format!("`{name}` decorates a processor, not a number"),
+                    )
+                    .label(*span, "expected a processor")
+                    .help(format!("write `processor: {form}`")),
                 );
                 None
             }
         }
+    }
+
+    /// `RetryOnFail(p, n)`'s count: a whole number of tries, at least 1, without a unit.
+    fn retry_on_fail(&mut self, inner: Processor, n: &ast::ProcArg) -> Option<Processor> {
+        match n {
+            ast::ProcArg::Number {
+                value, dim: None, ..
+            } if *value >= 1.0 && value.fract() == 0.0 && *value <= u32::MAX as f64 => {
+                Some(Processor::RetryOnFail(Box::new(inner), *value as u32))
+            }
+            other => {
+                let (span, timed) = match other {
+                    ast::ProcArg::Number { span, dim, .. } => (*span, dim.is_some()),
+                    ast::ProcArg::Proc(e) => (e.span, false),
+                };
+                self.err(
+                    Diagnostic::error(
+                        Code::RetryCount,
+                        "the number of tries must be a whole number of at least 1",
+                    )
+                    .label(span, "not a count of tries")
+                    .help(if timed {
+                        "a count has no unit; to bound the time, use `Timeout(Serial, 3 s)`"
+                    } else {
+                        "write `RetryOnFail(Serial, 3)` to try up to 3 times"
+                    }),
+                );
+                None
+            }
+        }
+    }
+
+    /// A processor of no known name, with the paper's name for a BehaviorTree.CPP one.
+    fn unknown_processor(&mut self, p: &ast::ProcExpr) {
+        let name = p.name.text.as_str();
+        let hint = match name {
+            "Sequence" | "ReactiveSequence" => {
+                Some("did you mean `Serial`? (ebt uses the paper's names)".to_string())
+            }
+            "SequenceWithMemory" | "SequenceStar" | "SerialStar" => {
+                Some("did you mean `Serial*`?".to_string())
+            }
+            "Fallback" | "ReactiveFallback" => {
+                Some("did you mean `Selector`? (ebt uses the paper's names)".to_string())
+            }
+            "SelectorStar" => Some("did you mean `Selector*`?".to_string()),
+            _ => did_you_mean(name, PROCESSORS),
+        };
+        self.err(
+            Diagnostic::error(
+                Code::UnknownProcessor,
+                format!("unknown processor `{name}`"),
+            )
+            .label(p.name.span, "not a processor")
+            .help(hint.unwrap_or_else(|| {
+                "the processors are Serial, Serial*, Selector, Selector*, ParallelFf, ParallelFs, \
+                     Parallel, NoFail(p), RetryOnFail(p, n) and Timeout(p, d)"
+                    .into()
+            })),
+        );
     }
 
     /// `Timeout(p, d)`'s duration: a time (a bare number is seconds), finite and positive.
