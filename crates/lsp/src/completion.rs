@@ -119,20 +119,6 @@ const FIELDS: [&str; 6] = ["params", "pre", "post", "processor", "children", "ex
 /// The completions at `offset` of the document.
 pub(crate) fn items(text: &str, offset: usize, a: &Analysis) -> Vec<CompletionItem> {
     use CompletionItemKind as K;
-    let program = &a.checked.program;
-    let params_here = || {
-        a.ast
-            .decls
-            .iter()
-            .find(|d| d.span().range().contains(&offset))
-            .map(|d| {
-                d.params
-                    .iter()
-                    .map(|p| item(p.name.text.as_str(), K::VARIABLE, "parameter"))
-                    .collect::<Vec<_>>()
-            })
-            .unwrap_or_default()
-    };
     match place(text, offset) {
         Place::TopLevel => ["skill", "primitive", "use", "library"]
             .map(|k| item(k, K::KEYWORD, "declaration"))
@@ -142,105 +128,148 @@ pub(crate) fn items(text: &str, offset: usize, a: &Analysis) -> Vec<CompletionIt
             .iter()
             .map(|(n, d)| item(*n, K::FUNCTION, *d))
             .collect(),
-        Place::Conditions => {
-            let mut out: Vec<_> = CONDITIONS
-                .iter()
-                .map(|(n, d)| item(*n, K::FUNCTION, *d))
-                .collect();
-            out.push(item("not", K::KEYWORD, "negates the next condition"));
-            out
-        }
-        Place::CondArgs => {
-            let mut out = params_here();
-            out.extend(allen::names().map(|n| {
-                let (r, axis) = allen::parse(&n).expect("names() yields relations");
-                item(
-                    n,
-                    K::ENUM_MEMBER,
-                    format!("{} along {}", r.describe(), axis.name()),
-                )
-            }));
-            out.extend(["contain", "hasA"].map(|n| item(n, K::ENUM_MEMBER, "scene relation")));
-            out
-        }
-        Place::Children => {
-            let mut out: Vec<_> = program
-                .skills
-                .iter()
-                .map(|s| {
-                    item(
-                        s.name.as_str(),
-                        K::MODULE,
-                        s.ty.clone().unwrap_or_else(|| "skill".into()),
-                    )
-                })
-                .collect();
-            out.extend(
-                ["ConfigMotion", "MotionCtrl", "Wait"].map(|n| item(n, K::FUNCTION, "built-in")),
-            );
-            out
-        }
-        Place::ConfigArgs => params::TABLE
-            .iter()
-            .map(|p| {
-                let mut i = item(
-                    p.name,
-                    K::PROPERTY,
-                    format!("{} ({})", p.meaning(), p.dim()),
-                );
-                i.insert_text = Some(format!("{}: ", p.name));
-                i
-            })
-            .collect(),
-        Place::Access => {
-            let mut out: Vec<_> = sensed::SENSED
-                .iter()
-                .map(|(_, n, dim, m)| item(*n, K::FIELD, format!("{m} ({dim})")))
-                .collect();
-            if let Some(w) = &a.world {
-                let mut names: Vec<&str> = w
-                    .objects
-                    .iter()
-                    .flat_map(|o| o.properties.iter().map(|(k, _)| k.as_str()))
-                    .collect();
-                names.sort_unstable();
-                names.dedup();
-                out.extend(
-                    names
-                        .into_iter()
-                        .map(|n| item(n, K::FIELD, "declared in the world")),
-                );
-            }
-            out
-        }
-        Place::Params { after_colon: true } => {
-            let mut types: Vec<&str> = a
-                .world
-                .iter()
-                .flat_map(|w| w.objects.iter().map(|o| o.ty.as_str()))
-                .collect();
-            types.sort_unstable();
-            types.dedup();
-            types
-                .into_iter()
-                .map(|t| item(t, K::CLASS, "a type of the world"))
-                .collect()
-        }
-        Place::Label { ty } => a
-            .world
-            .iter()
-            .flat_map(|w| w.objects.iter())
-            .filter(|o| o.ty == ty && !o.label.is_empty())
-            .map(|o| {
-                item(
-                    o.label.as_str(),
-                    K::VALUE,
-                    format!("label of the world's `{}`", o.name),
-                )
-            })
-            .collect(),
+        Place::Conditions => conditions(),
+        Place::CondArgs => condition_args(a, offset),
+        Place::Children => children(a),
+        Place::ConfigArgs => config_args(),
+        Place::Access => properties(a),
+        Place::Params { after_colon: true } => world_types(a),
+        Place::Label { ty } => labels(a, &ty),
         Place::Params { after_colon: false } | Place::Other => Vec::new(),
     }
+}
+
+/// In `pre { }` or `post { }`: the conditions, and `not`.
+fn conditions() -> Vec<CompletionItem> {
+    let mut out: Vec<_> = CONDITIONS
+        .iter()
+        .map(|(n, d)| item(*n, CompletionItemKind::FUNCTION, *d))
+        .collect();
+    out.push(item(
+        "not",
+        CompletionItemKind::KEYWORD,
+        "negates the next condition",
+    ));
+    out
+}
+
+/// In a condition's arguments: the parameters of the declaration at `offset`,
+/// then every Allen relation and the scene relations.
+fn condition_args(a: &Analysis, offset: usize) -> Vec<CompletionItem> {
+    use CompletionItemKind as K;
+    let mut out = a
+        .ast
+        .decls
+        .iter()
+        .find(|d| d.span().range().contains(&offset))
+        .map(|d| {
+            d.params
+                .iter()
+                .map(|p| item(p.name.text.as_str(), K::VARIABLE, "parameter"))
+                .collect::<Vec<_>>()
+        })
+        .unwrap_or_default();
+    out.extend(allen::names().map(|n| {
+        let (r, axis) = allen::parse(&n).expect("names() yields relations");
+        item(
+            n,
+            K::ENUM_MEMBER,
+            format!("{} along {}", r.describe(), axis.name()),
+        )
+    }));
+    out.extend(["contain", "hasA"].map(|n| item(n, K::ENUM_MEMBER, "scene relation")));
+    out
+}
+
+/// In `children { }`: the program's skills, then the built-ins.
+fn children(a: &Analysis) -> Vec<CompletionItem> {
+    use CompletionItemKind as K;
+    let mut out: Vec<_> = a
+        .checked
+        .program
+        .skills
+        .iter()
+        .map(|s| {
+            item(
+                s.name.as_str(),
+                K::MODULE,
+                s.ty.clone().unwrap_or_else(|| "skill".into()),
+            )
+        })
+        .collect();
+    out.extend(["ConfigMotion", "MotionCtrl", "Wait"].map(|n| item(n, K::FUNCTION, "built-in")));
+    out
+}
+
+/// In `ConfigMotion( )`: Table I's parameters, each inserted with its colon.
+fn config_args() -> Vec<CompletionItem> {
+    params::TABLE
+        .iter()
+        .map(|p| {
+            let mut i = item(
+                p.name,
+                CompletionItemKind::PROPERTY,
+                format!("{} ({})", p.meaning(), p.dim()),
+            );
+            i.insert_text = Some(format!("{}: ", p.name));
+            i
+        })
+        .collect()
+}
+
+/// In `object[ ]`: the sensed properties, then those the world declares.
+fn properties(a: &Analysis) -> Vec<CompletionItem> {
+    use CompletionItemKind as K;
+    let mut out: Vec<_> = sensed::SENSED
+        .iter()
+        .map(|(_, n, dim, m)| item(*n, K::FIELD, format!("{m} ({dim})")))
+        .collect();
+    if let Some(w) = &a.world {
+        let mut names: Vec<&str> = w
+            .objects
+            .iter()
+            .flat_map(|o| o.properties.iter().map(|(k, _)| k.as_str()))
+            .collect();
+        names.sort_unstable();
+        names.dedup();
+        out.extend(
+            names
+                .into_iter()
+                .map(|n| item(n, K::FIELD, "declared in the world")),
+        );
+    }
+    out
+}
+
+/// After a parameter's colon: the world's object types.
+fn world_types(a: &Analysis) -> Vec<CompletionItem> {
+    let mut types: Vec<&str> = a
+        .world
+        .iter()
+        .flat_map(|w| w.objects.iter().map(|o| o.ty.as_str()))
+        .collect();
+    types.sort_unstable();
+    types.dedup();
+    types
+        .into_iter()
+        .map(|t| item(t, CompletionItemKind::CLASS, "a type of the world"))
+        .collect()
+}
+
+/// In the string of `Type("...")`: the labels of the world's objects of that type.
+fn labels(a: &Analysis, ty: &str) -> Vec<CompletionItem> {
+    a.world
+        .iter()
+        .flat_map(|w| w.objects.iter())
+        .filter(|o| o.ty == ty && !o.label.is_empty())
+        .map(|o| {
+            item(
+                o.label.as_str(),
+                CompletionItemKind::VALUE,
+                format!("label of the world's `{}`", o.name),
+            )
+        })
+        .collect()
 }
 
 #[cfg(test)]

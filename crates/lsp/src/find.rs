@@ -43,55 +43,14 @@ pub(crate) fn at(file: &ast::File, offset: usize) -> Option<(Hit<'_>, Span)> {
     }
     for p in &decl.params {
         if inside(p.name.span(), offset) {
-            return Some((
-                Hit::Param {
-                    decl,
-                    name: &p.name.text,
-                },
-                p.name.span(),
-            ));
+            return Some((param(decl, &p.name), p.name.span()));
         }
     }
-    for c in decl.pre.iter().chain(&decl.post) {
-        if !inside(c.span, offset) {
-            continue;
-        }
-        if inside(c.name.span(), offset) {
-            return Some((Hit::Condition(&c.name.text), c.name.span()));
-        }
-        for a in &c.args {
-            match a {
-                ast::CondArg::Name(n) if inside(n.span(), offset) => {
-                    let declared = decl.params.iter().any(|p| p.name.text == n.text);
-                    let hit = if declared {
-                        Hit::Param {
-                            decl,
-                            name: &n.text,
-                        }
-                    } else {
-                        Hit::Relation(&n.text)
-                    };
-                    return Some((hit, n.span()));
-                }
-                ast::CondArg::Access {
-                    object, property, ..
-                } => {
-                    if inside(object.span(), offset) {
-                        return Some((
-                            Hit::Param {
-                                decl,
-                                name: &object.text,
-                            },
-                            object.span(),
-                        ));
-                    }
-                    if inside(property.span(), offset) {
-                        return Some((Hit::Property(&property.text), property.span()));
-                    }
-                }
-                _ => {}
-            }
-        }
+    let hit = (decl.pre.iter().chain(&decl.post))
+        .filter(|c| inside(c.span, offset))
+        .find_map(|c| in_condition(decl, c, offset));
+    if hit.is_some() {
+        return hit;
     }
     if let Some(p) = &decl.processor
         && let Some(hit) = processor(p, offset)
@@ -99,37 +58,79 @@ pub(crate) fn at(file: &ast::File, offset: usize) -> Option<(Hit<'_>, Span)> {
         return Some(hit);
     }
     let calls = decl.children.iter().flatten().chain(decl.exec.as_ref());
-    for call in calls {
-        if !inside(call.span(), offset) {
-            continue;
-        }
-        if inside(call.name.span(), offset) {
-            return Some((Hit::Skill(&call.name.text), call.name.span()));
-        }
-        for a in &call.args {
-            if let Some(n) = &a.name
-                && inside(n.span(), offset)
-            {
-                let hit = match call.name.text.as_str() {
-                    "ConfigMotion" | "MotionCtrl" | "Wait" => Hit::Setting(&n.text),
-                    callee => Hit::Binding {
-                        callee,
-                        name: &n.text,
-                    },
+    calls
+        .filter(|call| inside(call.span(), offset))
+        .find_map(|call| in_call(decl, call, offset))
+}
+
+/// A use of the parameter `name` of `decl`.
+fn param<'a>(decl: &'a ast::Decl, name: &'a ast::Ident) -> Hit<'a> {
+    Hit::Param {
+        decl,
+        name: &name.text,
+    }
+}
+
+/// In the condition `c` of `decl`: its name, a parameter or relation it names, or
+/// the object or property of an access.
+fn in_condition<'a>(
+    decl: &'a ast::Decl,
+    c: &'a ast::Condition,
+    offset: usize,
+) -> Option<(Hit<'a>, Span)> {
+    if inside(c.name.span(), offset) {
+        return Some((Hit::Condition(&c.name.text), c.name.span()));
+    }
+    for a in &c.args {
+        match a {
+            ast::CondArg::Name(n) if inside(n.span(), offset) => {
+                let declared = decl.params.iter().any(|p| p.name.text == n.text);
+                let hit = if declared {
+                    param(decl, n)
+                } else {
+                    Hit::Relation(&n.text)
                 };
                 return Some((hit, n.span()));
             }
-            if let ast::ArgValue::Name(n) = &a.value
-                && inside(n.span(), offset)
-            {
-                return Some((
-                    Hit::Param {
-                        decl,
-                        name: &n.text,
-                    },
-                    n.span(),
-                ));
+            ast::CondArg::Access {
+                object, property, ..
+            } => {
+                if inside(object.span(), offset) {
+                    return Some((param(decl, object), object.span()));
+                }
+                if inside(property.span(), offset) {
+                    return Some((Hit::Property(&property.text), property.span()));
+                }
             }
+            _ => {}
+        }
+    }
+    None
+}
+
+/// In a use `call` (a child or `exec:`) within `decl`: the callee, an argument's
+/// name (a setting of a built-in, a binding of a skill), or a parameter passed.
+fn in_call<'a>(decl: &'a ast::Decl, call: &'a ast::Call, offset: usize) -> Option<(Hit<'a>, Span)> {
+    if inside(call.name.span(), offset) {
+        return Some((Hit::Skill(&call.name.text), call.name.span()));
+    }
+    for a in &call.args {
+        if let Some(n) = &a.name
+            && inside(n.span(), offset)
+        {
+            let hit = match call.name.text.as_str() {
+                "ConfigMotion" | "MotionCtrl" | "Wait" => Hit::Setting(&n.text),
+                callee => Hit::Binding {
+                    callee,
+                    name: &n.text,
+                },
+            };
+            return Some((hit, n.span()));
+        }
+        if let ast::ArgValue::Name(n) = &a.value
+            && inside(n.span(), offset)
+        {
+            return Some((param(decl, n), n.span()));
         }
     }
     None

@@ -163,57 +163,75 @@ fn hover_definition_completion_symbols_and_formatting_on_the_piston_skill() {
         Vec::<Value>::new(),
         "insert.skill is valid in the block world"
     );
+    hovers_on_the_piston_skill(&mut c, &u, &text);
+    definitions_on_the_piston_skill(&mut c, &u, &text);
+    completions_on_the_piston_skill(&mut c, &u, &text);
+    symbols_of_the_piston_skill(&mut c, &u);
+    formatting_restores_the_piston_skill(&mut c, &u, &text);
+}
 
-    let (l, ch) = pos(&text, "base, shake", 0);
-    let h = c.at("textDocument/hover", &u, l, ch);
+/// Hover on a child, a ConfigMotion setting, an Allen relation and a processor.
+fn hovers_on_the_piston_skill(c: &mut Client, u: &str, text: &str) {
+    let (l, ch) = pos(text, "base, shake", 0);
+    let h = c.at("textDocument/hover", u, l, ch);
     let h = h["contents"]["value"].as_str().unwrap();
     assert!(
         h.contains("skill base") && h.contains("Selector") && h.contains("done, push, align"),
         "{h}"
     );
 
-    let (l, ch) = pos(&text, "c_F.z: -80", 1);
-    let h = c.at("textDocument/hover", &u, l, ch);
+    let (l, ch) = pos(text, "c_F.z: -80", 1);
+    let h = c.at("textDocument/hover", u, l, ch);
     let h = h["contents"]["value"].as_str().unwrap();
     assert!(h.contains("constant force") && h.contains("`N`"), "{h}");
 
-    let (l, ch) = pos(&text, "dx, gripper", 0);
-    let h = c.at("textDocument/hover", &u, l, ch);
+    let (l, ch) = pos(text, "dx, gripper", 0);
+    let h = c.at("textDocument/hover", u, l, ch);
     let h = h["contents"]["value"].as_str().unwrap();
     assert!(h.contains("during") && h.contains('├'), "{h}");
 
-    let (l, ch) = pos(&text, "processor: Serial*", 13);
-    let h = c.at("textDocument/hover", &u, l, ch);
+    let (l, ch) = pos(text, "processor: Serial*", 13);
+    let h = c.at("textDocument/hover", u, l, ch);
     assert!(h["contents"]["value"].as_str().unwrap().contains("memory"));
+}
 
-    let (l, ch) = pos(&text, "base, shake", 1);
-    let d = c.at("textDocument/definition", &u, l, ch);
+/// Go to definition from a child to its skill, and from a condition's argument to
+/// its parameter.
+fn definitions_on_the_piston_skill(c: &mut Client, u: &str, text: &str) {
+    let (l, ch) = pos(text, "base, shake", 1);
+    let d = c.at("textDocument/definition", u, l, ch);
     assert_eq!(d["uri"], u);
-    let (dl, dc) = pos(&text, "skill base", 6);
+    let (dl, dc) = pos(text, "skill base", 6);
     assert_eq!(d["range"]["start"], json!({"line": dl, "character": dc}));
 
-    let (l, ch) = pos(&text, "relation(far_zone", 9);
-    let d = c.at("textDocument/definition", &u, l, ch);
-    let (dl, dc) = pos(&text, "gripper: Gripper, far_zone", 18);
+    let (l, ch) = pos(text, "relation(far_zone", 9);
+    let d = c.at("textDocument/definition", u, l, ch);
+    let (dl, dc) = pos(text, "gripper: Gripper, far_zone", 18);
     assert_eq!(
         d["range"]["start"],
         json!({"line": dl, "character": dc}),
         "`far_zone` in relation() goes to its parameter"
     );
+}
 
-    let labels = |v: Value| -> Vec<String> {
-        v.as_array()
-            .unwrap()
-            .iter()
-            .map(|i| i["label"].as_str().unwrap().to_string())
-            .collect()
-    };
-    let (l, ch) = pos(&text, "processor: Serial*", 11);
-    assert!(labels(c.at("textDocument/completion", &u, l, ch)).contains(&"Selector*".into()));
-    let (l, ch) = pos(&text, "ForceNorm] 10 N)  relation(approach", 0);
-    assert!(labels(c.at("textDocument/completion", &u, l, ch)).contains(&"ForceNorm".into()));
-    let (l, ch) = pos(&text, "k.z: 0 N/m) }", 0);
-    let items = c.at("textDocument/completion", &u, l, ch);
+/// The labels of a completion answer.
+fn labels(v: Value) -> Vec<String> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|i| i["label"].as_str().unwrap().to_string())
+        .collect()
+}
+
+/// Completion of a processor, a property, a ConfigMotion parameter, a child and a
+/// parameter's type (from the world).
+fn completions_on_the_piston_skill(c: &mut Client, u: &str, text: &str) {
+    let (l, ch) = pos(text, "processor: Serial*", 11);
+    assert!(labels(c.at("textDocument/completion", u, l, ch)).contains(&"Selector*".into()));
+    let (l, ch) = pos(text, "ForceNorm] 10 N)  relation(approach", 0);
+    assert!(labels(c.at("textDocument/completion", u, l, ch)).contains(&"ForceNorm".into()));
+    let (l, ch) = pos(text, "k.z: 0 N/m) }", 0);
+    let items = c.at("textDocument/completion", u, l, ch);
     let kappa = items
         .as_array()
         .unwrap()
@@ -224,16 +242,19 @@ fn hover_definition_completion_symbols_and_formatting_on_the_piston_skill() {
         kappa["detail"].as_str().unwrap().contains("N*m/rad"),
         "{kappa}"
     );
-    let (l, ch) = pos(&text, "children { base, shake", 11);
-    let names = labels(c.at("textDocument/completion", &u, l, ch));
+    let (l, ch) = pos(text, "children { base, shake", 11);
+    let names = labels(c.at("textDocument/completion", u, l, ch));
     assert!(names.contains(&"check_collision".into()) && names.contains(&"MotionCtrl".into()));
-    let (l, ch) = pos(&text, "params { target: Cylinder }", 17);
-    let names = labels(c.at("textDocument/completion", &u, l, ch));
+    let (l, ch) = pos(text, "params { target: Cylinder }", 17);
+    let names = labels(c.at("textDocument/completion", u, l, ch));
     assert!(
         names.contains(&"Cylinder".into()) && names.contains(&"Region".into()),
         "the world's types: {names:?}"
     );
+}
 
+/// The document's symbols: its skills in order.
+fn symbols_of_the_piston_skill(c: &mut Client, u: &str) {
     let s = c.request(
         "textDocument/documentSymbol",
         json!({"textDocument": {"uri": u}}),
@@ -257,7 +278,10 @@ fn hover_definition_completion_symbols_and_formatting_on_the_piston_skill() {
             "check_collision"
         ]
     );
+}
 
+/// Formatting a messed-up version of the file gives the canonical file back.
+fn formatting_restores_the_piston_skill(c: &mut Client, u: &str, text: &str) {
     let messy = text.replace(
         "    processor: Parallel\n    children { base",
         "processor:Parallel children{base",
