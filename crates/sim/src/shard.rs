@@ -138,11 +138,6 @@ pub fn merge(parts: &[(String, SweepResult)]) -> Result<SweepResult, MergeError>
             count: 0,
         });
     };
-    let info = |name: &String, r: &SweepResult| {
-        r.shard
-            .clone()
-            .ok_or_else(|| MergeError::NotAShard { part: name.clone() })
-    };
     let lead = info(first_name, first)?;
     let mut seen: Vec<Option<&String>> = vec![None; lead.count as usize];
     let mut bins: Vec<CellResult> = first
@@ -152,53 +147,17 @@ pub fn merge(parts: &[(String, SweepResult)]) -> Result<SweepResult, MergeError>
         .collect();
     for (name, r) in parts {
         let s = info(name, r)?;
+        let foreign = |field| MergeError::Foreign {
+            part: name.clone(),
+            field,
+        };
         if s.index >= s.count {
-            return Err(MergeError::Foreign {
-                part: name.clone(),
-                field: "shard index",
-            });
+            return Err(foreign("shard index"));
         }
-        let differs = [
-            ("shard count", s.count != lead.count),
-            (
-                "skill files",
-                s.file_hash != lead.file_hash || r.file != first.file,
-            ),
-            (
-                "world",
-                s.world_hash != lead.world_hash || r.world != first.world,
-            ),
-            ("varied keys", r.keys != first.keys),
-            ("seed", r.seed != first.seed),
-            ("trials per cell", r.trials != first.trials),
-            (
-                "bins",
-                r.cells.len() != first.cells.len()
-                    || r.cells
-                        .iter()
-                        .zip(&first.cells)
-                        .any(|(a, b)| a.bounds != b.bounds),
-            ),
-        ];
-        if let Some((field, _)) = differs.iter().find(|(_, d)| *d) {
-            return Err(MergeError::Foreign {
-                part: name.clone(),
-                field,
-            });
+        if let Some(field) = differing_field((&lead, first), (&s, r)) {
+            return Err(foreign(field));
         }
-        let of = Shard {
-            index: s.index,
-            count: s.count,
-        }
-        .len((r.cells.len() as u64).saturating_mul(r.trials as u64));
-        let done = Done::from_ranges(s.done.clone()).map_or(0, |d| d.len());
-        if done != of || (of > 0 && s.done != [[0, of]]) {
-            return Err(MergeError::Incomplete {
-                part: name.clone(),
-                done,
-                of,
-            });
-        }
+        check_complete(name, &s, r)?;
         match &mut seen[s.index as usize] {
             Some(prev) => {
                 return Err(MergeError::Repeated {
@@ -210,17 +169,7 @@ pub fn merge(parts: &[(String, SweepResult)]) -> Result<SweepResult, MergeError>
             slot => *slot = Some(name),
         }
         for (a, b) in bins.iter_mut().zip(&r.cells) {
-            a.trials += b.trials;
-            a.successes += b.successes;
-            a.timeouts += b.timeouts;
-            a.at_rest += b.at_rest;
-            for (n, c) in &b.contacts {
-                let e = a.contacts.entry(n.clone()).or_default();
-                e.trials += c.trials;
-                e.successes += c.successes;
-            }
-            a.failures.extend(b.failures.iter().cloned());
-            a.failures_omitted += b.failures_omitted;
+            add_counts(a, b);
         }
     }
     let missing: Vec<u64> = (0..lead.count)
@@ -245,6 +194,76 @@ pub fn merge(parts: &[(String, SweepResult)]) -> Result<SweepResult, MergeError>
         cells: bins,
         shard: None,
     })
+}
+
+/// The shard a partial result says it is, or why it is not one.
+fn info(name: &str, r: &SweepResult) -> Result<ShardInfo, MergeError> {
+    r.shard.clone().ok_or_else(|| MergeError::NotAShard {
+        part: name.to_owned(),
+    })
+}
+
+/// The first field in which a part's sweep differs from the first part's, if any.
+fn differing_field(
+    (lead, first): (&ShardInfo, &SweepResult),
+    (s, r): (&ShardInfo, &SweepResult),
+) -> Option<&'static str> {
+    let differs = [
+        ("shard count", s.count != lead.count),
+        (
+            "skill files",
+            s.file_hash != lead.file_hash || r.file != first.file,
+        ),
+        (
+            "world",
+            s.world_hash != lead.world_hash || r.world != first.world,
+        ),
+        ("varied keys", r.keys != first.keys),
+        ("seed", r.seed != first.seed),
+        ("trials per cell", r.trials != first.trials),
+        (
+            "bins",
+            r.cells.len() != first.cells.len()
+                || r.cells
+                    .iter()
+                    .zip(&first.cells)
+                    .any(|(a, b)| a.bounds != b.bounds),
+        ),
+    ];
+    differs.into_iter().find(|(_, d)| *d).map(|(field, _)| field)
+}
+
+/// Refuses a shard that did not finish every trial it owns.
+fn check_complete(name: &str, s: &ShardInfo, r: &SweepResult) -> Result<(), MergeError> {
+    let of = Shard {
+        index: s.index,
+        count: s.count,
+    }
+    .len((r.cells.len() as u64).saturating_mul(r.trials as u64));
+    let done = Done::from_ranges(s.done.clone()).map_or(0, |d| d.len());
+    if done != of || (of > 0 && s.done != [[0, of]]) {
+        return Err(MergeError::Incomplete {
+            part: name.to_owned(),
+            done,
+            of,
+        });
+    }
+    Ok(())
+}
+
+/// Adds one shard's counts of a cell to the whole sweep's.
+fn add_counts(a: &mut CellResult, b: &CellResult) {
+    a.trials += b.trials;
+    a.successes += b.successes;
+    a.timeouts += b.timeouts;
+    a.at_rest += b.at_rest;
+    for (n, c) in &b.contacts {
+        let e = a.contacts.entry(n.clone()).or_default();
+        e.trials += c.trials;
+        e.successes += c.successes;
+    }
+    a.failures.extend(b.failures.iter().cloned());
+    a.failures_omitted += b.failures_omitted;
 }
 
 /// The `ShardInfo` a shard's partial result carries.
