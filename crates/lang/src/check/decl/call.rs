@@ -3,6 +3,7 @@
 use super::*;
 
 impl Resolver<'_, '_> {
+    /// A child: the call of a built-in, or of a skill with its parameters bound.
     pub(super) fn child(&mut self, call: &ast::Call, params: &[Param]) -> Option<Child> {
         let name = call.name.text.as_str();
         if BUILTINS.contains(&name) {
@@ -141,6 +142,7 @@ impl Resolver<'_, '_> {
         Some(Operand::Literal(lit))
     }
 
+    /// A built-in's call: ConfigMotion, MotionCtrl (without arguments) or Wait.
     pub(super) fn builtin_call(&mut self, call: &ast::Call, params: &[Param]) -> Option<Builtin> {
         let kind = match call.name.text.as_str() {
             "ConfigMotion" => BuiltinKind::ConfigMotion(self.config_motion(call, params)),
@@ -175,6 +177,7 @@ impl Resolver<'_, '_> {
         })
     }
 
+    /// `Wait(duration)`: one time, literal or parameter, not negative.
     pub(super) fn wait(&mut self, call: &ast::Call, params: &[Param]) -> Option<Operand> {
         let [arg] = call.args.as_slice() else {
             self.err(

@@ -54,6 +54,7 @@ struct Cond<'c> {
 }
 
 impl Resolver<'_, '_> {
+    /// A pre- or post-condition, checked against its form and this skill's parameters.
     pub(super) fn condition(&mut self, c: &ast::Condition, params: &[Param]) -> Option<Condition> {
         let which = self.condition_name(&c.name)?;
         let cond = Cond {

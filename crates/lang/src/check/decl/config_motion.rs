@@ -3,6 +3,7 @@
 use super::*;
 
 impl Resolver<'_, '_> {
+    /// A ConfigMotion's settings; each broken one is reported and left out.
     pub(super) fn config_motion(&mut self, call: &ast::Call, params: &[Param]) -> Vec<Setting> {
         let mut out: Vec<Setting> = Vec::new();
         for arg in &call.args {

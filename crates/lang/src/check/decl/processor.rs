@@ -3,6 +3,7 @@
 use super::*;
 
 impl Resolver<'_, '_> {
+    /// The processor `p` names, its arguments checked; `None` once reported.
     pub(super) fn processor(&mut self, p: &ast::ProcExpr) -> Option<Processor> {
         let simple = |proc: Processor, this: &mut Self| this.simple_processor(p, proc);
         match p.name.text.as_str() {
