@@ -5,83 +5,102 @@ use super::*;
 impl Validator<'_> {
     /// The `robot:` section: the motion generator's limits and rates, defaults for what is left out.
     pub(super) fn robot(&mut self, r: &RobotDef) -> Robot {
-        let defaults = Robot::default();
-        let mut robot = Robot {
-            mass: self.positive(&r.mass, Dim::MASS, "robot.mass", defaults.mass),
-            inertia: self.positive(
-                &r.inertia,
-                Dim([2, 1, 0, 0]),
-                "robot.inertia",
-                defaults.inertia,
-            ),
-            v_max: self.positive(&r.v_max, Dim::VELOCITY, "robot.v_max", defaults.v_max),
-            a_max: self.positive(&r.a_max, Dim::ACCELERATION, "robot.a_max", defaults.a_max),
-            omega_max: self.positive(
-                &r.omega_max,
-                Dim::ANGULAR_VELOCITY,
-                "robot.omega_max",
-                defaults.omega_max,
-            ),
-            alpha_max: self.positive(
-                &r.alpha_max,
-                Dim::ANGULAR_ACCELERATION,
-                "robot.alpha_max",
-                defaults.alpha_max,
-            ),
-            stiffness: self.vec3(
-                &r.stiffness,
-                Dim::STIFFNESS,
-                "robot.stiffness",
-                defaults.stiffness,
-            ),
-            angular_stiffness: self.vec3(
-                &r.angular_stiffness,
-                Dim::ANGULAR_STIFFNESS,
-                "robot.angular_stiffness",
-                defaults.angular_stiffness,
-            ),
-            tick_rate: self.positive(
-                &r.tick_rate,
-                Dim::FREQUENCY,
-                "robot.tick_rate",
-                defaults.tick_rate,
-            ),
-            controller_rate: self.positive(
-                &r.controller_rate,
-                Dim::FREQUENCY,
-                "robot.controller_rate",
-                defaults.controller_rate,
-            ),
-            settle_speed: self.positive(
-                &r.settle_speed,
-                Dim::VELOCITY,
-                "robot.settle_speed",
-                defaults.settle_speed,
-            ),
-            settle_time: match &r.settle_time {
-                Some(n) => {
-                    let t = self.num(n, Dim::TIME, "robot.settle_time");
-                    if t < 0.0 {
-                        self.err(
-                            &n.referenced,
-                            Code::NotPositive,
-                            format!("robot.settle_time must not be negative, not {t}"),
-                            "0 s settles at the first slow tick",
-                        );
-                    }
-                    t
-                }
-                None => defaults.settle_time,
-            },
-            max_time: self.positive(&r.max_time, Dim::TIME, "robot.max_time", defaults.max_time),
-            tolerance: self.positive(
-                &r.tolerance,
-                Dim::LENGTH,
-                "robot.tolerance",
-                defaults.tolerance,
-            ),
-            constants: self.constant_rule(r.constants.as_ref()),
-        };
+        let mut robot = Robot::default();
+        self.motion_settings(r, &mut robot);
+        self.run_settings(r, &mut robot);
+        robot.constants = self.constant_rule(r.constants.as_ref());
+        self.stiffness_not_negative(r, &robot);
+        let ratio = self.steps_per_tick(r, &robot);
+        robot.controller_rate = robot.tick_rate * ratio.round().max(1.0);
+        robot
+    }
+
+    /// What the motion generator reads: mass, inertia, limits and stiffnesses
+    /// (`robot` holds the defaults and takes what the file gives).
+    fn motion_settings(&mut self, r: &RobotDef, robot: &mut Robot) {
+        robot.mass = self.positive(&r.mass, Dim::MASS, "robot.mass", robot.mass);
+        robot.inertia = self.positive(
+            &r.inertia,
+            Dim([2, 1, 0, 0]),
+            "robot.inertia",
+            robot.inertia,
+        );
+        robot.v_max = self.positive(&r.v_max, Dim::VELOCITY, "robot.v_max", robot.v_max);
+        robot.a_max = self.positive(&r.a_max, Dim::ACCELERATION, "robot.a_max", robot.a_max);
+        robot.omega_max = self.positive(
+            &r.omega_max,
+            Dim::ANGULAR_VELOCITY,
+            "robot.omega_max",
+            robot.omega_max,
+        );
+        robot.alpha_max = self.positive(
+            &r.alpha_max,
+            Dim::ANGULAR_ACCELERATION,
+            "robot.alpha_max",
+            robot.alpha_max,
+        );
+        robot.stiffness = self.vec3(
+            &r.stiffness,
+            Dim::STIFFNESS,
+            "robot.stiffness",
+            robot.stiffness,
+        );
+        robot.angular_stiffness = self.vec3(
+            &r.angular_stiffness,
+            Dim::ANGULAR_STIFFNESS,
+            "robot.angular_stiffness",
+            robot.angular_stiffness,
+        );
+    }
+
+    /// How a run goes: the tick and controller rates, when it has settled or
+    /// timed out, the Allen tolerance (`robot` holds the defaults).
+    fn run_settings(&mut self, r: &RobotDef, robot: &mut Robot) {
+        robot.tick_rate = self.positive(
+            &r.tick_rate,
+            Dim::FREQUENCY,
+            "robot.tick_rate",
+            robot.tick_rate,
+        );
+        robot.controller_rate = self.positive(
+            &r.controller_rate,
+            Dim::FREQUENCY,
+            "robot.controller_rate",
+            robot.controller_rate,
+        );
+        robot.settle_speed = self.positive(
+            &r.settle_speed,
+            Dim::VELOCITY,
+            "robot.settle_speed",
+            robot.settle_speed,
+        );
+        robot.settle_time = self.settle_time(r.settle_time.as_ref(), robot.settle_time);
+        robot.max_time = self.positive(&r.max_time, Dim::TIME, "robot.max_time", robot.max_time);
+        robot.tolerance = self.positive(
+            &r.tolerance,
+            Dim::LENGTH,
+            "robot.tolerance",
+            robot.tolerance,
+        );
+    }
+
+    /// `robot.settle_time`: 0 or more seconds (0 settles at the first slow tick).
+    fn settle_time(&mut self, n: Option<&Num>, default: f64) -> f64 {
+        let Some(n) = n else { return default };
+        let t = self.num(n, Dim::TIME, "robot.settle_time");
+        if t < 0.0 {
+            self.err(
+                &n.referenced,
+                Code::NotPositive,
+                format!("robot.settle_time must not be negative, not {t}"),
+                "0 s settles at the first slow tick",
+            );
+        }
+        t
+    }
+
+    /// Stiffness is at least 0 on every axis, linear and angular.
+    fn stiffness_not_negative(&mut self, r: &RobotDef, robot: &Robot) {
         for (k, what, loc) in [
             (
                 robot.stiffness,
@@ -103,6 +122,11 @@ impl Validator<'_> {
                 );
             }
         }
+    }
+
+    /// The controller's steps per tick: a whole number, checked only on an
+    /// otherwise valid file.
+    fn steps_per_tick(&mut self, r: &RobotDef, robot: &Robot) -> f64 {
         let ratio = robot.controller_rate / robot.tick_rate;
         if self.diags.is_empty() && (ratio < 1.0 || (ratio - ratio.round()).abs() > 1e-9) {
             let loc = r
@@ -120,8 +144,7 @@ impl Validator<'_> {
                 "e.g. a 1000 Hz controller under a 20 Hz tree",
             );
         }
-        robot.controller_rate = robot.tick_rate * ratio.round().max(1.0);
-        robot
+        ratio
     }
 
     /// `robot.constants`: `override` (the default) or `sum`.

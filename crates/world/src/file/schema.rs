@@ -10,15 +10,6 @@ pub(super) enum RawNum {
     Text(String),
 }
 
-impl RawNum {
-    pub(super) fn as_text(&self) -> Option<&str> {
-        match self {
-            RawNum::Text(t) => Some(t),
-            RawNum::Num(_) => None,
-        }
-    }
-}
-
 pub(super) type Num = Spanned<RawNum>;
 pub(super) type Vec3 = Spanned<Vec<RawNum>>;
 
