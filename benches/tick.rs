@@ -9,7 +9,7 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Instant;
 
-use ebt_exec::{Executor, TickInput};
+use ebt_exec::{Executor, NodeId, TickInput};
 use ebt_motion::{Config, EeState};
 use ebt_world::{State, World};
 use nalgebra::{Isometry3, UnitQuaternion, Vector3};
@@ -91,10 +91,9 @@ fn load(skills: &str, skill: Option<&str>) -> (Executor, World) {
     (ex, world)
 }
 
-fn node(ex: &Executor, path: &str) -> usize {
-    ex.nodes
-        .iter()
-        .position(|n| n.path == path)
+fn node(ex: &Executor, path: &str) -> NodeId {
+    ex.tree()
+        .find(path)
         .unwrap_or_else(|| panic!("no node {path}"))
 }
 
@@ -119,103 +118,135 @@ impl Signal {
     }
 }
 
+/// A tree ticked at 20 Hz under the synthetic signal, physics excluded: the scene
+/// it senses, the configuration merged each tick.
+struct Bench<'w> {
+    world: &'w World,
+    state: State,
+    base: Config,
+    cfg: Config,
+    ee: EeState,
+    signal: Signal,
+}
+
+impl<'w> Bench<'w> {
+    fn new(world: &'w World) -> Bench<'w> {
+        let mut state = State::new(world);
+        windows(world, &mut state);
+        let base = Config::defaults(
+            &world.robot.impedance(),
+            Vector3::zeros(),
+            UnitQuaternion::identity(),
+        );
+        // The end effector never settles: MotionCtrl runs on every tick, as in the peers' runs.
+        let ee = EeState {
+            x: Vector3::zeros(),
+            v: Vector3::new(0.0, 0.0, 1.0),
+            q: UnitQuaternion::identity(),
+            w: Vector3::zeros(),
+        };
+        Bench {
+            world,
+            state,
+            cfg: base.clone(),
+            base,
+            ee,
+            signal: Signal { err: 0.01 },
+        }
+    }
+
+    /// Tick `t`: the signal moves the gripper and sets the force, then `ex` ticks and merges.
+    fn tick(&mut self, ex: &mut Executor, t: u64) {
+        let (p, f) = self.signal.at(t);
+        self.state
+            .move_ee(self.world, Isometry3::translation(p.x, p.y, p.z));
+        self.state.force = Vector3::new(0.0, 0.0, f);
+        let ctx = TickInput {
+            world: self.world,
+            state: &self.state,
+            ee: &self.ee,
+            t: t as f64 * 0.05,
+            tick_period: 0.05,
+            settle_speed: 0.001,
+            settle_time: 0.0,
+        };
+        ex.tick(&ctx);
+        ex.merge(&self.base, &ctx, &mut self.cfg);
+    }
+}
+
+/// The Fig. 6 actions, by path, with how often the peers tick each in 1,000,000 ticks.
+const FIG6_ACTIONS: [(&str, &str, u64); 7] = [
+    (
+        "done",
+        "insert_piston/behaviours/base/done/ConfigMotion",
+        24_000,
+    ),
+    (
+        "push",
+        "insert_piston/behaviours/base/push/ConfigMotion",
+        972_000,
+    ),
+    (
+        "align",
+        "insert_piston/behaviours/base/align/ConfigMotion",
+        4_000,
+    ),
+    (
+        "shake",
+        "insert_piston/behaviours/shake/ConfigMotion",
+        13_340,
+    ),
+    (
+        "retreat",
+        "insert_piston/behaviours/check_collision/ConfigMotion",
+        2_334,
+    ),
+    (
+        "wait",
+        "insert_piston/behaviours/check_collision/Wait",
+        116_700,
+    ),
+    ("motion", "insert_piston/MotionCtrl", 1_000_000),
+];
+
 fn fig6() {
     // The shipped tree, with the signal's 50-tick hold: Wait(2.45 s) is ticked 50 times at 20 Hz.
     let src = std::fs::read_to_string("skills/insert.skill")
         .expect("run from the project root")
         .replace("Wait(5 s)", "Wait(2.45 s)");
     let (mut ex, world) = load(&src, None);
-    let actions = [
-        (
-            "done",
-            "insert_piston/behaviours/base/done/ConfigMotion",
-            24_000u64,
-        ),
-        (
-            "push",
-            "insert_piston/behaviours/base/push/ConfigMotion",
-            972_000,
-        ),
-        (
-            "align",
-            "insert_piston/behaviours/base/align/ConfigMotion",
-            4_000,
-        ),
-        (
-            "shake",
-            "insert_piston/behaviours/shake/ConfigMotion",
-            13_340,
-        ),
-        (
-            "retreat",
-            "insert_piston/behaviours/check_collision/ConfigMotion",
-            2_334,
-        ),
-        (
-            "wait",
-            "insert_piston/behaviours/check_collision/Wait",
-            116_700,
-        ),
-        ("motion", "insert_piston/MotionCtrl", 1_000_000),
-    ];
-    let ids: Vec<usize> = actions.iter().map(|(_, p, _)| node(&ex, p)).collect();
+    let ids: Vec<NodeId> = FIG6_ACTIONS.iter().map(|(_, p, _)| node(&ex, p)).collect();
     let align = ids[2];
-    let mut state = State::new(&world);
-    windows(&world, &mut state);
-    let base = Config::defaults(
-        &world.robot.impedance(),
-        Vector3::zeros(),
-        UnitQuaternion::identity(),
-    );
-    let mut cfg = base.clone();
-    // The end effector never settles: MotionCtrl runs on every tick, as in the peers' runs.
-    let ee = EeState {
-        x: Vector3::zeros(),
-        v: Vector3::new(0.0, 0.0, 1.0),
-        q: UnitQuaternion::identity(),
-        w: Vector3::zeros(),
-    };
-    let mut signal = Signal { err: 0.01 };
-    let mut run = |ex: &mut Executor, state: &mut State, cfg: &mut Config, from: u64, to: u64| {
+    let mut bench = Bench::new(&world);
+    // Each tick that aligns halves the misalignment, as the peers' signal does.
+    let mut run = |ex: &mut Executor, from: u64, to: u64| {
         for t in from..to {
-            let (p, f) = signal.at(t);
-            state.move_ee(&world, Isometry3::translation(p.x, p.y, p.z));
-            state.force = Vector3::new(0.0, 0.0, f);
-            let before = ex.counts[align];
-            let ctx = TickInput {
-                world: &world,
-                state,
-                ee: &ee,
-                t: t as f64 * 0.05,
-                tick_period: 0.05,
-                settle_speed: 0.001,
-                settle_time: 0.0,
-            };
-            ex.tick(&ctx);
-            ex.merge(&base, &ctx, cfg);
-            if ex.counts[align] > before {
-                signal.err /= 2.0;
+            let before = ex.memory().times_ticked(align);
+            bench.tick(ex, t);
+            if ex.memory().times_ticked(align) > before {
+                bench.signal.err /= 2.0;
             }
         }
     };
-    run(&mut ex, &mut state, &mut cfg, 0, 30_000);
-    let start_counts: Vec<u64> = ids.iter().map(|&i| ex.counts[i]).collect();
+    run(&mut ex, 0, 30_000);
+    let start_counts: Vec<u64> = ids.iter().map(|&i| ex.memory().times_ticked(i)).collect();
     let allocs = ALLOCATIONS.load(Ordering::Relaxed);
     let clock = Instant::now();
-    run(&mut ex, &mut state, &mut cfg, 30_000, 1_030_000);
+    run(&mut ex, 30_000, 1_030_000);
     let elapsed = clock.elapsed();
     let allocs = ALLOCATIONS.load(Ordering::Relaxed) - allocs;
     let mut same = true;
     let mut line = String::new();
-    for (k, (name, _, want)) in actions.iter().enumerate() {
-        let got = ex.counts[ids[k]] - start_counts[k];
+    for (k, (name, _, want)) in FIG6_ACTIONS.iter().enumerate() {
+        let got = ex.memory().times_ticked(ids[k]) - start_counts[k];
         same &= got == *want;
         line.push_str(&format!(" {name} {got}"));
     }
     println!(
         "fig6: {:.1} ns/tick over 1,000,000 ticks ({} nodes); heap allocations while ticking: {allocs}",
         elapsed.as_nanos() as f64 / 1e6,
-        ex.nodes.len()
+        ex.tree().len()
     );
     println!(
         "fig6 counts:{line} ({})",
@@ -246,38 +277,11 @@ fn sized(branches: usize) {
         ));
     }
     let (mut ex, world) = load(&src, Some("root"));
-    let mut state = State::new(&world);
-    windows(&world, &mut state);
-    let base = Config::defaults(
-        &world.robot.impedance(),
-        Vector3::zeros(),
-        UnitQuaternion::identity(),
-    );
-    let mut cfg = base.clone();
-    let ee = EeState {
-        x: Vector3::zeros(),
-        v: Vector3::new(0.0, 0.0, 1.0),
-        q: UnitQuaternion::identity(),
-        w: Vector3::zeros(),
-    };
-    let ticks = (2_000_000 / ex.nodes.len()).max(200) as u64;
-    let mut signal = Signal { err: 0.01 };
+    let mut bench = Bench::new(&world);
+    let ticks = (2_000_000 / ex.tree().len()).max(200) as u64;
     let mut go = |ex: &mut Executor, n: u64| {
         for t in 0..n {
-            let (p, f) = signal.at(t);
-            state.move_ee(&world, Isometry3::translation(p.x, p.y, p.z));
-            state.force = Vector3::new(0.0, 0.0, f);
-            let ctx = TickInput {
-                world: &world,
-                state: &state,
-                ee: &ee,
-                t: t as f64 * 0.05,
-                tick_period: 0.05,
-                settle_speed: 0.001,
-                settle_time: 0.0,
-            };
-            ex.tick(&ctx);
-            ex.merge(&base, &ctx, &mut cfg);
+            bench.tick(ex, t);
         }
     };
     go(&mut ex, ticks / 10);
@@ -286,9 +290,9 @@ fn sized(branches: usize) {
     let ns = clock.elapsed().as_nanos() as f64 / ticks as f64;
     println!(
         "size {:>6} nodes: {:>10.1} ns/tick, {:.2} ns/node",
-        ex.nodes.len(),
+        ex.tree().len(),
         ns,
-        ns / ex.nodes.len() as f64
+        ns / ex.tree().len() as f64
     );
 }
 

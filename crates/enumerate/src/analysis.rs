@@ -2,7 +2,7 @@
 
 use crate::prune::{Pruned, contradictions};
 use crate::zdd::{EMPTY, Id, UNIT, Zdd};
-use ebt_exec::{Executor, Guard, NodeKind, Test};
+use ebt_exec::{Executor, Guard, NodeId, NodeKind, Test, Tree};
 use ebt_lang::Processor;
 use ebt_world::World;
 
@@ -40,7 +40,7 @@ fn never_holds(conds: &[Guard]) -> bool {
 
 /// Builds the families bottom-up (children come after parents in preorder).
 pub fn analyse(ex: &Executor, world: Option<&World>) -> Analysis {
-    let n = ex.nodes.len();
+    let tree = ex.tree();
     let mut z = Zdd::new();
     let mut fam = vec![
         Family {
@@ -48,50 +48,20 @@ pub fn analyse(ex: &Executor, world: Option<&World>) -> Analysis {
             fail: EMPTY,
             skip: false
         };
-        n
+        tree.len()
     ];
-    for i in (0..n).rev() {
-        let node = &ex.nodes[i];
-        let kids: Vec<Family> = ex
-            .children(i as u32)
-            .iter()
-            .map(|&c| fam[c as usize])
-            .collect();
-        let body = match &node.kind {
-            NodeKind::Config(_) => Family {
-                ok: z.single(i as u32),
-                fail: EMPTY,
-                skip: false,
-            },
-            NodeKind::Wait(_) | NodeKind::MotionCtrl => Family {
-                ok: UNIT,
-                fail: EMPTY,
-                skip: false,
-            },
-            NodeKind::Compound(p) => processor(&mut z, &ex.procs[*p as usize], &kids),
-        };
-        let mut f = body;
-        if may_fail(&node.post) {
-            f.fail = z.union(f.fail, f.ok);
-        }
-        if never_holds(&node.pre) {
-            f = Family {
-                ok: EMPTY,
-                fail: EMPTY,
-                skip: true,
-            };
-        } else if may_fail(&node.pre) {
-            f.skip = true;
-        }
-        fam[i] = f;
+    for n in tree.ids().rev() {
+        fam[n.index()] = family(&mut z, tree, n, &fam);
     }
-    let root = fam[0];
+    let root = fam[NodeId::ROOT.index()];
     let mut all = z.union(root.ok, root.fail);
     if root.skip {
         all = z.union(all, UNIT);
     }
-    let leaves: Vec<u32> = (0..n as u32)
-        .filter(|&i| matches!(ex.nodes[i as usize].kind, NodeKind::Config(_)))
+    let leaves: Vec<NodeId> = tree
+        .iter()
+        .filter(|(_, node)| matches!(node.kind, NodeKind::Config(_)))
+        .map(|(n, _)| n)
         .collect();
     let pruned = contradictions(ex, world, &leaves);
     for p in &pruned {
@@ -102,6 +72,40 @@ pub fn analyse(ex: &Executor, world: Option<&World>) -> Analysis {
         all,
         pruned,
     }
+}
+
+/// The family of node `n` from its children's (in `fam`, filled for every later
+/// node): what its kind or processor allows, then what its guards add.
+fn family(z: &mut Zdd, tree: &Tree, n: NodeId, fam: &[Family]) -> Family {
+    let node = tree.node(n);
+    let kids: Vec<Family> = tree.children(n).iter().map(|&c| fam[c.index()]).collect();
+    let mut f = match &node.kind {
+        NodeKind::Config(_) => Family {
+            ok: z.single(n),
+            fail: EMPTY,
+            skip: false,
+        },
+        NodeKind::Wait(_) | NodeKind::MotionCtrl => Family {
+            ok: UNIT,
+            fail: EMPTY,
+            skip: false,
+        },
+        NodeKind::Compound(p) => processor(z, tree.processor(*p), &kids),
+    };
+    // A post-condition that may be false turns any success into a failure.
+    if may_fail(&node.post) {
+        f.fail = z.union(f.fail, f.ok);
+    }
+    if never_holds(&node.pre) {
+        f = Family {
+            ok: EMPTY,
+            fail: EMPTY,
+            skip: true,
+        };
+    } else if may_fail(&node.pre) {
+        f.skip = true;
+    }
+    f
 }
 
 /// `Serial` and `Selector` count skipped as failed.
@@ -119,80 +123,11 @@ fn fail_or_skip(z: &mut Zdd, f: Family) -> Id {
 /// in the tree, where a left-to-right fold would be quadratic.
 fn processor(z: &mut Zdd, p: &Processor, kids: &[Family]) -> Family {
     match p {
-        Processor::Serial { .. } => {
-            // ok: children 1..j all ticked without failing, for some j;
-            // fail: children 1..j-1 succeeded (or are held) and child j failed.
-            let (mut ok, mut fail) = (EMPTY, EMPTY);
-            for k in kids.iter().rev() {
-                let rest = z.union(UNIT, ok);
-                ok = z.join(k.ok, rest);
-                let f = fail_or_skip(z, *k);
-                let on = z.join(k.ok, fail);
-                fail = z.union(f, on);
-            }
-            if kids.is_empty() {
-                ok = UNIT;
-            }
-            Family {
-                ok,
-                fail,
-                skip: false,
-            }
-        }
-        Processor::Selector { .. } => {
-            // ok: children 1..j-1 failed and child j did not; fail: all failed.
-            let (mut ok, mut fail) = (EMPTY, UNIT);
-            for k in kids.iter().rev() {
-                let f = fail_or_skip(z, *k);
-                let on = z.join(f, ok);
-                ok = z.union(k.ok, on);
-                fail = z.join(f, fail);
-            }
-            Family {
-                ok,
-                fail,
-                skip: false,
-            }
-        }
-        Processor::Parallel | Processor::ParallelFf => {
-            // ok: every child ran (or, for the cooperative parallel, was skipped);
-            // fail: children 1..j-1 went on and child j failed, so later ones were not ticked.
-            let coop = matches!(p, Processor::Parallel);
-            let (mut ok, mut fail) = (UNIT, EMPTY);
-            let mut all_skip = coop;
-            for k in kids.iter().rev() {
-                let fails = if coop { k.fail } else { fail_or_skip(z, *k) };
-                let goes = if coop && k.skip {
-                    z.union(k.ok, UNIT)
-                } else {
-                    k.ok
-                };
-                let on = z.join(goes, fail);
-                fail = z.union(fails, on);
-                ok = z.join(goes, ok);
-                all_skip &= k.skip;
-            }
-            Family {
-                ok,
-                fail,
-                skip: all_skip && !kids.is_empty(),
-            }
-        }
-        Processor::ParallelFs => {
-            // Children 1..j ticked, for some j, each ending any way.
-            let mut any = EMPTY;
-            for k in kids.iter().rev() {
-                let f = fail_or_skip(z, *k);
-                let either = z.union(k.ok, f);
-                let rest = z.union(UNIT, any);
-                any = z.join(either, rest);
-            }
-            Family {
-                ok: any,
-                fail: any,
-                skip: false,
-            }
-        }
+        Processor::Serial { .. } => serial(z, kids),
+        Processor::Selector { .. } => selector(z, kids),
+        Processor::Parallel => parallel(z, kids, true),
+        Processor::ParallelFf => parallel(z, kids, false),
+        Processor::ParallelFs => parallel_fs(z, kids),
         Processor::NoFail(inner) => {
             let f = processor(z, inner, kids);
             Family {
@@ -218,6 +153,84 @@ fn processor(z: &mut Zdd, p: &Processor, kids: &[Family]) -> Family {
                 skip: f.skip,
             }
         }
+    }
+}
+
+/// `Serial`: ok when children 1..j all ticked without failing, for some j; fail
+/// when children 1..j-1 succeeded (or are held) and child j failed.
+fn serial(z: &mut Zdd, kids: &[Family]) -> Family {
+    let (mut ok, mut fail) = (EMPTY, EMPTY);
+    for k in kids.iter().rev() {
+        let rest = z.union(UNIT, ok);
+        ok = z.join(k.ok, rest);
+        let f = fail_or_skip(z, *k);
+        let on = z.join(k.ok, fail);
+        fail = z.union(f, on);
+    }
+    if kids.is_empty() {
+        ok = UNIT;
+    }
+    Family {
+        ok,
+        fail,
+        skip: false,
+    }
+}
+
+/// `Selector`: ok when children 1..j-1 failed and child j did not; fail when all failed.
+fn selector(z: &mut Zdd, kids: &[Family]) -> Family {
+    let (mut ok, mut fail) = (EMPTY, UNIT);
+    for k in kids.iter().rev() {
+        let f = fail_or_skip(z, *k);
+        let on = z.join(f, ok);
+        ok = z.union(k.ok, on);
+        fail = z.join(f, fail);
+    }
+    Family {
+        ok,
+        fail,
+        skip: false,
+    }
+}
+
+/// `Parallel` (`coop`) and `ParallelFf`: ok when every child ran (or, for the
+/// cooperative parallel, was skipped); fail when children 1..j-1 went on and
+/// child j failed, so later ones were not ticked.
+fn parallel(z: &mut Zdd, kids: &[Family], coop: bool) -> Family {
+    let (mut ok, mut fail) = (UNIT, EMPTY);
+    let mut all_skip = coop;
+    for k in kids.iter().rev() {
+        let fails = if coop { k.fail } else { fail_or_skip(z, *k) };
+        let goes = if coop && k.skip {
+            z.union(k.ok, UNIT)
+        } else {
+            k.ok
+        };
+        let on = z.join(goes, fail);
+        fail = z.union(fails, on);
+        ok = z.join(goes, ok);
+        all_skip &= k.skip;
+    }
+    Family {
+        ok,
+        fail,
+        skip: all_skip && !kids.is_empty(),
+    }
+}
+
+/// `ParallelFs`: children 1..j ticked, for some j, each ending any way.
+fn parallel_fs(z: &mut Zdd, kids: &[Family]) -> Family {
+    let mut any = EMPTY;
+    for k in kids.iter().rev() {
+        let f = fail_or_skip(z, *k);
+        let either = z.union(k.ok, f);
+        let rest = z.union(UNIT, any);
+        any = z.join(either, rest);
+    }
+    Family {
+        ok: any,
+        fail: any,
+        skip: false,
     }
 }
 

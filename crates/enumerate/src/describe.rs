@@ -2,7 +2,8 @@
 
 use std::collections::HashMap;
 
-use ebt_exec::{Executor, NodeKind};
+use ebt_exec::{Executor, NodeId, NodeKind};
+use ebt_motion::{Config, EeState};
 use ebt_world::World;
 use serde::Serialize;
 
@@ -87,15 +88,31 @@ pub struct Overlap {
     pub rule: &'static str,
 }
 
-/// Describes the set `members` (node indices in tick order).
+/// Describes the set `members` (node ids in tick order).
 pub fn describe(
-    ex: &mut Executor,
+    ex: &Executor,
     world: &World,
-    deltas: &HashMap<u32, safety::Delta>,
-    members: &[u32],
+    deltas: &HashMap<NodeId, safety::Delta>,
+    members: &[NodeId],
 ) -> Combination {
-    use ebt_lang::params;
-    use ebt_motion::{Config, EeState};
+    let robot = world.robot.impedance();
+    let cfg = merged(ex, world, members);
+    let (b, f_max) = cfg.damping(&robot);
+    let violations = safety::check(&safety::merge(members, deltas), &world.robot);
+    Combination {
+        active: members
+            .iter()
+            .map(|&m| ex.tree().path(m).to_string())
+            .collect(),
+        config: MergedConfig::of(&cfg, b, f_max),
+        overlaps: overlaps(ex, members),
+        violations,
+    }
+}
+
+/// The configuration the motion generator would run with `members` in force, from
+/// the world's defaults at the end effector's start, in the first tick.
+fn merged(ex: &Executor, world: &World, members: &[NodeId]) -> Config {
     let state = ebt_world::State::new(world);
     let start = world
         .ee
@@ -118,71 +135,54 @@ pub fn describe(
     };
     let base = Config::defaults(&world.robot.impedance(), ee.x, ee.q);
     let mut cfg = base.clone();
-    ex.active.clear();
-    ex.active.extend_from_slice(members);
-    ex.merge(&base, &ctx, &mut cfg);
-    let (b, f_max) = cfg.damping(&world.robot.impedance());
-    let v3 = |v: &nalgebra::Vector3<f64>| [v.x, v.y, v.z];
-    let terms = |osc: &[ebt_motion::Oscillation]| {
-        osc.iter()
-            .map(|o| OscillationReport {
-                axis: ["x", "y", "z"][o.axis],
-                amplitude: o.amplitude,
-                frequency: o.frequency,
-                phase: o.phase,
-            })
-            .collect()
-    };
-    let config = MergedConfig {
-        x_g: v3(&cfg.x_g),
-        x_off: v3(&cfg.x_off),
-        k: v3(&cfg.k),
-        kappa: v3(&cfg.kappa),
-        f_w: v3(&cfg.f_w),
-        c_f: v3(&cfg.c_f),
-        c_t: v3(&cfg.c_t),
-        force_oscillations: terms(&cfg.force_osc),
-        torque_oscillations: terms(&cfg.torque_osc),
-        v_max: cfg.v_max,
-        a_max: cfg.a_max,
-        omega_max: cfg.omega_max,
-        alpha_max: cfg.alpha_max,
-        b,
-        f_max,
-        stop: cfg.stop,
-    };
-    // Who sets what: a parameter set by two members is an overlap.
-    let mut setters: Vec<(String, Vec<String>)> = Vec::new();
-    for &m in members {
-        let NodeKind::Config(settings) = &ex.nodes[m as usize].kind else {
-            continue;
+    ex.merge_of(members, &base, &ctx, &mut cfg);
+    cfg
+}
+
+impl MergedConfig {
+    /// A merged configuration as tools read it, with its derived damping `b` and force limit.
+    fn of(cfg: &Config, b: f64, f_max: f64) -> MergedConfig {
+        let v3 = |v: &nalgebra::Vector3<f64>| [v.x, v.y, v.z];
+        let terms = |osc: &[ebt_motion::Oscillation]| {
+            osc.iter()
+                .map(|o| OscillationReport {
+                    axis: ["x", "y", "z"][o.axis],
+                    amplitude: o.amplitude,
+                    frequency: o.frequency,
+                    phase: o.phase,
+                })
+                .collect()
         };
-        for s in settings {
-            let name = params::info(s.param).name;
-            let axes: Vec<String> = match s.axis {
-                Some(a) => vec![format!("{name}.{}", ["x", "y", "z"][a as usize])],
-                None if params::info(s.param).shape == params::ParamShape::PerAxis => {
-                    ["x", "y", "z"]
-                        .iter()
-                        .map(|a| format!("{name}.{a}"))
-                        .collect()
-                }
-                None => vec![name.to_string()],
-            };
-            for a in axes {
-                match setters.iter_mut().find(|(n, _)| *n == a) {
-                    Some((_, who)) => who.push(ex.nodes[m as usize].path.clone()),
-                    None => setters.push((a, vec![ex.nodes[m as usize].path.clone()])),
-                }
-            }
+        MergedConfig {
+            x_g: v3(&cfg.x_g),
+            x_off: v3(&cfg.x_off),
+            k: v3(&cfg.k),
+            kappa: v3(&cfg.kappa),
+            f_w: v3(&cfg.f_w),
+            c_f: v3(&cfg.c_f),
+            c_t: v3(&cfg.c_t),
+            force_oscillations: terms(&cfg.force_osc),
+            torque_oscillations: terms(&cfg.torque_osc),
+            v_max: cfg.v_max,
+            a_max: cfg.a_max,
+            omega_max: cfg.omega_max,
+            alpha_max: cfg.alpha_max,
+            b,
+            f_max,
+            stop: cfg.stop,
         }
     }
+}
+
+/// The parameters (per axis) that two or more of `members` set, with who wins.
+fn overlaps(ex: &Executor, members: &[NodeId]) -> Vec<Overlap> {
+    // The oscillation parameters, whose members' terms sum instead.
     let summed = |p: &str| {
         ["A_F", "f_F", "phi_F", "A_T", "f_T", "phi_T"]
             .iter()
             .any(|o| p.starts_with(&format!("{o}.")))
     };
-    let overlaps = setters
+    setters(ex, members)
         .into_iter()
         .filter(|(_, who)| who.len() > 1)
         .map(|(p, who)| {
@@ -198,15 +198,38 @@ pub fn describe(
                 set_by: who,
             }
         })
-        .collect();
-    let violations = safety::check(&safety::merge(members, deltas), &world.robot);
-    Combination {
-        active: members
-            .iter()
-            .map(|&m| ex.nodes[m as usize].path.clone())
-            .collect(),
-        config,
-        overlaps,
-        violations,
+        .collect()
+}
+
+/// Each parameter (per axis, `k.z`) that some of `members` set, with their paths in
+/// tick order; parameters in the order first set.
+fn setters(ex: &Executor, members: &[NodeId]) -> Vec<(String, Vec<String>)> {
+    use ebt_lang::params;
+    let mut setters: Vec<(String, Vec<String>)> = Vec::new();
+    for &m in members {
+        let NodeKind::Config(settings) = &ex.tree().node(m).kind else {
+            continue;
+        };
+        let path = ex.tree().path(m);
+        for s in settings {
+            let name = params::info(s.param).name;
+            let axes: Vec<String> = match s.axis {
+                Some(a) => vec![format!("{name}.{}", ["x", "y", "z"][a as usize])],
+                None if params::info(s.param).shape == params::ParamShape::PerAxis => {
+                    ["x", "y", "z"]
+                        .iter()
+                        .map(|a| format!("{name}.{a}"))
+                        .collect()
+                }
+                None => vec![name.to_string()],
+            };
+            for a in axes {
+                match setters.iter_mut().find(|(n, _)| *n == a) {
+                    Some((_, who)) => who.push(path.to_string()),
+                    None => setters.push((a, vec![path.to_string()])),
+                }
+            }
+        }
     }
+    setters
 }

@@ -13,6 +13,7 @@
 use std::collections::HashMap;
 use std::rc::Rc;
 
+use ebt_exec::NodeId;
 use ebt_world::Robot;
 
 use crate::safety::{Delta, Merged, Summary, Violation, check};
@@ -272,7 +273,7 @@ fn either(a: &[u128; 16], b: &[u128; 16]) -> [u128; 16] {
 fn distribution(
     z: &Zdd,
     f: Id,
-    deltas: &HashMap<u32, Delta>,
+    deltas: &HashMap<NodeId, Delta>,
     budget: &mut Budget,
 ) -> Option<Product> {
     let mut memo: HashMap<Id, Product> = HashMap::new();
@@ -312,7 +313,7 @@ fn distribution(
 pub fn summarise(
     z: &Zdd,
     f: Id,
-    deltas: &HashMap<u32, Delta>,
+    deltas: &HashMap<NodeId, Delta>,
     robot: &Robot,
     budget: usize,
 ) -> Option<Summary> {

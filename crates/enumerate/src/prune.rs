@@ -2,8 +2,8 @@
 
 use std::collections::HashMap;
 
-use ebt_exec::{Executor, Guard, NodeKind, Test};
-use ebt_lang::allen::Allen;
+use ebt_exec::{BlackboardValue, Executor, Guard, NodeId, NodeKind, Test};
+use ebt_lang::allen::{Allen, Axis};
 use ebt_lang::{Cmp, Processor};
 use ebt_world::World;
 
@@ -12,26 +12,27 @@ use ebt_world::World;
 /// that no running memory processor above them can hold.
 pub(crate) fn guards<'e>(
     ex: &'e Executor,
-    parent: &[u32],
+    parent: &[Option<NodeId>],
     running: &[bool],
-    leaf: u32,
+    leaf: NodeId,
 ) -> Vec<&'e Guard> {
+    let tree = ex.tree();
     let mut chain = Vec::new();
-    let mut at = leaf;
-    while at != u32::MAX {
-        chain.push(at);
-        at = parent[at as usize];
+    let mut at = Some(leaf);
+    while let Some(a) = at {
+        chain.push(a);
+        at = parent[a.index()];
     }
     // From the root down: once a running memory processor is passed, nothing below counts.
     let mut out = Vec::new();
     for &a in chain.iter().rev() {
-        let node = &ex.nodes[a as usize];
-        if !running[a as usize] {
+        let node = tree.node(a);
+        if !running[a.index()] {
             out.extend(node.pre.iter());
         }
         if let NodeKind::Compound(p) = &node.kind
-            && running[a as usize]
-            && holds(&ex.procs[*p as usize])
+            && running[a.index()]
+            && holds(tree.processor(*p))
         {
             out.clear();
             break;
@@ -80,126 +81,172 @@ fn disjoint(a: (f64, bool, f64, bool), b: (f64, bool, f64, bool)) -> bool {
 
 /// Why two guards cannot hold in one tick, if they cannot.
 fn contradiction(ex: &Executor, geo: &Geometry, a: &Guard, b: &Guard) -> Option<String> {
-    let key = |s: u32| ex.keys.get(s as usize).cloned().unwrap_or_default();
     match (&a.cond, &b.cond) {
-        (
-            Test::Sensed {
-                slot: s1,
-                what: w1,
-                op: o1,
-                value: v1,
-            },
-            Test::Sensed {
-                slot: s2,
-                what: w2,
-                op: o2,
-                value: v2,
-            },
-        ) if s1 == s2 && w1 == w2 => {
-            let (i1, i2) = (
-                interval(*o1, *v1, a.negated)?,
-                interval(*o2, *v2, b.negated)?,
-            );
-            disjoint(i1, i2).then(|| {
-                format!(
-                    "{}[{w1:?}] cannot be {}{o1:?} {v1} and {}{o2:?} {v2} at once",
-                    key(*s1),
-                    if a.negated { "not " } else { "" },
-                    if b.negated { "not " } else { "" }
-                )
-            })
-        }
-        (
-            Test::Allen {
-                dst: d1,
-                rel: r1,
-                axis: x1,
-                src: s1,
-            },
-            Test::Allen {
-                dst: d2,
-                rel: r2,
-                axis: x2,
-                src: s2,
-            },
-        ) if s1 == s2 && x1 == x2 => {
-            if d1 == d2 {
-                // Exactly one of the 13 relations holds between two intervals.
-                return match (a.negated, b.negated) {
-                    (false, false) if r1 != r2 => Some(format!(
-                        "{} cannot be both {} and {} {} on {}",
-                        key(*s1),
-                        r1.describe(),
-                        r2.describe(),
-                        key(*d1),
-                        x1.name()
-                    )),
-                    (false, true) | (true, false) if r1 == r2 => Some(format!(
-                        "{} {} {} on {} both holds and does not",
-                        key(*s1),
-                        r1.describe(),
-                        key(*d1),
-                        x1.name()
-                    )),
-                    _ => None,
-                };
-            }
-            // Two static zones disjoint on the axis cannot both contain the same object.
-            let (w, state) = (geo.world?, geo.state?);
-            let (ebt_exec::BlackboardValue::Object(o1), ebt_exec::BlackboardValue::Object(o2)) =
-                (ex.blackboard[*d1 as usize], ex.blackboard[*d2 as usize])
-            else {
-                return None;
-            };
-            if a.negated || b.negated || *r1 != Allen::During || *r2 != Allen::During {
+        (Test::Sensed { .. }, Test::Sensed { .. }) => sensed_apart(ex, a, b),
+        (Test::Allen { .. }, Test::Allen { .. }) => {
+            let (p, q) = (Relation::of(a)?, Relation::of(b)?);
+            if p.src != q.src || p.axis != q.axis {
                 return None;
             }
-            let moving = |o: usize| {
-                w.ee.is_some_and(|ee| {
-                    o == ee
-                        || w.related(ee, ebt_world::Edge::Contain, o)
-                        || w.related(ee, ebt_world::Edge::HasA, o)
-                })
-            };
-            if moving(o1) || moving(o2) {
-                return None;
+            if p.dst == q.dst {
+                one_relation(ex, &p, &q)
+            } else {
+                zones_apart(ex, geo, &p, &q)
             }
-            let (i1, i2) = (state.boxes[o1][x1.index()], state.boxes[o2][x1.index()]);
-            (i1.1 <= i2.0 || i2.1 <= i1.0).then(|| {
-                format!(
-                    "{} cannot be during {} ({:.3}..{:.3} m) and during {} ({:.3}..{:.3} m) on {}: they are disjoint",
-                    key(*s1),
-                    key(*d1),
-                    i1.0,
-                    i1.1,
-                    key(*d2),
-                    i2.0,
-                    i2.1,
-                    x1.name()
-                )
-            })
         }
         _ => None,
     }
 }
 
+/// The name of blackboard slot `s`, for the reasons given.
+fn key(ex: &Executor, s: u32) -> String {
+    ex.tree().keys().get(s as usize).cloned().unwrap_or_default()
+}
+
+/// Two comparisons of one sensed property of one object whose intervals are disjoint.
+fn sensed_apart(ex: &Executor, a: &Guard, b: &Guard) -> Option<String> {
+    let (
+        Test::Sensed {
+            slot: s1,
+            what: w1,
+            op: o1,
+            value: v1,
+        },
+        Test::Sensed {
+            slot: s2,
+            what: w2,
+            op: o2,
+            value: v2,
+        },
+    ) = (&a.cond, &b.cond)
+    else {
+        return None;
+    };
+    if s1 != s2 || w1 != w2 {
+        return None;
+    }
+    let (i1, i2) = (
+        interval(*o1, *v1, a.negated)?,
+        interval(*o2, *v2, b.negated)?,
+    );
+    disjoint(i1, i2).then(|| {
+        format!(
+            "{}[{w1:?}] cannot be {}{o1:?} {v1} and {}{o2:?} {v2} at once",
+            key(ex, *s1),
+            if a.negated { "not " } else { "" },
+            if b.negated { "not " } else { "" }
+        )
+    })
+}
+
+/// An Allen test's parts, with its guard's negation.
+struct Relation {
+    dst: u32,
+    rel: Allen,
+    axis: Axis,
+    src: u32,
+    negated: bool,
+}
+
+impl Relation {
+    /// The relation guard `g` tests, if it tests one.
+    fn of(g: &Guard) -> Option<Relation> {
+        let Test::Allen {
+            dst,
+            rel,
+            axis,
+            src,
+        } = g.cond
+        else {
+            return None;
+        };
+        Some(Relation {
+            dst,
+            rel,
+            axis,
+            src,
+            negated: g.negated,
+        })
+    }
+}
+
+/// Two relations between the same two intervals: exactly one of the 13 holds.
+fn one_relation(ex: &Executor, p: &Relation, q: &Relation) -> Option<String> {
+    let (src, dst, axis) = (key(ex, p.src), key(ex, p.dst), p.axis.name());
+    match (p.negated, q.negated) {
+        (false, false) if p.rel != q.rel => Some(format!(
+            "{src} cannot be both {} and {} {dst} on {axis}",
+            p.rel.describe(),
+            q.rel.describe(),
+        )),
+        (false, true) | (true, false) if p.rel == q.rel => Some(format!(
+            "{src} {} {dst} on {axis} both holds and does not",
+            p.rel.describe(),
+        )),
+        _ => None,
+    }
+}
+
+/// Two static zones disjoint on the axis cannot both contain the same object.
+fn zones_apart(ex: &Executor, geo: &Geometry, p: &Relation, q: &Relation) -> Option<String> {
+    let (w, state) = (geo.world?, geo.state?);
+    let bb = ex.blackboard();
+    let (BlackboardValue::Object(o1), BlackboardValue::Object(o2)) =
+        (bb[p.dst as usize], bb[q.dst as usize])
+    else {
+        return None;
+    };
+    if p.negated || q.negated || p.rel != Allen::During || q.rel != Allen::During {
+        return None;
+    }
+    let moving = |o: usize| {
+        w.ee.is_some_and(|ee| {
+            o == ee
+                || w.related(ee, ebt_world::Edge::Contain, o)
+                || w.related(ee, ebt_world::Edge::HasA, o)
+        })
+    };
+    if moving(o1) || moving(o2) {
+        return None;
+    }
+    let k = p.axis.index();
+    let (i1, i2) = (state.boxes[o1][k], state.boxes[o2][k]);
+    (i1.1 <= i2.0 || i2.1 <= i1.0).then(|| {
+        format!(
+            "{} cannot be during {} ({:.3}..{:.3} m) and during {} ({:.3}..{:.3} m) on {}: they are disjoint",
+            key(ex, p.src),
+            key(ex, p.dst),
+            i1.0,
+            i1.1,
+            key(ex, q.dst),
+            i2.0,
+            i2.1,
+            p.axis.name()
+        )
+    })
+}
+
 /// Classes of leaves (same guards) whose guards contradict each other.
-pub(crate) fn contradictions(ex: &Executor, world: Option<&World>, leaves: &[u32]) -> Vec<Pruned> {
-    let n = ex.nodes.len();
-    let mut parent = vec![u32::MAX; n];
-    for i in 0..n as u32 {
-        for &c in ex.children(i) {
-            parent[c as usize] = i;
+pub(crate) fn contradictions(
+    ex: &Executor,
+    world: Option<&World>,
+    leaves: &[NodeId],
+) -> Vec<Pruned> {
+    let tree = ex.tree();
+    let mut parent = vec![None; tree.len()];
+    for i in tree.ids() {
+        for &c in tree.children(i) {
+            parent[c.index()] = Some(i);
         }
     }
-    let mut memo = vec![None; n];
-    let running: Vec<bool> = (0..n).map(|i| can_run(ex, i, &mut memo)).collect();
+    let mut memo = vec![None; tree.len()];
+    let running: Vec<bool> = tree.ids().map(|i| can_run(ex, i, &mut memo)).collect();
     let state = world.map(ebt_world::State::new);
     let ctx = Geometry {
         world,
         state: state.as_ref(),
     };
-    let mut classes: Vec<(Vec<&Guard>, Vec<u32>)> = Vec::new();
+    let mut classes: Vec<(Vec<&Guard>, Vec<NodeId>)> = Vec::new();
     let mut index: HashMap<String, usize> = HashMap::new();
     for &l in leaves {
         let g = guards(ex, &parent, &running, l);
@@ -244,29 +291,26 @@ struct Geometry<'w> {
 #[derive(Clone, Debug)]
 pub struct Pruned {
     /// The first member's nodes.
-    pub a: Vec<u32>,
+    pub a: Vec<NodeId>,
     /// The second member's nodes.
-    pub b: Vec<u32>,
+    pub b: Vec<NodeId>,
     /// Why their guards cannot hold together.
     pub why: String,
 }
 
 /// Whether node `n` can still be running at the end of a tick.
-pub(crate) fn can_run(ex: &Executor, n: usize, memo: &mut [Option<bool>]) -> bool {
-    if let Some(b) = memo[n] {
+pub(crate) fn can_run(ex: &Executor, n: NodeId, memo: &mut [Option<bool>]) -> bool {
+    if let Some(b) = memo[n.index()] {
         return b;
     }
-    let own = match &ex.nodes[n].kind {
+    let tree = ex.tree();
+    let own = match &tree.node(n).kind {
         NodeKind::Wait(_) | NodeKind::MotionCtrl => true,
         NodeKind::Config(_) => false,
-        NodeKind::Compound(p) => matches!(&ex.procs[*p as usize], Processor::RetryOnFail(..)),
+        NodeKind::Compound(p) => matches!(tree.processor(*p), Processor::RetryOnFail(..)),
     };
-    let r = own
-        || ex
-            .children(n as u32)
-            .iter()
-            .any(|&c| can_run(ex, c as usize, memo));
-    memo[n] = Some(r);
+    let r = own || tree.children(n).iter().any(|&c| can_run(ex, c, memo));
+    memo[n.index()] = Some(r);
     r
 }
 

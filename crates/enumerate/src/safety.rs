@@ -11,7 +11,7 @@ use serde::Serialize;
 
 #[cfg(test)]
 use super::zdd::{EMPTY, Id, UNIT, Zdd};
-use ebt_exec::{BlackboardValue, Executor, Input, NodeKind};
+use ebt_exec::{BlackboardValue, Executor, Input, NodeId, NodeKind};
 use ebt_lang::params::MgParam;
 use ebt_world::Robot;
 
@@ -308,15 +308,15 @@ fn value(v: Input, bb: &[BlackboardValue]) -> Option<[f64; 3]> {
 }
 
 /// What each `ConfigMotion` instance sets, with blackboard values as they start.
-pub fn deltas(ex: &Executor) -> HashMap<u32, Delta> {
+pub fn deltas(ex: &Executor) -> HashMap<NodeId, Delta> {
     let mut out = HashMap::new();
-    for (i, n) in ex.nodes.iter().enumerate() {
+    for (i, n) in ex.tree().iter() {
         let NodeKind::Config(settings) = &n.kind else {
             continue;
         };
         let mut d = Delta::default();
         for s in settings {
-            let Some(v) = value(s.value, &ex.blackboard) else {
+            let Some(v) = value(s.value, ex.blackboard()) else {
                 continue;
             };
             let axes: Vec<usize> = match s.axis {
@@ -345,13 +345,13 @@ pub fn deltas(ex: &Executor) -> HashMap<u32, Delta> {
                 _ => {}
             }
         }
-        out.insert(i as u32, d);
+        out.insert(i, d);
     }
     out
 }
 
 /// The merged state of one set (its members in tick order).
-pub(crate) fn merge(set: &[u32], deltas: &HashMap<u32, Delta>) -> Merged {
+pub(crate) fn merge(set: &[NodeId], deltas: &HashMap<NodeId, Delta>) -> Merged {
     set.iter()
         .rev()
         .fold(Merged::default(), |m, v| m.add_earlier(&deltas[v]))
@@ -372,7 +372,7 @@ pub struct Summary {
 pub(crate) fn summarise_joint(
     z: &Zdd,
     f: Id,
-    deltas: &HashMap<u32, Delta>,
+    deltas: &HashMap<NodeId, Delta>,
     robot: &Robot,
     budget: usize,
 ) -> Option<Summary> {

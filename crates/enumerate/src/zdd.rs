@@ -1,4 +1,4 @@
-//! Zero-suppressed decision diagrams: families of sets of small integers, shared
+//! Zero-suppressed decision diagrams: families of sets of tree nodes, shared
 //! and canonical, so that 2^40 combinations of 40 branches take 40 nodes.
 //!
 //! A node `(v, lo, hi)` is the family `lo ∪ { s ∪ {v} : s ∈ hi }`, where every
@@ -7,6 +7,8 @@
 
 use std::collections::HashMap;
 
+use ebt_exec::NodeId;
+
 /// A node of a [`Zdd`]: [`EMPTY`], [`UNIT`] or an internal node's index.
 pub type Id = u32;
 pub(crate) const EMPTY: Id = 0;
@@ -14,6 +16,7 @@ pub(crate) const UNIT: Id = 1;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 struct Node {
+    /// The variable's node id, `u32::MAX` in the terminals (after every variable).
     var: u32,
     lo: Id,
     hi: Id,
@@ -57,8 +60,8 @@ impl Zdd {
     }
 
     /// `{{v}}`.
-    pub fn single(&mut self, v: u32) -> Id {
-        self.node(v, EMPTY, UNIT)
+    pub fn single(&mut self, v: NodeId) -> Id {
+        self.node(v.get(), EMPTY, UNIT)
     }
 
     /// The union of two families.
@@ -140,9 +143,9 @@ impl Zdd {
     }
 
     /// The sets of `f` that do not hold a member of `a` and a member of `b` at once.
-    pub fn without_cross(&mut self, f: Id, a: &[u32], b: &[u32]) -> Id {
-        let a: std::collections::HashSet<u32> = a.iter().copied().collect();
-        let b: std::collections::HashSet<u32> = b.iter().copied().collect();
+    pub fn without_cross(&mut self, f: Id, a: &[NodeId], b: &[NodeId]) -> Id {
+        let a: std::collections::HashSet<u32> = a.iter().map(|v| v.get()).collect();
+        let b: std::collections::HashSet<u32> = b.iter().map(|v| v.get()).collect();
         let mut memo = HashMap::new();
         self.cross_rec(f, &a, &b, (false, false), &mut memo)
     }
@@ -235,12 +238,17 @@ impl Zdd {
 
     /// Calls `each` with the sets of `f` in order (smaller variables first, a set
     /// before its extensions), until it returns false. Memory is the depth of `f`.
-    pub fn each(&self, f: Id, each: &mut dyn FnMut(&[u32]) -> bool) {
+    pub fn each(&self, f: Id, each: &mut dyn FnMut(&[NodeId]) -> bool) {
         let mut path = Vec::new();
         self.each_rec(f, &mut path, each);
     }
 
-    fn each_rec(&self, f: Id, path: &mut Vec<u32>, each: &mut dyn FnMut(&[u32]) -> bool) -> bool {
+    fn each_rec(
+        &self,
+        f: Id,
+        path: &mut Vec<NodeId>,
+        each: &mut dyn FnMut(&[NodeId]) -> bool,
+    ) -> bool {
         match f {
             EMPTY => true,
             UNIT => each(path),
@@ -250,7 +258,7 @@ impl Zdd {
                 if !self.each_rec(n.lo, path, each) {
                     return false;
                 }
-                path.push(n.var);
+                path.push(NodeId::new(n.var));
                 let go = self.each_rec(n.hi, path, each);
                 path.pop();
                 go
@@ -259,10 +267,10 @@ impl Zdd {
     }
 
     /// The top node's (variable, lo, hi), for dynamic programming over `f`.
-    pub fn parts(&self, f: Id) -> Option<(u32, Id, Id)> {
+    pub fn parts(&self, f: Id) -> Option<(NodeId, Id, Id)> {
         (f > UNIT).then(|| {
             let n = self.nodes[f as usize];
-            (n.var, n.lo, n.hi)
+            (NodeId::new(n.var), n.lo, n.hi)
         })
     }
 
@@ -279,7 +287,7 @@ mod tests {
     fn sets(z: &Zdd, f: Id) -> Vec<Vec<u32>> {
         let mut out = Vec::new();
         z.each(f, &mut |s| {
-            out.push(s.to_vec());
+            out.push(s.iter().map(|v| v.get()).collect());
             true
         });
         out.sort();
@@ -289,14 +297,15 @@ mod tests {
     #[test]
     fn union_join_and_pairs() {
         let mut z = Zdd::new();
-        let (a, b, c) = (z.single(0), z.single(1), z.single(2));
+        let v = NodeId::new;
+        let (a, b, c) = (z.single(v(0)), z.single(v(1)), z.single(v(2)));
         let opt_a = z.union(a, UNIT);
         let opt_b = z.union(b, UNIT);
         let ab = z.join(opt_a, opt_b);
         assert_eq!(sets(&z, ab), vec![vec![], vec![0], vec![0, 1], vec![1]]);
         let abc = z.join(ab, c);
         assert_eq!(z.count(abc), 4);
-        let pruned = z.without_cross(abc, &[0], &[2]);
+        let pruned = z.without_cross(abc, &[v(0)], &[v(2)]);
         assert_eq!(sets(&z, pruned), vec![vec![1, 2], vec![2]]);
         let same = z.union(ab, ab);
         assert_eq!(same, ab, "canonical: equal families are one node");
@@ -307,7 +316,7 @@ mod tests {
         let mut z = Zdd::new();
         let mut f = UNIT;
         for v in (0..40).rev() {
-            let s = z.single(v);
+            let s = z.single(NodeId::new(v));
             let opt = z.union(s, UNIT);
             f = z.join(opt, f);
         }

@@ -3,7 +3,11 @@
 
 use serde::Serialize;
 
-use crate::executor::{BlackboardValue, Blame, Executor, Guard, Status, Test};
+use crate::blackboard::object_in;
+use crate::executor::Executor;
+use crate::memory::{Blame, Status};
+use crate::node_id::NodeId;
+use crate::tree::{Guard, Test};
 use ebt_lang::{CondKind, Condition, Literal, Param, Relation};
 use ebt_world::{State, World};
 
@@ -104,13 +108,13 @@ impl std::fmt::Display for Cause {
 impl Executor {
     /// Why node `n` ended failed or skipped in the last tick, where a test of its own
     /// decided (a pre- or post-condition, a `Timeout`); none otherwise.
-    pub fn why(&self, n: usize, world: &World, state: &State) -> Option<Cause> {
-        let (tick, status) = self.mem.visited[n];
-        if tick != self.tick_count || !matches!(status, Status::Failure | Status::Skipped) {
+    pub fn why(&self, n: NodeId, world: &World, state: &State) -> Option<Cause> {
+        let mem = &self.memory;
+        if !(mem.ended(n, Status::Failure) || mem.ended(n, Status::Skipped)) {
             return None;
         }
-        let node = &self.nodes[n];
-        let guard = match self.mem.blame[n] {
+        let node = self.tree.node(n);
+        let guard = match mem.blame[n.index()] {
             Blame::None => return None,
             Blame::Pre(k) => &node.pre[k as usize],
             Blame::Post(k) => &node.post[k as usize],
@@ -138,33 +142,26 @@ impl Executor {
     /// child that decided each failure (the failed one before a skipped one, the last
     /// tried), to the node whose own test decided.
     pub fn cause(&self, world: &World, state: &State) -> Option<Cause> {
-        let failed = |n: usize, s: Status| {
-            let (tick, st) = self.mem.visited[n];
-            tick == self.tick_count && st == s
-        };
-        if !(failed(0, Status::Failure) || failed(0, Status::Skipped)) {
+        let failed = |n: NodeId, s: Status| self.memory.ended(n, s);
+        if !(failed(NodeId::ROOT, Status::Failure) || failed(NodeId::ROOT, Status::Skipped)) {
             return None;
         }
-        let mut n = 0;
+        let mut n = NodeId::ROOT;
         loop {
-            if self.mem.blame[n] != Blame::None {
+            if self.memory.blame[n.index()] != Blame::None {
                 return self.why(n, world, state);
             }
-            let kids = self.children(n as u32);
+            let kids = self.tree.children(n);
             let next = kids
                 .iter()
                 .rev()
-                .find(|&&c| failed(c as usize, Status::Failure))
-                .or_else(|| {
-                    kids.iter()
-                        .rev()
-                        .find(|&&c| failed(c as usize, Status::Skipped))
-                });
+                .find(|&&c| failed(c, Status::Failure))
+                .or_else(|| kids.iter().rev().find(|&&c| failed(c, Status::Skipped)));
             match next {
-                Some(&c) => n = c as usize,
+                Some(&c) => n = c,
                 None => {
                     return Some(Cause {
-                        node: self.nodes[n].path.clone(),
+                        node: self.tree.path(n).to_string(),
                         condition: None,
                         values: Vec::new(),
                         running: Vec::new(),
@@ -201,23 +198,16 @@ impl Executor {
     /// The nodes running after the last tick that have no running child: what a
     /// time-out interrupted.
     pub fn running_leaves(&self) -> Vec<&str> {
-        (0..self.nodes.len())
-            .filter(|&n| {
-                self.mem.running[n]
-                    && !self
-                        .children(n as u32)
-                        .iter()
-                        .any(|&c| self.mem.running[c as usize])
-            })
-            .map(|n| self.nodes[n].path.as_str())
+        let running = |n: NodeId| self.memory.is_running(n);
+        self.tree
+            .iter()
+            .filter(|&(n, _)| running(n) && !self.tree.children(n).iter().any(|&c| running(c)))
+            .map(|(_, node)| node.path.as_str())
             .collect()
     }
 
     fn readings(&self, g: &Guard, world: &World, state: &State) -> (Vec<Reading>, String) {
-        let object = |slot: u32| match self.blackboard[slot as usize] {
-            BlackboardValue::Object(o) => Some(o),
-            _ => None,
-        };
+        let object = |slot: u32| object_in(&self.memory.blackboard, slot);
         let not = if g.negated { "" } else { "not " };
         match &g.cond {
             Test::Sensed {
@@ -261,7 +251,7 @@ impl Executor {
                 let k = axis.index();
                 let (a, b) = (state.boxes[s][k], state.boxes[d][k]);
                 let ax = axis.name();
-                let is = ebt_lang::allen::Allen::between(a, b, self.tolerance);
+                let is = ebt_lang::allen::Allen::between(a, b, self.tree.tolerance);
                 let (sn, dn) = (&world.objects[s].name, &world.objects[d].name);
                 // `before`, `during`, `met by`: an adjective wants `is`; `meets` is a verb.
                 let is = is.describe();

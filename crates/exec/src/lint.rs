@@ -48,6 +48,12 @@ pub fn world_lint(program: &Program, world: &World) -> Vec<Diagnostic> {
     diags
 }
 
+/// The relative slack of a value against the limit it may not pass: the limit is
+/// computed (`m a_max / 2`), so a value written as exactly the limit can sit an
+/// ulp or two above it; one part in a billion covers that rounding and is far
+/// below any excess worth a warning.
+const LIMIT_SLACK: f64 = 1e-9;
+
 /// A literal constant force (torque) above F_max = m a_max / 2 (T_max = I alpha_max / 2),
 /// with the limits this ConfigMotion sets or else the world's.
 fn saturation(settings: &[ebt_lang::Setting], world: &World, diags: &mut Vec<Diagnostic>) {
@@ -90,7 +96,7 @@ fn saturation(settings: &[ebt_lang::Setting], world: &World, diags: &mut Vec<Dia
         let Some(worst) = values.iter().map(|v| v.abs()).reduce(f64::max) else {
             continue;
         };
-        if worst > limit * (1.0 + 1e-9) {
+        if worst > limit * (1.0 + LIMIT_SLACK) {
             diags.push(
                 Diagnostic::warning(
                     Code::ForceLimit,

@@ -173,9 +173,8 @@ impl<W: Write> Trace<W> {
                     tz: six(extra[6]),
                     nodes: r
                         .tree
-                        .nodes
+                        .tree()
                         .iter()
-                        .enumerate()
                         .map(|(i, n)| {
                             let why = r.tree.why(i, r.world, r.state);
                             NodeJson {
