@@ -12,8 +12,8 @@
 //! | what | items |
 //! |---|---|
 //! | load and parse | [`load`], [`load_str`], [`Loaded`], the syntax tree [`ast`] |
-//! | format | [`format`] (`ebt fmt`), [`FormatError`] |
-//! | check | [`check`], [`check_path`], [`check_bytes`] → [`Checked`] holding a [`Program`] |
+//! | format | [`format()`] (`ebt fmt`), [`FormatError`] |
+//! | check | [`check()`], [`check_path`], [`check_bytes`] → [`Checked`] holding a [`Program`] |
 //! | the checked program | [`Program`], [`Skill`], [`SkillBody`], [`Child`], [`Processor`], [`Condition`], [`Setting`], ... |
 //! | diagnostics | [`Diagnostic`], [`Span`], [`SourceMap`], [`render_human`], [`DiagnosticReport`] |
 //! | vocabulary | [`units`], [`allen`], [`sensed`], [`params`] (Table I), [`did_you_mean`] |
