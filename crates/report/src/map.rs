@@ -4,6 +4,7 @@
 //! bins' widths: the axes name each bin's range.
 
 use plotters::coord::Shift;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use plotters::style::colors::colormaps::ViridisRGB;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
@@ -35,9 +36,17 @@ pub struct MapCell {
     pub trials: usize,
 }
 
+/// The chart the cells are drawn on: one unit square per cell.
+type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+type Area<'a> = DrawingArea<SVGBackend<'a>, Shift>;
+
+fn err(e: DrawingAreaErrorKind<std::io::Error>) -> PlotError {
+    PlotError::Draw(e.to_string())
+}
+
 /// Writes the heat map of `map` to `path` (SVG).
 pub fn heat_map(path: &std::path::Path, title: &str, map: &Map) -> Result<(), PlotError> {
-    let err = |e: DrawingAreaErrorKind<std::io::Error>| PlotError::Draw(e.to_string());
     let (nx, ny) = (
         map.x.1.len().saturating_sub(1),
         map.y.1.len().saturating_sub(1),
@@ -55,11 +64,8 @@ pub fn heat_map(path: &std::path::Path, title: &str, map: &Map) -> Result<(), Pl
     let root = canvas.titled(title, ("sans-serif", 18)).map_err(err)?;
     let (plot, bar) = root.split_horizontally(width - 110);
     let [ux, uy] = map.units;
-    let label = |edges: &[f64], i: usize, u: crate::Unit| {
-        format!("{}..{}", u.number(edges[i]), u.number(edges[i + 1]))
-    };
     let y_label_width = (0..ny)
-        .map(|j| label(&map.y.1, j, uy).len())
+        .map(|j| bin_label(&map.y.1, j, uy).len())
         .max()
         .unwrap_or(0) as u32;
     let mut c = ChartBuilder::on(&plot)
@@ -77,59 +83,85 @@ pub fn heat_map(path: &std::path::Path, title: &str, map: &Map) -> Result<(), Pl
         .axis_desc_style(("sans-serif", 13))
         .draw()
         .map_err(err)?;
-    // Each bin's range under its column and left of its row, on the whole canvas
-    // (the chart would clip text outside its plotting area).
+    bin_ranges(&canvas, &c, map)?;
+    for cell in &map.cells {
+        draw_cell(&mut c, cell)?;
+    }
+    colour_bar(&bar).map_err(err)?;
+    canvas.present().map_err(err)
+}
+
+/// The range of bin `i` of `edges`, in unit `u`.
+fn bin_label(edges: &[f64], i: usize, u: crate::Unit) -> String {
+    format!("{}..{}", u.number(edges[i]), u.number(edges[i + 1]))
+}
+
+/// Each bin's range under its column and left of its row, on the whole canvas
+/// (the chart would clip text outside its plotting area).
+fn bin_ranges(canvas: &Area, c: &Chart, map: &Map) -> Result<(), PlotError> {
+    let [ux, uy] = map.units;
+    let (nx, ny) = (
+        map.x.1.len().saturating_sub(1),
+        map.y.1.len().saturating_sub(1),
+    );
     let tick = TextStyle::from(("sans-serif", 12).into_font());
     for i in 0..nx {
         let (px, py) = c.backend_coord(&(i as f64 + 0.5, 0.0));
         let style = tick.clone().pos(Pos::new(HPos::Center, VPos::Top));
         canvas
-            .draw(&Text::new(label(&map.x.1, i, ux), (px, py + 8), style))
+            .draw(&Text::new(bin_label(&map.x.1, i, ux), (px, py + 8), style))
             .map_err(err)?;
     }
     for j in 0..ny {
         let (px, py) = c.backend_coord(&(0.0, j as f64 + 0.5));
         let style = tick.clone().pos(Pos::new(HPos::Right, VPos::Center));
         canvas
-            .draw(&Text::new(label(&map.y.1, j, uy), (px - 8, py), style))
+            .draw(&Text::new(bin_label(&map.y.1, j, uy), (px - 8, py), style))
             .map_err(err)?;
     }
-    for cell in &map.cells {
-        let (x, y) = (cell.x as f64, cell.y as f64);
-        let corners = [(x, y), (x + 1.0, y + 1.0)];
-        let (fill, lines) = if cell.trials == 0 {
-            (RGBColor(220, 220, 220), vec!["no trials".to_string()])
-        } else {
-            let rate = cell.successes as f64 / cell.trials as f64;
-            let (lo, hi) = wilson(cell.successes, cell.trials);
-            (
-                ViridisRGB::get_color(rate),
-                vec![
-                    format!("{}/{} = {:.0}%", cell.successes, cell.trials, 100.0 * rate),
-                    format!("95%: {:.0}-{:.0}%", 100.0 * lo, 100.0 * hi),
-                ],
-            )
-        };
-        c.draw_series([Rectangle::new(corners, fill.filled())])
-            .map_err(err)?;
-        c.draw_series([Rectangle::new(corners, WHITE.stroke_width(2))])
-            .map_err(err)?;
-        // Dark text on the light end of the scale, light text on the dark end.
-        let ink = if luminance(fill) > 0.5 { BLACK } else { WHITE };
-        let style = TextStyle::from(("sans-serif", 13).into_font())
-            .color(&ink)
-            .pos(Pos::new(HPos::Center, VPos::Center));
-        let n = lines.len() as i32;
-        let centre = (x + 0.5, y + 0.5);
-        for (k, line) in lines.into_iter().enumerate() {
-            let dy = (2 * k as i32 - (n - 1)) * 9;
-            c.plotting_area()
-                .draw(&(EmptyElement::at(centre) + Text::new(line, (0, dy), style.clone())))
-                .map_err(err)?;
-        }
+    Ok(())
+}
+
+/// A cell's colour and the lines written in it: its count, its rate and its
+/// interval, or that it had no trials.
+fn cell_look(cell: &MapCell) -> (RGBColor, Vec<String>) {
+    if cell.trials == 0 {
+        return (RGBColor(220, 220, 220), vec!["no trials".to_string()]);
     }
-    colour_bar(&bar).map_err(err)?;
-    canvas.present().map_err(err)
+    let rate = cell.successes as f64 / cell.trials as f64;
+    let (lo, hi) = wilson(cell.successes, cell.trials);
+    (
+        ViridisRGB::get_color(rate),
+        vec![
+            format!("{}/{} = {:.0}%", cell.successes, cell.trials, 100.0 * rate),
+            format!("95%: {:.0}-{:.0}%", 100.0 * lo, 100.0 * hi),
+        ],
+    )
+}
+
+/// One cell: its square, a white border, and its lines centred in it.
+fn draw_cell(c: &mut Chart, cell: &MapCell) -> Result<(), PlotError> {
+    let (x, y) = (cell.x as f64, cell.y as f64);
+    let corners = [(x, y), (x + 1.0, y + 1.0)];
+    let (fill, lines) = cell_look(cell);
+    c.draw_series([Rectangle::new(corners, fill.filled())])
+        .map_err(err)?;
+    c.draw_series([Rectangle::new(corners, WHITE.stroke_width(2))])
+        .map_err(err)?;
+    // Dark text on the light end of the scale, light text on the dark end.
+    let ink = if luminance(fill) > 0.5 { BLACK } else { WHITE };
+    let style = TextStyle::from(("sans-serif", 13).into_font())
+        .color(&ink)
+        .pos(Pos::new(HPos::Center, VPos::Center));
+    let n = lines.len() as i32;
+    let centre = (x + 0.5, y + 0.5);
+    for (k, line) in lines.into_iter().enumerate() {
+        let dy = (2 * k as i32 - (n - 1)) * 9;
+        c.plotting_area()
+            .draw(&(EmptyElement::at(centre) + Text::new(line, (0, dy), style.clone())))
+            .map_err(err)?;
+    }
+    Ok(())
 }
 
 /// The scale from 0 % to 100 %, right of the map.
