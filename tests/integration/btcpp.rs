@@ -63,6 +63,51 @@ fn check(xml: &str) -> Document<'_> {
     let root = doc.root_element();
     assert_eq!(root.tag_name().name(), "root");
     assert_eq!(root.attribute("BTCPP_format"), Some("4"));
+    let trees = trees(root);
+    let main = root.attribute("main_tree_to_execute").expect("a main tree");
+    assert!(
+        trees.contains_key(main),
+        "the main tree {main} is not defined"
+    );
+    let declared = declared(root, &trees);
+    let mut used: BTreeMap<&str, BTreeSet<String>> = BTreeMap::new();
+    let mut referenced = BTreeSet::from([main]);
+    for tree in trees.values() {
+        assert_eq!(elements(*tree).count(), 1, "a tree has one root node");
+        for n in tree.descendants().filter(Node::is_element).skip(1) {
+            let tag = n.tag_name().name();
+            if tag == "SubTree" {
+                referenced.insert(check_subtree(n, &trees, &declared));
+            } else if let Some((_, allowed)) = BUILTIN.iter().find(|(t, _)| *t == tag) {
+                check_builtin(n, allowed);
+            } else {
+                assert!(
+                    declared.custom.contains_key(tag),
+                    "{tag} is used but not in TreeNodesModel"
+                );
+                assert_eq!(elements(n).count(), 0, "{tag} is a leaf");
+                let ports = used.entry(tag).or_default();
+                ports.extend(attrs(n).into_keys().filter(|k| k != "name"));
+            }
+        }
+    }
+    assert_eq!(
+        referenced,
+        trees.keys().copied().collect(),
+        "every tree is the main one or a SubTree's"
+    );
+    for (id, (_, ports)) in &declared.custom {
+        assert_eq!(
+            used.get(id),
+            Some(ports),
+            "{id}: the ports used against the model's"
+        );
+    }
+    doc
+}
+
+/// The `<BehaviorTree>`s by ID, each ID once.
+fn trees<'a, 'i>(root: Node<'a, 'i>) -> BTreeMap<&'a str, Node<'a, 'i>> {
     let trees: BTreeMap<&str, Node> = named(root, "BehaviorTree")
         .into_iter()
         .map(|t| (t.attribute("ID").expect("a tree has an ID"), t))
@@ -72,15 +117,26 @@ fn check(xml: &str) -> Document<'_> {
         named(root, "BehaviorTree").len(),
         "tree IDs repeat"
     );
-    let main = root.attribute("main_tree_to_execute").expect("a main tree");
-    assert!(
-        trees.contains_key(main),
-        "the main tree {main} is not defined"
-    );
+    trees
+}
+
+/// What `<TreeNodesModel>` declares.
+struct Declared<'a> {
+    /// Each custom node's kind (`Action` or `Condition`) and ports.
+    custom: BTreeMap<&'a str, (&'a str, BTreeSet<String>)>,
+    /// Each modelled SubTree's ports.
+    subtree_ports: BTreeMap<&'a str, BTreeSet<String>>,
+}
+
+/// Reads the one `<TreeNodesModel>`: each model once, with valid port names, a
+/// SubTree model only for a defined tree.
+fn declared<'a>(root: Node<'a, '_>, trees: &BTreeMap<&str, Node>) -> Declared<'a> {
     let models = named(root, "TreeNodesModel");
     assert_eq!(models.len(), 1, "one TreeNodesModel");
-    let mut custom: BTreeMap<&str, (&str, BTreeSet<String>)> = BTreeMap::new();
-    let mut subtree_ports: BTreeMap<&str, BTreeSet<String>> = BTreeMap::new();
+    let mut d = Declared {
+        custom: BTreeMap::new(),
+        subtree_ports: BTreeMap::new(),
+    };
     for m in elements(models[0]) {
         let id = m.attribute("ID").expect("a model has an ID");
         let kind = m.tag_name().name();
@@ -102,79 +158,71 @@ fn check(xml: &str) -> Document<'_> {
                 "a model for the undefined tree {id}"
             );
             assert!(
-                subtree_ports.insert(id, ports).is_none(),
+                d.subtree_ports.insert(id, ports).is_none(),
                 "{id} modelled twice"
             );
         } else {
             assert!(matches!(kind, "Action" | "Condition"), "{kind} {id}");
             assert!(
-                custom.insert(id, (kind, ports)).is_none(),
+                d.custom.insert(id, (kind, ports)).is_none(),
                 "{id} modelled twice"
             );
         }
     }
-    let mut used: BTreeMap<&str, BTreeSet<String>> = BTreeMap::new();
-    let mut referenced = BTreeSet::from([main]);
-    for tree in trees.values() {
-        assert_eq!(elements(*tree).count(), 1, "a tree has one root node");
-        for n in tree.descendants().filter(Node::is_element).skip(1) {
-            let tag = n.tag_name().name();
-            let a = attrs(n);
-            let kids = elements(n).count();
-            if tag == "SubTree" {
-                let id = n.attribute("ID").expect("a SubTree names its tree");
-                assert!(trees.contains_key(id), "SubTree {id} is not defined");
-                referenced.insert(id);
-                assert_eq!(n.attribute("_autoremap"), Some("true"), "{id}");
-                for k in a
-                    .keys()
-                    .filter(|k| !matches!(k.as_str(), "ID" | "name" | "_autoremap"))
-                {
-                    let model = subtree_ports
-                        .get(id)
-                        .unwrap_or_else(|| panic!("{id} binds {k} without a model"));
-                    assert!(
-                        model.contains(k),
-                        "SubTree {id} binds {k}, not one of {model:?}"
-                    );
-                }
-                assert_eq!(kids, 0);
-            } else if let Some((_, allowed)) = BUILTIN.iter().find(|(t, _)| *t == tag) {
-                for k in a.keys() {
-                    assert!(allowed.contains(&k.as_str()), "{tag} has no port {k}");
-                }
-                match tag {
-                    "IfThenElse" => assert_eq!(kids, 3),
-                    "Inverter" | "ForceSuccess" | "RetryUntilSuccessful" | "Timeout" => {
-                        assert_eq!(kids, 1, "{tag}");
-                    }
-                    "AlwaysFailure" | "SetBlackboard" => assert_eq!(kids, 0),
-                    _ => assert!(kids > 0, "{tag} without children"),
-                }
-            } else {
-                assert!(
-                    custom.contains_key(tag),
-                    "{tag} is used but not in TreeNodesModel"
-                );
-                assert_eq!(kids, 0, "{tag} is a leaf");
-                let ports = used.entry(tag).or_default();
-                ports.extend(a.into_keys().filter(|k| k != "name"));
-            }
-        }
-    }
-    assert_eq!(
-        referenced,
-        trees.keys().copied().collect(),
-        "every tree is the main one or a SubTree's"
-    );
-    for (id, (_, ports)) in &custom {
-        assert_eq!(
-            used.get(id),
-            Some(ports),
-            "{id}: the ports used against the model's"
+    d
+}
+
+/// A SubTree names a defined tree, remaps automatically, binds only its model's
+/// ports and has no children; returns the tree's ID.
+fn check_subtree<'a>(
+    n: Node<'a, '_>,
+    trees: &BTreeMap<&str, Node>,
+    declared: &Declared,
+) -> &'a str {
+    let id = n.attribute("ID").expect("a SubTree names its tree");
+    assert!(trees.contains_key(id), "SubTree {id} is not defined");
+    assert_eq!(n.attribute("_autoremap"), Some("true"), "{id}");
+    for k in attrs(n)
+        .keys()
+        .filter(|k| !matches!(k.as_str(), "ID" | "name" | "_autoremap"))
+    {
+        let model = declared
+            .subtree_ports
+            .get(id)
+            .unwrap_or_else(|| panic!("{id} binds {k} without a model"));
+        assert!(
+            model.contains(k),
+            "SubTree {id} binds {k}, not one of {model:?}"
         );
     }
-    doc
+    assert_eq!(elements(n).count(), 0);
+    id
+}
+
+/// One of BT.CPP's own nodes: only the attributes it takes, as many children as it has.
+fn check_builtin(n: Node<'_, '_>, allowed: &[&str]) {
+    let tag = n.tag_name().name();
+    for k in attrs(n).keys() {
+        assert!(allowed.contains(&k.as_str()), "{tag} has no port {k}");
+    }
+    let kids = elements(n).count();
+    match tag {
+        "IfThenElse" => assert_eq!(kids, 3),
+        "Inverter" | "ForceSuccess" | "RetryUntilSuccessful" | "Timeout" => {
+            assert_eq!(kids, 1, "{tag}");
+        }
+        "AlwaysFailure" | "SetBlackboard" => assert_eq!(kids, 0),
+        _ => assert!(kids > 0, "{tag} without children"),
+    }
+}
+
+/// The root node of the tree `id` of an export.
+fn tree_node<'a, 'i>(doc: &'a Document<'i>, id: &str) -> Node<'a, 'i> {
+    let t = named(doc.root_element(), "BehaviorTree")
+        .into_iter()
+        .find(|t| t.attribute("ID") == Some(id))
+        .unwrap_or_else(|| panic!("no tree {id}"));
+    elements(t).next().unwrap()
 }
 
 #[test]
@@ -215,15 +263,8 @@ fn the_shipped_skills_export_checked_trees() {
 fn insert_maps_as_docs_btcpp_md_says() {
     let xml = export(&["skills/insert.skill"]);
     let doc = check(&xml);
-    let tree = |id: &str| {
-        let t = named(doc.root_element(), "BehaviorTree")
-            .into_iter()
-            .find(|t| t.attribute("ID") == Some(id))
-            .unwrap_or_else(|| panic!("no tree {id}"));
-        elements(t).next().unwrap()
-    };
     // The root: its pre-conditions guard a cooperative Parallel.
-    let root = tree("insert_piston");
+    let root = tree_node(&doc, "insert_piston");
     assert_eq!(root.tag_name().name(), "IfThenElse");
     let [pre, body, skipped] = elements(root).collect::<Vec<_>>()[..] else {
         panic!("IfThenElse with three children");
@@ -237,7 +278,7 @@ fn insert_maps_as_docs_btcpp_md_says() {
     assert_eq!(skipped.tag_name().name(), "AlwaysFailure");
     assert_eq!(skipped.attribute("_skipIf"), Some("true"));
     // Under the Selector a skipped skill must fail; under the Parallel it stays skipped.
-    let base = tree("base");
+    let base = tree_node(&doc, "base");
     assert_eq!(base.tag_name().name(), "ReactiveFallback");
     let kids: Vec<_> = elements(base).collect();
     assert_eq!(kids[0].tag_name().name(), "Fallback");
@@ -249,10 +290,10 @@ fn insert_maps_as_docs_btcpp_md_says() {
         Some("align"),
         "align has no pre-conditions"
     );
-    let behaviours: Vec<_> = elements(tree("behaviours")).collect();
+    let behaviours: Vec<_> = elements(tree_node(&doc, "behaviours")).collect();
     assert!(behaviours.iter().all(|n| n.tag_name().name() == "SubTree"));
     // Serial* is BT.CPP's Sequence (it restarts after a failure, as ebt's does).
-    let collision = tree("check_collision");
+    let collision = tree_node(&doc, "check_collision");
     let serial = elements(collision).nth(1).unwrap();
     assert_eq!(serial.tag_name().name(), "Sequence");
     assert_eq!(serial.attribute("name"), Some("Serial*"));
@@ -265,13 +306,13 @@ fn insert_maps_as_docs_btcpp_md_says() {
     assert_eq!(config["c_F_z"], "0");
     assert_eq!(wait["duration"], "5");
     let shake = attrs(
-        elements(elements(tree("shake")).nth(1).unwrap())
+        elements(elements(tree_node(&doc, "shake")).nth(1).unwrap())
             .next()
             .unwrap(),
     );
     assert_eq!(shake["phi_F_y"], (90f64.to_radians()).to_string());
     let force = attrs(
-        elements(elements(tree("shake")).next().unwrap())
+        elements(elements(tree_node(&doc, "shake")).next().unwrap())
             .next()
             .unwrap(),
     );
@@ -324,16 +365,18 @@ fn decorators_primitives_values_and_bindings_map() {
     std::fs::write(&f, TACTICS).unwrap();
     let xml = export(&[f.to_str().unwrap()]);
     let doc = check(&xml);
-    let tree = |id: &str| {
-        let t = named(doc.root_element(), "BehaviorTree")
-            .into_iter()
-            .find(|t| t.attribute("ID") == Some(id))
-            .unwrap_or_else(|| panic!("no tree {id}"));
-        elements(t).next().unwrap()
-    };
-    // The value keys start at their first declaration's literal, on the root's blackboard;
-    // the string survives the escaping byte for byte.
-    let values = tree("tactics");
+    let par = initial_values(&doc);
+    parallel_ff_and_bindings(par);
+    decorators(&doc);
+    nofail_and_parallel_fs(&doc);
+    primitive(&doc);
+    subtree_models(&doc);
+}
+
+/// The value keys start at their first declaration's literal, on the root's blackboard;
+/// the string survives the escaping byte for byte. Returns the root's Parallel.
+fn initial_values<'a, 'i>(doc: &'a Document<'i>) -> Node<'a, 'i> {
+    let values = tree_node(doc, "tactics");
     assert_eq!(values.attribute("name"), Some("initial values"));
     let set: Vec<_> = named(values, "SetBlackboard")
         .into_iter()
@@ -351,8 +394,11 @@ fn decorators_primitives_values_and_bindings_map() {
             ("offset", "0;0;0.2")
         ]
     );
-    // ParallelFf, shared skills, bindings to a key and to a literal.
-    let par = named(values, "Parallel")[0];
+    named(values, "Parallel")[0]
+}
+
+/// ParallelFf, shared skills, bindings to a key and to a literal.
+fn parallel_ff_and_bindings(par: Node<'_, '_>) {
     assert_eq!(attrs(par)["success_count"], "-1");
     assert_eq!(attrs(par)["failure_count"], "1");
     let uses: Vec<_> = named(par, "SubTree").into_iter().map(attrs).collect();
@@ -362,8 +408,11 @@ fn decorators_primitives_values_and_bindings_map() {
         (uses[0]["name"].as_str(), uses[1]["name"].as_str()),
         ("attempt.1", "attempt.2")
     );
-    // RetryOnFail(Timeout(Serial*, 250 ms), 3): the decorators, outermost first.
-    let retry = tree("attempt");
+}
+
+/// RetryOnFail(Timeout(Serial*, 250 ms), 3): the decorators, outermost first.
+fn decorators(doc: &Document<'_>) {
+    let retry = tree_node(doc, "attempt");
     assert_eq!(retry.tag_name().name(), "RetryUntilSuccessful");
     assert_eq!(retry.attribute("num_attempts"), Some("3"));
     let timeout = elements(retry).next().unwrap();
@@ -389,20 +438,26 @@ fn decorators_primitives_values_and_bindings_map() {
         (config["x_off"].as_str(), config["k"].as_str()),
         ("{offset}", "300;300;300")
     );
-    // NoFail(Selector*), ParallelFs.
-    let nofail = tree("probe");
+}
+
+/// NoFail(Selector*), ParallelFs.
+fn nofail_and_parallel_fs(doc: &Document<'_>) {
+    let nofail = tree_node(doc, "probe");
     assert_eq!(nofail.tag_name().name(), "ForceSuccess");
     assert_eq!(
         elements(nofail).next().unwrap().tag_name().name(),
         "Fallback"
     );
-    let fs = attrs(tree("drift"));
+    let fs = attrs(tree_node(doc, "drift"));
     assert_eq!(
         (fs["success_count"].as_str(), fs["failure_count"].as_str()),
         ("1", "1")
     );
-    // The primitive: a negated and a plain pre-condition, the built-in, its post-conditions.
-    let seat = tree("seat");
+}
+
+/// The primitive: a negated and a plain pre-condition, the built-in, its post-conditions.
+fn primitive(doc: &Document<'_>) {
+    let seat = tree_node(doc, "seat");
     let [pre, post, _] = elements(seat).collect::<Vec<_>>()[..] else {
         panic!("IfThenElse")
     };
@@ -426,7 +481,10 @@ fn decorators_primitives_values_and_bindings_map() {
         ("<", "0.001")
     );
     assert_eq!(post[2]["relation"], "contain");
-    // The skills' parameters are their SubTree models' ports; a label survives the escaping.
+}
+
+/// The skills' parameters are their SubTree models' ports; a label survives the escaping.
+fn subtree_models(doc: &Document<'_>) {
     let model = named(doc.root_element(), "TreeNodesModel")[0];
     let drift = elements(model)
         .find(|m| m.tag_name().name() == "SubTree" && m.attribute("ID") == Some("drift"))
