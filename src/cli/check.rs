@@ -25,74 +25,57 @@ pub(crate) struct CheckArgs {
 }
 
 pub(crate) fn run(a: &CheckArgs, limit: u64) -> Outcome {
-    let opts = ebt_lang::Options {
+    let files = ebt_api::check(&ebt_api::CheckRequest {
+        files: a.files.clone(),
         skill: a.skill.clone(),
+        world: a.world.clone(),
         max_file_bytes: limit,
-    };
-    let mut report = CheckReport::default();
-    let mut all_valid = true;
-    for file in &a.files {
-        let mut checked = ebt_lang::check_path(file, &opts);
-        // The world refused, the summary names it: its errors are not the skill file's.
-        let mut refused_world = None;
-        if let (Some(w), true) = (&a.world, checked.is_valid()) {
-            match ebt_world::load(w, &[], 0, limit, &mut checked.sources) {
-                Ok(world) => {
-                    // The world decides what the checker could only suspect.
-                    checked
-                        .diags
-                        .retain(|d| d.code != ebt_lang::Code::UnknownProperty);
-                    checked
-                        .diags
-                        .extend(ebt_exec::ground_check(&checked.program, &world));
-                }
-                Err(d) => {
-                    checked.diags.extend(d);
-                    refused_world = Some(w);
-                }
+    });
+    let all_valid = files.iter().all(|f| f.checked.is_valid());
+    match a.format {
+        OutputFormat::Human => files.iter().for_each(print_file),
+        OutputFormat::Json => {
+            let mut report = CheckReport::default();
+            for f in &files {
+                report.add(f.name.clone(), &f.checked);
             }
+            print_json(&report, true);
         }
-        let valid = checked.is_valid();
-        all_valid &= valid;
-        let name = file.display().to_string();
-        match a.format {
-            OutputFormat::Human => {
-                print_diagnostics(&checked);
-                if valid {
-                    let what = match checked.program.root {
-                        Some(r) => format!("root `{}`", checked.program.skill(r).name),
-                        None if checked.program.library => "library".to_string(),
-                        None => "no root".to_string(),
-                    };
-                    let warn = match checked.warnings() {
-                        0 => String::new(),
-                        n => format!(", {}", plural(n, "warning")),
-                    };
-                    outln!(
-                        "{name}: ok ({}, {what}{warn})",
-                        plural(checked.program.skills.len(), "skill")
-                    );
-                } else {
-                    let what = match refused_world {
-                        Some(w) => format!("the world {} (given for {name})", w.display()),
-                        None => name.clone(),
-                    };
-                    eprintln!(
-                        "error: {what} is not valid: {}, {}",
-                        plural(checked.errors(), "error"),
-                        plural(checked.warnings(), "warning")
-                    );
-                }
-            }
-            OutputFormat::Json => report.add(name, &checked),
-        }
-    }
-    if a.format == OutputFormat::Json {
-        print_json(&report, true);
     }
     if all_valid {
         Ok(Exit::Success)
     } else {
         Err(Error::reported())
+    }
+}
+
+/// One file's diagnostics on stderr, then its `ok` line on stdout or its `error` line on stderr.
+fn print_file(f: &ebt_api::CheckedFile) {
+    let (checked, name) = (&f.checked, &f.name);
+    print_diagnostics(&checked.sources, &checked.diags);
+    if checked.is_valid() {
+        let what = match checked.program.root {
+            Some(r) => format!("root `{}`", checked.program.skill(r).name),
+            None if checked.program.library => "library".to_string(),
+            None => "no root".to_string(),
+        };
+        let warn = match checked.warnings() {
+            0 => String::new(),
+            n => format!(", {}", plural(n, "warning")),
+        };
+        outln!(
+            "{name}: ok ({}, {what}{warn})",
+            plural(checked.program.skills.len(), "skill")
+        );
+    } else {
+        let what = match &f.refused_world {
+            Some(w) => format!("the world {} (given for {name})", w.display()),
+            None => name.clone(),
+        };
+        eprintln!(
+            "error: {what} is not valid: {}, {}",
+            plural(checked.errors(), "error"),
+            plural(checked.warnings(), "warning")
+        );
     }
 }

@@ -2,9 +2,9 @@
 
 use std::fmt;
 
-use ebt_lang::{Checked, DiagnosticReport, RefusalReport};
+use ebt_lang::{DiagnosticReport, RefusalReport};
 
-use super::output::{print_json, stderr_style};
+use super::output::{print_json, render_diagnostics};
 
 /// A command that ran to its end: it did what was asked, or the task did not succeed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -26,6 +26,8 @@ pub(crate) struct Error {
     reports: Vec<DiagnosticReport>,
     /// The command printed its own account already (`check --format json`).
     printed: bool,
+    /// The input's warnings, rendered for people: stderr says them first.
+    warnings: String,
 }
 
 impl Error {
@@ -35,25 +37,7 @@ impl Error {
             human: String::new(),
             reports: Vec::new(),
             printed: false,
-        }
-    }
-
-    /// The diagnostics of `checked`, then `message` if there is one.
-    pub(crate) fn diagnosed(checked: &Checked, message: Option<String>) -> Error {
-        let style = stderr_style();
-        Error {
-            message,
-            human: checked
-                .diags
-                .iter()
-                .map(|d| ebt_lang::render_human(&checked.sources, d, style))
-                .collect(),
-            reports: checked
-                .diags
-                .iter()
-                .map(|d| DiagnosticReport::new(&checked.sources, d))
-                .collect(),
-            printed: false,
+            warnings: String::new(),
         }
     }
 
@@ -64,6 +48,34 @@ impl Error {
             human: String::new(),
             reports: Vec::new(),
             printed: true,
+            warnings: String::new(),
+        }
+    }
+}
+
+/// A library refusal: its diagnostics, then its summary (if any); or the input's
+/// warnings, then the reason.
+impl From<ebt_api::Error> for Error {
+    fn from(e: ebt_api::Error) -> Error {
+        match e {
+            ebt_api::Error::Diagnosed {
+                diagnostics,
+                summary,
+            } => Error {
+                message: summary,
+                human: render_diagnostics(&diagnostics),
+                reports: diagnostics
+                    .diags
+                    .iter()
+                    .map(|d| DiagnosticReport::new(&diagnostics.sources, d))
+                    .collect(),
+                printed: false,
+                warnings: String::new(),
+            },
+            ebt_api::Error::Refused { reason, warnings } => Error {
+                warnings: render_diagnostics(&warnings),
+                ..Error::invalid(reason)
+            },
         }
     }
 }
@@ -85,6 +97,7 @@ pub(crate) fn exit_code(outcome: Outcome, json: bool) -> i32 {
         Ok(Exit::Failed) => 1,
         Err(e) if e.printed => 2,
         Err(e) if json => {
+            eprint!("{}", e.warnings);
             print_json(
                 &RefusalReport {
                     valid: false,
@@ -96,7 +109,7 @@ pub(crate) fn exit_code(outcome: Outcome, json: bool) -> i32 {
             2
         }
         Err(e) => {
-            eprint!("{}", e.human);
+            eprint!("{}{}", e.warnings, e.human);
             if let Some(m) = e.message {
                 eprintln!("error: {m}");
             }

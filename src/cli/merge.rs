@@ -2,9 +2,7 @@
 
 use std::path::PathBuf;
 
-use ebt_sim::SweepResult;
-
-use super::error::{Error, Exit, Outcome};
+use super::error::{Exit, Outcome};
 use super::output::print_json;
 
 #[derive(clap::Args, Debug)]
@@ -18,23 +16,13 @@ pub(crate) struct MergeArgs {
 }
 
 pub(crate) fn run(a: &MergeArgs, limit: u64) -> Outcome {
-    let mut parts = Vec::with_capacity(a.parts.len());
-    for path in &a.parts {
-        let name = path.display().to_string();
-        let bad = |why: String| Error::invalid(format!("`{name}` is not a sweep result: {why}"));
-        let bytes = ebt_lang::read_file(path, limit).map_err(|e| bad(e.to_string()))?;
-        let part: SweepResult = serde_json::from_slice(&bytes).map_err(|e| bad(e.to_string()))?;
-        parts.push((name, part));
-    }
-    let merged = ebt_sim::merge(&parts).map_err(|e| Error::invalid(e.to_string()))?;
-    match &a.out {
-        None => print_json(&merged, false),
-        Some(out) => {
-            // The same bytes `ebt sweep --format json` prints.
-            let value = serde_json::to_value(&merged).expect("typed reports always serialise");
-            std::fs::write(out, format!("{value}\n"))
-                .map_err(|e| Error::invalid(format!("cannot write `{}`: {e}", out.display())))?;
-        }
+    let merged = ebt_api::merge(&ebt_api::MergeRequest {
+        parts: a.parts.clone(),
+        out: a.out.clone(),
+        max_file_bytes: limit,
+    })?;
+    if a.out.is_none() {
+        print_json(&merged, false);
     }
     Ok(Exit::Success)
 }

@@ -12,7 +12,6 @@ mod curve;
 mod enumerate;
 mod error;
 mod fmt;
-mod load;
 mod lsp;
 mod map;
 mod merge;

@@ -5,7 +5,7 @@ use std::io::{IsTerminal, Write};
 
 use serde::Serialize;
 
-use ebt_lang::{Checked, Style};
+use ebt_lang::Style;
 
 /// Colour only on a terminal, and never when NO_COLOR is set (to anything non-empty).
 pub(crate) fn stderr_style() -> Style {
@@ -16,15 +16,26 @@ pub(crate) fn stderr_style() -> Style {
     }
 }
 
-pub(crate) fn print_diagnostics(checked: &Checked) {
+/// Diagnostics rendered for people, in the style of stderr.
+pub(crate) fn render(sources: &ebt_lang::SourceMap, diags: &[ebt_lang::Diagnostic]) -> String {
+    let style = stderr_style();
+    diags
+        .iter()
+        .map(|d| ebt_lang::render_human(sources, d, style))
+        .collect()
+}
+
+/// [`render`] of a library's diagnostics.
+pub(crate) fn render_diagnostics(d: &ebt_api::Diagnostics) -> String {
+    render(&d.sources, &d.diags)
+}
+
+/// Diagnostics on stderr, each written as it is rendered.
+pub(crate) fn print_diagnostics(sources: &ebt_lang::SourceMap, diags: &[ebt_lang::Diagnostic]) {
     let style = stderr_style();
     let mut err = std::io::stderr().lock();
-    for d in &checked.diags {
-        let _ = write!(
-            err,
-            "{}",
-            ebt_lang::render_human(&checked.sources, d, style)
-        );
+    for d in diags {
+        let _ = write!(err, "{}", ebt_lang::render_human(sources, d, style));
     }
 }
 

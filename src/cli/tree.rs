@@ -6,7 +6,6 @@ use std::path::PathBuf;
 use clap::ValueEnum;
 
 use super::error::{Exit, Outcome};
-use super::load::checked_root;
 
 #[derive(clap::Args, Debug)]
 pub(crate) struct TreeArgs {
@@ -31,14 +30,17 @@ enum TreeFormat {
 }
 
 pub(crate) fn run(a: &TreeArgs, limit: u64) -> Outcome {
-    let (checked, root) = checked_root(&a.file, &a.skill, limit)?;
-    let text = match a.format {
-        TreeFormat::Ascii => {
-            ebt_report::tree_text(&checked.program, &checked.sources, root, a.max_depth)
-        }
-        TreeFormat::Dot => ebt_report::tree_dot(&checked.program, &checked.sources, root),
-        TreeFormat::Btcpp => ebt_report::tree_btcpp(&checked.program, &checked.sources, root),
-    };
+    let text = ebt_api::tree(&ebt_api::TreeRequest {
+        file: a.file.clone(),
+        skill: a.skill.clone(),
+        format: match a.format {
+            TreeFormat::Ascii => ebt_api::TreeFormat::Ascii,
+            TreeFormat::Dot => ebt_api::TreeFormat::Dot,
+            TreeFormat::Btcpp => ebt_api::TreeFormat::Btcpp,
+        },
+        max_depth: a.max_depth,
+        max_file_bytes: limit,
+    })?;
     out!("{text}");
     Ok(Exit::Success)
 }

@@ -1,0 +1,77 @@
+//! `ebt check`: skill files parsed and validated, each with every error in one run.
+
+use std::path::PathBuf;
+
+use ebt_lang::Checked;
+
+/// What to check.
+#[derive(Debug, Clone, Default)]
+pub struct CheckRequest {
+    /// The skill files, each checked on its own.
+    pub files: Vec<PathBuf>,
+    /// The root skill, when a file has several candidates.
+    pub skill: Option<String>,
+    /// A world to ground every object parameter in.
+    pub world: Option<PathBuf>,
+    /// The largest input file read, in bytes.
+    pub max_file_bytes: u64,
+}
+
+/// One file's check.
+#[derive(Debug)]
+pub struct CheckedFile {
+    /// The file's name as given.
+    pub name: String,
+    /// Its program and every diagnostic, with the sources they point into.
+    pub checked: Checked,
+    /// The world, when it is what refused the file (its errors are not the skill file's).
+    pub refused_world: Option<PathBuf>,
+}
+
+/// Checks each file of the request, and grounds each valid one in the world if
+/// there is one; a file's errors are in its [`CheckedFile`], not an error.
+pub fn check(request: &CheckRequest) -> Vec<CheckedFile> {
+    let opts = ebt_lang::Options {
+        skill: request.skill.clone(),
+        max_file_bytes: request.max_file_bytes,
+    };
+    request
+        .files
+        .iter()
+        .map(|file| {
+            let mut checked = ebt_lang::check_path(file, &opts);
+            let refused_world = match &request.world {
+                Some(w) if checked.is_valid() => {
+                    ground(&mut checked, w, request.max_file_bytes).then(|| w.clone())
+                }
+                _ => None,
+            };
+            CheckedFile {
+                name: file.display().to_string(),
+                checked,
+                refused_world,
+            }
+        })
+        .collect()
+}
+
+/// Grounds a valid file's program in the world at `path`, its diagnostics added
+/// to the file's; true when the world itself was refused.
+fn ground(checked: &mut Checked, path: &std::path::Path, limit: u64) -> bool {
+    match ebt_world::load(path, &[], 0, limit, &mut checked.sources) {
+        Ok(world) => {
+            // The world decides what the checker could only suspect.
+            checked
+                .diags
+                .retain(|d| d.code != ebt_lang::Code::UnknownProperty);
+            checked
+                .diags
+                .extend(ebt_exec::ground_check(&checked.program, &world));
+            false
+        }
+        Err(d) => {
+            checked.diags.extend(d);
+            true
+        }
+    }
+}

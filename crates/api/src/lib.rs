@@ -1,0 +1,46 @@
+//! The commands of `ebt` as library functions: each takes a typed request and
+//! returns a typed report, or an [`Error`] carrying the diagnostics and sources
+//! to render. Nothing here prints or exits; the `ebt` binary, Python bindings and
+//! a ROS 2 runtime print and map the outcome as each needs.
+//!
+//! | command | function | request → report |
+//! |---|---|---|
+//! | `ebt check` | [`check`] | [`CheckRequest`] → a [`CheckedFile`] per file |
+//! | `ebt run` | [`run`] | [`RunRequest`] → [`RunReport`] (trace and plot written) |
+//! | `ebt enumerate` | [`enumerate`] | [`EnumerateRequest`] → [`Enumeration`] |
+//! | `ebt sweep` | [`sweep`] | [`SweepRequest`], a [`SweepProgress`] → [`SweepReport`] |
+//! | `ebt tree` | [`tree`] | [`TreeRequest`] → the drawing |
+//! | `ebt fmt` | [`fmt`] | [`FmtRequest`] → a [`FmtFile`] per file |
+//! | `ebt merge` | [`merge`] | [`MergeRequest`] → the merged `SweepResult` |
+//! | `ebt curve` | [`curve`] | [`CurveRequest`] → the SVG written |
+//! | `ebt map` | [`map`] | [`MapRequest`] → the SVG written |
+//! | refusals | [`Error`], [`Diagnostics`] | |
+
+mod check;
+mod checkpoint;
+mod curve;
+mod enumerate;
+mod error;
+mod format;
+mod load;
+mod map;
+mod merge;
+mod run;
+mod sweep;
+mod sweep_file;
+#[cfg(test)]
+mod tests;
+mod trace;
+mod tree;
+mod unit;
+
+pub use check::{CheckRequest, CheckedFile, check};
+pub use curve::{CurveRequest, curve};
+pub use enumerate::{EnumerateRequest, Enumeration, SUMMARY_BUDGET, Safety, enumerate};
+pub use error::{Diagnostics, Error};
+pub use format::{FmtFile, FmtOutcome, FmtRequest, ReadFailure, fmt};
+pub use map::{MapRequest, map};
+pub use merge::{MergeRequest, merge};
+pub use run::{RunReport, RunRequest, run};
+pub use sweep::{SweepProgress, SweepReport, SweepRequest, sweep};
+pub use tree::{TreeFormat, TreeRequest, tree};

@@ -1,0 +1,97 @@
+//! `ebt run`: the root skill executed against a world.
+
+use std::path::PathBuf;
+
+use ebt_sim::RuntimeKind;
+
+use crate::error::{Diagnostics, Error};
+use crate::load::{build_exec, checked_root, load_world};
+use crate::trace::Outputs;
+
+/// What to run.
+#[derive(Debug, Clone)]
+pub struct RunRequest {
+    /// The skill file whose root skill runs.
+    pub file: PathBuf,
+    /// The world file (YAML).
+    pub world: PathBuf,
+    /// The root skill, when the file has several candidates.
+    pub skill: Option<String>,
+    /// World overrides, `KEY=VALUE` as `--set` takes them.
+    pub sets: Vec<String>,
+    /// Seed of the world's random values.
+    pub seed: u64,
+    /// What moves the end effector.
+    pub runtime: RuntimeKind,
+    /// Simulated seconds before the run times out (default: the world's `robot.max_time`).
+    pub max_time: Option<f64>,
+    /// Write one row per tick here: `.csv`, `.jsonl` or `.mcap`.
+    pub trace: Option<PathBuf>,
+    /// Draw the run here as an SVG (the paper's Fig. 8).
+    pub plot: Option<PathBuf>,
+    /// The largest input file read, in bytes.
+    pub max_file_bytes: u64,
+}
+
+/// A run's account.
+#[derive(Debug)]
+pub struct RunReport {
+    /// How the run went.
+    pub report: ebt_sim::Report,
+    /// The input's warnings (the checker's and the world's).
+    pub warnings: Diagnostics,
+}
+
+/// Checks the file, loads the world, builds the tree in it and runs it, writing
+/// the trace and the plot if asked for.
+pub fn run(request: &RunRequest) -> Result<RunReport, Error> {
+    // Refused before the run: a plot is SVG, whatever else the file name says.
+    if let Some(path) = &request.plot
+        && path.extension().and_then(|e| e.to_str()) != Some("svg")
+    {
+        return Err(Error::refused(format!(
+            "--plot {}: a plot is written as `.svg`",
+            path.display()
+        )));
+    }
+    let limit = request.max_file_bytes;
+    let (mut checked, root) = checked_root(&request.file, &request.skill, limit)?;
+    let world = load_world(
+        &request.world,
+        &request.sets,
+        request.seed,
+        limit,
+        &mut checked,
+    )?;
+    let (mut exec, warnings) = build_exec(&mut checked, root, &world)?;
+    match simulate(request, &mut exec, &world) {
+        Ok(report) => Ok(RunReport { report, warnings }),
+        Err(e) => Err(e.after(warnings)),
+    }
+}
+
+/// Runs the built tree in its runtime, with the request's outputs.
+fn simulate(
+    request: &RunRequest,
+    exec: &mut ebt_exec::Executor,
+    world: &ebt_world::World,
+) -> Result<ebt_sim::Report, Error> {
+    let max_time = request.max_time.unwrap_or(world.robot.max_time);
+    let mut runtime = request
+        .runtime
+        .build(world)
+        .map_err(|why| Error::refused(format!("the world cannot be simulated: {why}")))?;
+    let mut outputs = Outputs::open(request.trace.as_deref(), request.plot.is_some(), world)?;
+    let report = ebt_sim::run(exec, world, runtime.as_mut(), max_time, false, &mut |row| {
+        outputs.row(row);
+    });
+    let title = format!(
+        "{} on {}: {} after {:.2} s",
+        request.file.display(),
+        request.world.display(),
+        report.outcome.name(),
+        report.sim_time
+    );
+    outputs.finish(request.plot.as_deref(), &title, world.goal.is_some())?;
+    Ok(report)
+}
