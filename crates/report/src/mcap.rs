@@ -161,22 +161,7 @@ impl McapTrace {
             // Only what the end effector carries moves in the belief.
             self.truth = r.world.true_poses();
         }
-        let mut transforms = Vec::new();
-        for (i, o) in r.world.objects.iter().enumerate() {
-            let true_pose = r
-                .runtime
-                .pose_of(i)
-                .or((Some(i) == r.world.ee).then_some(ee));
-            if let Some(p) = true_pose {
-                transforms.push(transform(stamp, &o.name, &p));
-            }
-            // Where the robot believes an object is, where that is not where it is.
-            let believed = &r.state.poses[i];
-            let off = self.truth[i].inverse() * believed;
-            if off.translation.vector.norm() > 1e-12 || off.rotation.angle() > 1e-12 {
-                transforms.push(transform(stamp, &format!("{}/believed", o.name), believed));
-            }
-        }
+        let transforms = self.transforms(r, stamp, &ee);
         if self.first {
             self.first = false;
             // The scene's shapes ride on their objects' frames: logged once.
@@ -205,64 +190,99 @@ impl McapTrace {
             },
             ns,
         );
-        let c = r.config;
-        let (b, f_max) = c.damping(&r.world.robot.impedance());
-        let excitation = |o: &[ebt_motion::Oscillation]| {
-            o.iter()
-                .map(|o| Excitation {
-                    axis: ["x", "y", "z"][o.axis.min(2)].into(),
-                    amplitude: o.amplitude,
-                    frequency: o.frequency,
-                    phase: o.phase,
-                })
-                .collect()
-        };
-        self.config.log_with_time(
-            &MotionConfig {
-                x_g: xyz(&c.x_g),
-                q_g: wxyz(&c.q_g),
-                x_off: xyz(&c.x_off),
-                q_off: wxyz(&c.q_off),
-                k: xyz(&c.k),
-                kappa: xyz(&c.kappa),
-                c_f: xyz(&c.c_f),
-                c_t: xyz(&c.c_t),
-                force_excitation: excitation(&c.force_osc),
-                torque_excitation: excitation(&c.torque_osc),
-                v_max: c.v_max,
-                a_max: c.a_max,
-                f_max,
-                b,
-                stop: c.stop,
-            },
-            ns,
-        );
-        let nodes = r
-            .tree
-            .nodes
-            .iter()
-            .enumerate()
-            .map(|(i, n)| {
-                let why = r.tree.why(i, r.world, r.state);
-                NodeStatus {
-                    path: n.path.clone(),
-                    status: status_name(r.tree.last_status(i)).into(),
-                    condition: why
-                        .as_ref()
-                        .and_then(|w| w.condition.clone())
-                        .unwrap_or_default(),
-                    explanation: why.as_ref().map(|w| w.phrase.clone()).unwrap_or_default(),
-                    values: why.map(|w| compared(&w.values)).unwrap_or_default(),
-                }
-            })
-            .collect();
-        self.status.log_with_time(&TreeStatus { nodes }, ns);
+        self.config.log_with_time(&motion_config(r), ns);
+        self.status.log_with_time(&tree_status(r), ns);
+    }
+
+    /// Each object's true frame (the end effector's from `ee` when the runtime has
+    /// none), and its believed frame where the belief differs from the world file.
+    fn transforms(
+        &self,
+        r: &Row,
+        stamp: Option<Timestamp>,
+        ee: &Isometry3<f64>,
+    ) -> Vec<FrameTransform> {
+        let mut transforms = Vec::new();
+        for (i, o) in r.world.objects.iter().enumerate() {
+            let true_pose = r
+                .runtime
+                .pose_of(i)
+                .or((Some(i) == r.world.ee).then_some(*ee));
+            if let Some(p) = true_pose {
+                transforms.push(transform(stamp, &o.name, &p));
+            }
+            // Where the robot believes an object is, where that is not where it is.
+            let believed = &r.state.poses[i];
+            let off = self.truth[i].inverse() * believed;
+            if off.translation.vector.norm() > 1e-12 || off.rotation.angle() > 1e-12 {
+                transforms.push(transform(stamp, &format!("{}/believed", o.name), believed));
+            }
+        }
+        transforms
     }
 
     /// Writes the summary and closes the file.
     pub fn finish(self) -> Result<(), McapError> {
         self.writer.close().map(|_| ())
     }
+}
+
+/// `/mg/config`: the tick's superposed configuration, with the damping and force
+/// limit it gives the robot.
+fn motion_config(r: &Row) -> MotionConfig {
+    let c = r.config;
+    let (b, f_max) = c.damping(&r.world.robot.impedance());
+    let excitation = |o: &[ebt_motion::Oscillation]| {
+        o.iter()
+            .map(|o| Excitation {
+                axis: ["x", "y", "z"][o.axis.min(2)].into(),
+                amplitude: o.amplitude,
+                frequency: o.frequency,
+                phase: o.phase,
+            })
+            .collect()
+    };
+    MotionConfig {
+        x_g: xyz(&c.x_g),
+        q_g: wxyz(&c.q_g),
+        x_off: xyz(&c.x_off),
+        q_off: wxyz(&c.q_off),
+        k: xyz(&c.k),
+        kappa: xyz(&c.kappa),
+        c_f: xyz(&c.c_f),
+        c_t: xyz(&c.c_t),
+        force_excitation: excitation(&c.force_osc),
+        torque_excitation: excitation(&c.torque_osc),
+        v_max: c.v_max,
+        a_max: c.a_max,
+        f_max,
+        b,
+        stop: c.stop,
+    }
+}
+
+/// `/tree/status`: every node instance's status after the tick, and for one a
+/// condition decided, the condition and the values it compared.
+fn tree_status(r: &Row) -> TreeStatus {
+    let nodes = r
+        .tree
+        .tree()
+        .iter()
+        .map(|(i, n)| {
+            let why = r.tree.why(i, r.world, r.state);
+            NodeStatus {
+                path: n.path.clone(),
+                status: status_name(r.tree.last_status(i)).into(),
+                condition: why
+                    .as_ref()
+                    .and_then(|w| w.condition.clone())
+                    .unwrap_or_default(),
+                explanation: why.as_ref().map(|w| w.phrase.clone()).unwrap_or_default(),
+                values: why.map(|w| compared(&w.values)).unwrap_or_default(),
+            }
+        })
+        .collect();
+    TreeStatus { nodes }
 }
 
 fn compared(values: &[Reading]) -> Vec<Compared> {
