@@ -39,7 +39,10 @@ fn modules(dir: &Path) -> BTreeMap<Vec<String>, PathBuf> {
                     .components()
                     .map(|c| c.as_os_str().to_string_lossy().into_owned())
                     .collect();
-                if matches!(path.last().map(String::as_str), Some("mod" | "lib" | "main")) {
+                if matches!(
+                    path.last().map(String::as_str),
+                    Some("mod" | "lib" | "main")
+                ) {
                     path.pop();
                 }
                 out.insert(path, p);
@@ -129,6 +132,9 @@ fn expand(rest: &str, base: &[String], out: &mut Vec<Vec<String>>) {
         }
         path.push(name.clone());
         rest = &rest[name.len()..];
+        if rest.trim_start().starts_with("as ") {
+            break;
+        }
         match rest.strip_prefix("::") {
             Some(r) => rest = r,
             None => break,
@@ -137,19 +143,111 @@ fn expand(rest: &str, base: &[String], out: &mut Vec<Vec<String>>) {
     out.push(path);
 }
 
-/// Module → the modules it imports: each reference resolved to the longest module
-/// path it starts with. A module naming its own ancestors (`super::X`, the parent's
+/// What each module re-exports (`pub use a::B;`, `pub(crate) use b::{C as D};`): the
+/// name it offers, and the absolute path of what the name is.
+type Reexports = BTreeMap<(Vec<String>, String), Vec<String>>;
+
+fn reexports(mods: &BTreeMap<Vec<String>, PathBuf>) -> Reexports {
+    let mut out = Reexports::new();
+    for (m, file) in mods {
+        let code = code_of(&std::fs::read_to_string(file).unwrap());
+        for stmt in code.split(';') {
+            let stmt = stmt.trim();
+            let Some(body) = ["pub use ", "pub(crate) use ", "pub(super) use "]
+                .iter()
+                .find_map(|p| stmt.strip_prefix(p))
+            else {
+                continue;
+            };
+            let mut paths = Vec::new();
+            let mut names = Vec::new();
+            for item in use_items(body) {
+                let (path, alias) = match item.split_once(" as ") {
+                    Some((p, a)) => (p.trim().to_string(), Some(a.trim().to_string())),
+                    None => (item.trim().to_string(), None),
+                };
+                paths.push(path.clone());
+                names.push(alias.unwrap_or_else(|| path.rsplit("::").next().unwrap().to_string()));
+            }
+            for (path, name) in paths.iter().zip(names) {
+                let segs: Vec<&str> = path.split("::").collect();
+                let mut abs: Vec<String> = match segs[0] {
+                    "crate" => Vec::new(),
+                    "super" => m[..m.len().saturating_sub(1)].to_vec(),
+                    "self" => m.clone(),
+                    _ => {
+                        let mut child = m.clone();
+                        child.push(segs[0].to_string());
+                        if !mods.contains_key(&child) {
+                            continue; // another crate's item
+                        }
+                        m.clone()
+                    }
+                };
+                let skip = usize::from(matches!(segs[0], "crate" | "super" | "self"));
+                abs.extend(segs[skip..].iter().map(|s| s.to_string()));
+                out.insert((m.clone(), name), abs);
+            }
+        }
+    }
+    out
+}
+
+/// The items of a `use` tree, each as one path (`a::{b, c::d}` → `a::b`, `a::c::d`).
+fn use_items(body: &str) -> Vec<String> {
+    let body = body.trim();
+    let Some(open) = body.find('{') else {
+        return vec![body.to_string()];
+    };
+    let head = &body[..open];
+    let inner = &body[open + 1..body.rfind('}').unwrap_or(body.len())];
+    let (mut level, mut start, mut out) = (0, 0, Vec::new());
+    for (i, c) in inner.char_indices().chain([(inner.len(), ',')]) {
+        match c {
+            '{' => level += 1,
+            '}' => level -= 1,
+            ',' if level == 0 => {
+                let part = inner[start..i].trim();
+                if !part.is_empty() && part != "self" {
+                    out.extend(use_items(&format!("{head}{part}")));
+                }
+                start = i + 1;
+            }
+            _ => {}
+        }
+    }
+    out
+}
+
+/// The module a path names: its longest module prefix, following re-exports.
+fn resolve(r: &[String], mods: &BTreeMap<Vec<String>, PathBuf>, re: &Reexports) -> Vec<String> {
+    let mut r = r.to_vec();
+    for _ in 0..16 {
+        let n = (0..=r.len())
+            .rev()
+            .find(|&n| mods.contains_key(&r[..n]))
+            .unwrap_or(0);
+        let Some(target) = r
+            .get(n)
+            .and_then(|next| re.get(&(r[..n].to_vec(), next.clone())))
+        else {
+            return r[..n].to_vec();
+        };
+        r = target.iter().chain(&r[n + 1..]).cloned().collect();
+    }
+    Vec::new()
+}
+
+/// Module → the modules it imports: each reference resolved to the module that
+/// defines what it names. A module naming its own ancestors (`super::X`, the parent's
 /// items) is not an import: the parent is the namespace it lives in.
 fn graph(mods: &BTreeMap<Vec<String>, PathBuf>) -> BTreeMap<Vec<String>, BTreeSet<Vec<String>>> {
+    let re = reexports(mods);
     let mut g: BTreeMap<Vec<String>, BTreeSet<Vec<String>>> = BTreeMap::new();
     for (m, file) in mods {
         let code = code_of(&std::fs::read_to_string(file).unwrap());
         for r in references(&code, m) {
-            let target = (0..=r.len())
-                .rev()
-                .map(|n| r[..n].to_vec())
-                .find(|p| mods.contains_key(p))
-                .unwrap_or_default();
+            let target = resolve(&r, mods, &re);
             if target.is_empty() || target == *m || m.starts_with(&target) {
                 continue;
             }
@@ -157,6 +255,22 @@ fn graph(mods: &BTreeMap<Vec<String>, PathBuf>) -> BTreeMap<Vec<String>, BTreeSe
         }
     }
     g
+}
+
+/// The same graph with each folder's files as one module (the crate's top level).
+fn top_level(
+    g: &BTreeMap<Vec<String>, BTreeSet<Vec<String>>>,
+) -> BTreeMap<Vec<String>, BTreeSet<Vec<String>>> {
+    let top = |m: &Vec<String>| m[..1.min(m.len())].to_vec();
+    let mut t: BTreeMap<Vec<String>, BTreeSet<Vec<String>>> = BTreeMap::new();
+    for (from, tos) in g {
+        for to in tos {
+            if top(from) != top(to) && !top(from).is_empty() && !top(to).is_empty() {
+                t.entry(top(from)).or_default().insert(top(to));
+            }
+        }
+    }
+    t
 }
 
 /// A cycle of `g`, if it has one.
@@ -182,7 +296,10 @@ fn cycle(g: &BTreeMap<Vec<String>, BTreeSet<Vec<String>>>) -> Option<Vec<String>
                 return Some(path[at..].iter().map(|(n, _)| n.join("::")).collect());
             }
             if !done.contains(&m) {
-                let kids = g.get(&m).map(|s| s.iter().cloned().collect()).unwrap_or_default();
+                let kids = g
+                    .get(&m)
+                    .map(|s| s.iter().cloned().collect())
+                    .unwrap_or_default();
                 path.push((m, kids));
             }
         }
@@ -198,7 +315,16 @@ fn no_two_modules_of_any_crate_import_each_other() {
         let g = graph(&mods);
         modules_total += mods.len();
         imports_total += g.values().map(BTreeSet::len).sum::<usize>();
-        assert_eq!(cycle(&g), None, "{name}: these modules import each other in a circle");
+        assert_eq!(
+            cycle(&g),
+            None,
+            "{name}: these modules import each other in a circle"
+        );
+        assert_eq!(
+            cycle(&top_level(&g)),
+            None,
+            "{name}: these top-level modules (folders) import each other in a circle"
+        );
     }
     eprintln!("{modules_total} modules, {imports_total} imports between them, no circle");
 }
@@ -214,7 +340,10 @@ fn the_cycle_search_finds_a_circle() {
     g.insert(m("c"), BTreeSet::new());
     assert_eq!(cycle(&g), None);
     let refs = references("use super::{x::{A, B}, y};", &["p".into(), "q".into()]);
-    assert_eq!(refs, vec![vec!["p", "x", "A"], vec!["p", "x", "B"], vec!["p", "y"]]);
+    assert_eq!(
+        refs,
+        vec![vec!["p", "x", "A"], vec!["p", "x", "B"], vec!["p", "y"]]
+    );
 }
 
 #[test]

@@ -17,9 +17,11 @@
 
 mod file;
 mod model;
+mod quantity;
 pub mod random;
 
-pub use file::{QuantityError, load, parse, parse_quantity, parse_seeded};
+pub use file::{load, parse, parse_seeded};
+pub use quantity::{QuantityError, parse_quantity};
 mod skill_setting;
 pub use model::{
     Body, BodyKind, ConstantRule, Edge, Goal, Joint, JointKind, Monitor, Object, Pose, PropValue,

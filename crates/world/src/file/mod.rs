@@ -18,7 +18,6 @@ mod goal;
 mod joints;
 mod objects;
 mod overrides;
-mod quantity;
 mod robot;
 mod schema;
 mod script;
@@ -28,7 +27,7 @@ mod yaml_span;
 
 use bodies::pose;
 use overrides::apply_set;
-pub use quantity::{QuantityError, parse_quantity};
+pub(crate) use crate::quantity::{QuantityError, parse_quantity};
 use schema::*;
 use validate::Validator;
 use yaml_span::{span_of, yaml_error};
