@@ -184,7 +184,7 @@ impl<'a> Expander<'a> {
             for k in r {
                 size[i] += size[self.children[k as usize].index()];
             }
-            self.nodes[i].end = i as u32 + size[i];
+            self.nodes[i].end = NodeId::new(i as u32 + size[i]);
         }
     }
 
@@ -220,7 +220,8 @@ impl<'a> Expander<'a> {
             pre,
             post,
             assign,
-            end: 0,
+            // Set once the subtree is expanded.
+            end: NodeId::new(0),
         });
     }
 

@@ -26,6 +26,8 @@ mod lint;
 mod memory;
 mod merge;
 mod node_id;
+#[cfg(test)]
+mod tests;
 mod tick;
 mod tree;
 

@@ -11,10 +11,10 @@ use crate::node_id::NodeId;
 use crate::tree::{Guard, NodeKind, Test, Tree};
 
 /// The slack of every comparison of elapsed time with a duration (s). Simulated
-/// time is a sum of tick periods that binary fractions do not hold exactly
-/// (twenty ticks of 0.05 s are not 1.0), so a duration is met when the time
-/// passed is within this of it. One nanosecond is far below a tick (milliseconds)
-/// and far above the rounding of hours of ticks.
+/// time is a sum of tick periods that binary fractions do not hold exactly (ten
+/// periods of 0.05 s sum to 0.49999999999999994), so a duration is met when the
+/// time passed is within this of it. One nanosecond is far below a tick
+/// (milliseconds) and far above the rounding of hours of ticks.
 pub(crate) const TIME_SLACK: f64 = 1e-9;
 
 impl Executor {

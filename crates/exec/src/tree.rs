@@ -94,8 +94,8 @@ pub struct Node {
     pub post: Vec<Guard>,
     /// Blackboard assignments made when the node is ticked: (slot, value).
     pub(crate) assign: Vec<(u32, BlackboardValue)>,
-    /// The node after this one's subtree in preorder.
-    pub(crate) end: u32,
+    /// The node after this one's subtree in preorder (one past the last node for the last subtree).
+    pub(crate) end: NodeId,
 }
 
 /// An expanded, grounded tree: what stays the same from tick to tick and run to run.
@@ -170,7 +170,7 @@ impl Tree {
 
     /// The nodes of `n`'s subtree (`n` first), as indices: subtrees are contiguous in preorder.
     pub(crate) fn subtree(&self, n: NodeId) -> Range<usize> {
-        n.index()..self.nodes[n.index()].end as usize
+        n.index()..self.nodes[n.index()].end.index()
     }
 
     /// The processor of a compound node, by the index its [`NodeKind::Compound`] holds.
