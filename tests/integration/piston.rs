@@ -181,35 +181,123 @@ fn sweep(
     doc["bins"].as_array().unwrap().clone()
 }
 
+/// [`sweep`] with `--only-bin N` when `only` holds N.
+fn sweep_bins(
+    skill: &str,
+    only: &[String],
+    key: &str,
+    bins: &str,
+    trials: &str,
+    seed: &str,
+) -> Vec<serde_json::Value> {
+    let mut args = vec![
+        "sweep",
+        skill,
+        "--world",
+        "worlds/piston.yaml",
+        "--vary",
+        key,
+        "--bins",
+        bins,
+        "--trials",
+        trials,
+        "--seed",
+        seed,
+        "--format",
+        "json",
+    ];
+    for b in only {
+        args.extend_from_slice(&["--only-bin", b]);
+    }
+    let (code, doc) = ebt_json(&args);
+    assert_eq!(code, 0, "{doc}");
+    doc["bins"].as_array().unwrap().clone()
+}
+
 fn rate(b: &serde_json::Value) -> f64 {
     b["successes"].as_f64().unwrap() / b["trials"].as_f64().unwrap()
 }
 
-/// The paper's Table II from contact physics on the default world (the gripper
-/// starts 5 cm off the axis): every cell as docs/data/table2_*.json publishes it
-/// (docs/regenerate.sh), and that each branch added never lowers a bin's rate.
-#[test]
-fn table_two_emerges_from_the_physics() {
-    let mut rates = Vec::new();
-    for x in ["a", "b", "c"] {
-        let bins = sweep(
-            &format!("skills/insert_{x}.skill"),
-            &[],
-            "misalignment=0..5mm",
-            "0,1mm,2mm,5mm",
-            "20",
-            "1",
-        );
-        let path = crate::binary::root().join(format!("docs/data/table2_{x}.json"));
-        let published: serde_json::Value =
-            serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+/// The published Table II (docs/data/table2_*.json, from docs/regenerate.sh).
+fn published_table_two(x: &str) -> Vec<serde_json::Value> {
+    let path = crate::binary::root().join(format!("docs/data/table2_{x}.json"));
+    let published: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    published["bins"].as_array().unwrap().clone()
+}
+
+/// Row `x` of the paper's Table II from contact physics on the default world (the
+/// gripper starts 5 cm off the axis), as docs/data/table2_`x`.json publishes it: the
+/// whole row with `full`, else only its cheapest bin (the one with most successes,
+/// which end early), so that the default suite stays short.
+fn table_two_row(x: &str, full: bool) {
+    let published = published_table_two(x);
+    let skill = format!("skills/insert_{x}.skill");
+    let bin = crate::published::cheapest(&published);
+    let only: Vec<String> = if full {
+        Vec::new()
+    } else {
+        vec![bin.to_string()]
+    };
+    let bins = sweep_bins(
+        &skill,
+        &only,
+        "misalignment=0..5mm",
+        "0,1mm,2mm,5mm",
+        "20",
+        "1",
+    );
+    if full {
+        assert_eq!(bins, published, "{x}: run docs/regenerate.sh");
+    } else {
         assert_eq!(
-            bins.as_slice(),
-            published["bins"].as_array().unwrap().as_slice(),
-            "{x}: run docs/regenerate.sh"
+            bins[bin], published[bin],
+            "{x}, bin {bin}: run docs/regenerate.sh"
         );
-        rates.push(bins.iter().map(rate).collect::<Vec<f64>>());
     }
+}
+
+#[test]
+fn table_two_row_a_replays_its_cheapest_bin() {
+    table_two_row("a", false);
+}
+
+#[test]
+fn table_two_row_b_replays_its_cheapest_bin() {
+    table_two_row("b", false);
+}
+
+#[test]
+fn table_two_row_c_replays_its_cheapest_bin() {
+    table_two_row("c", false);
+}
+
+#[test]
+#[ignore = "long (about a minute): .ci/run runs it with --ignored"]
+fn table_two_row_a_emerges_from_the_physics() {
+    table_two_row("a", true);
+}
+
+#[test]
+#[ignore = "long (about a minute): .ci/run runs it with --ignored"]
+fn table_two_row_b_emerges_from_the_physics() {
+    table_two_row("b", true);
+}
+
+#[test]
+#[ignore = "long (about a minute): .ci/run runs it with --ignored"]
+fn table_two_row_c_emerges_from_the_physics() {
+    table_two_row("c", true);
+}
+
+/// Each branch added never lowers a bin's rate, in the published table (which the
+/// tests above hold to the physics).
+#[test]
+fn table_two_rows_are_ordered() {
+    let rates: Vec<Vec<f64>> = ["a", "b", "c"]
+        .iter()
+        .map(|x| published_table_two(x).iter().map(rate).collect())
+        .collect();
     for bin in 0..3 {
         assert!(
             rates[0][bin] <= rates[1][bin] && rates[1][bin] <= rates[2][bin],

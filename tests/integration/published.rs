@@ -60,7 +60,7 @@ fn the_docs_show_the_scripts_commands() {
 
 /// The bin of a published sweep that is cheapest to re-run: the most successes
 /// (a success ends early), the lowest index among equals.
-fn cheapest(bins: &[serde_json::Value]) -> usize {
+pub(crate) fn cheapest(bins: &[serde_json::Value]) -> usize {
     let successes = |b: &serde_json::Value| b["successes"].as_u64().unwrap();
     (0..bins.len())
         .min_by_key(|&i| (std::cmp::Reverse(successes(&bins[i])), i))
@@ -68,6 +68,7 @@ fn cheapest(bins: &[serde_json::Value]) -> usize {
 }
 
 #[test]
+#[ignore = "long (every published sweep, about ten minutes): .ci/run runs it with --ignored"]
 fn one_bin_of_every_published_sweep_replays() {
     let mut n = 0;
     for (cmd, out) in script() {
