@@ -100,7 +100,11 @@ fn contradiction(ex: &Executor, geo: &Geometry, a: &Guard, b: &Guard) -> Option<
 
 /// The name of blackboard slot `s`, for the reasons given.
 fn key(ex: &Executor, s: u32) -> String {
-    ex.tree().keys().get(s as usize).cloned().unwrap_or_default()
+    ex.tree()
+        .keys()
+        .get(s as usize)
+        .cloned()
+        .unwrap_or_default()
 }
 
 /// Two comparisons of one sensed property of one object whose intervals are disjoint.
