@@ -185,7 +185,7 @@ fn reexports(mods: &BTreeMap<Vec<String>, PathBuf>) -> Reexports {
                     }
                 };
                 let skip = usize::from(matches!(segs[0], "crate" | "super" | "self"));
-                abs.extend(segs[skip..].iter().map(|s| s.to_string()));
+                abs.extend(segs[skip..].iter().map(ToString::to_string));
                 out.insert((m.clone(), name), abs);
             }
         }
@@ -283,10 +283,7 @@ fn cycle(g: &BTreeMap<Vec<String>, BTreeSet<Vec<String>>>) -> Option<Vec<String>
             continue;
         }
         path.push((start.clone(), g[start].iter().cloned().collect()));
-        loop {
-            let Some((node, next)) = path.last_mut() else {
-                break;
-            };
+        while let Some((node, next)) = path.last_mut() {
             let Some(m) = next.pop() else {
                 done.insert(node.clone());
                 path.pop();

@@ -86,18 +86,17 @@ impl Tree {
     fn count(&self, path: &str) -> u64 {
         let i = self
             .ex
-            .nodes
-            .iter()
-            .position(|n| n.path == path)
+            .tree()
+            .find(path)
             .unwrap_or_else(|| panic!("no node {path}"));
-        self.ex.counts[i]
+        self.ex.memory().times_ticked(i)
     }
 
     fn active(&self) -> Vec<String> {
         self.ex
-            .active
+            .active()
             .iter()
-            .map(|&n| self.ex.nodes[n as usize].path.clone())
+            .map(|&n| self.ex.tree().path(n).to_string())
             .collect()
     }
 }
@@ -275,17 +274,16 @@ fn a_reactive_selector_halts_a_running_lower_priority_child() {
         world,
     );
     assert_eq!(t.tick(), R);
-    let wait =
-        t.ex.nodes
-            .iter()
-            .position(|n| n.path == "root/y/Wait")
-            .unwrap();
-    assert!(t.ex.mem.running[wait]);
+    let wait = t.ex.tree().find("root/y/Wait").unwrap();
+    assert!(t.ex.memory().is_running(wait));
     t.state
         .forced
         .push((0, ebt_lang::sensed::Sensed::ForceNorm, 20.0));
     assert_eq!(t.tick(), S);
-    assert!(!t.ex.mem.running[wait], "the preempted wait is halted");
+    assert!(
+        !t.ex.memory().is_running(wait),
+        "the preempted wait is halted"
+    );
 }
 
 #[test]
@@ -333,9 +331,14 @@ fn the_blackboard_rightmost_skill_wins() {
          skill reader { params { force: 0 N } children { ConfigMotion(c_F.z: force) } }",
     );
     assert_eq!(t.tick(), S);
-    let slot = t.ex.keys.iter().position(|k| k == "force").unwrap();
+    let slot =
+        t.ex.tree()
+            .keys()
+            .iter()
+            .position(|k| k == "force")
+            .unwrap();
     assert_eq!(
-        t.ex.blackboard[slot],
+        t.ex.blackboard()[slot],
         BlackboardValue::Num(40.0),
         "the later push wins"
     );

@@ -230,7 +230,10 @@ fn differing_field(
                     .any(|(a, b)| a.bounds != b.bounds),
         ),
     ];
-    differs.into_iter().find(|(_, d)| *d).map(|(field, _)| field)
+    differs
+        .into_iter()
+        .find(|(_, d)| *d)
+        .map(|(field, _)| field)
 }
 
 /// Refuses a shard that did not finish every trial it owns.

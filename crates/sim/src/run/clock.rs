@@ -41,7 +41,9 @@ impl Clock {
     pub(super) fn last_tick(self, now: u64, max_time: f64) -> (u64, f64) {
         let (steps, dt) = (self.steps, self.dt);
         let at = |n: u64| (n * steps) as f64 * dt;
-        let first = ((max_time - TIME_SLACK) / (steps as f64 * dt)).ceil().max(0.0) as u64;
+        let first = ((max_time - TIME_SLACK) / (steps as f64 * dt))
+            .ceil()
+            .max(0.0) as u64;
         let mut n = now.max(first);
         while n > now && at(n - 1) >= max_time - TIME_SLACK {
             n -= 1;

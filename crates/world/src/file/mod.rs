@@ -25,9 +25,9 @@ mod validate;
 mod values;
 mod yaml_span;
 
+pub(crate) use crate::quantity::{QuantityError, parse_quantity};
 use bodies::pose;
 use overrides::apply_set;
-pub(crate) use crate::quantity::{QuantityError, parse_quantity};
 use schema::*;
 use validate::Validator;
 use yaml_span::{span_of, yaml_error};

@@ -75,8 +75,7 @@ impl Rapier {
         let placed = scene::place(&mut pw, world, &truth, (ee_obj, ee, ee_pose))?;
         joints::insert(&mut pw, world, &truth, &placed.handles)?;
         let (held, payload) = joints::payload(&pw, world, &placed.handles, ee);
-        let overlap =
-            overlap::start_overlap(&pw, world, &placed.colliders, &placed.handles, &held);
+        let overlap = overlap::start_overlap(&pw, world, &placed.colliders, &placed.handles, &held);
         if let Some((part, body)) = overlap {
             return Err(SceneError::StartsInside { part, body });
         }

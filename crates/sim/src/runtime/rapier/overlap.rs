@@ -63,4 +63,3 @@ fn penetrates(pa: &Pose, a: &dyn Shape, pb: &Pose, b: &dyn Shape) -> bool {
             .is_ok_and(|hit| hit.intersecting),
     }
 }
-
