@@ -5,15 +5,15 @@
 //!
 //! | command | function | request → report |
 //! |---|---|---|
-//! | `ebt check` | [`check`] | [`CheckRequest`] → a [`CheckedFile`] per file |
-//! | `ebt run` | [`run`] | [`RunRequest`] → [`RunReport`] (trace and plot written) |
-//! | `ebt enumerate` | [`enumerate`] | [`EnumerateRequest`] → [`Enumeration`] |
-//! | `ebt sweep` | [`sweep`] | [`SweepRequest`], a [`SweepProgress`] → [`SweepReport`] |
-//! | `ebt tree` | [`tree`] | [`TreeRequest`] → the drawing |
-//! | `ebt fmt` | [`fmt`] | [`FmtRequest`] → a [`FmtFile`] per file |
-//! | `ebt merge` | [`merge`] | [`MergeRequest`] → the merged `SweepResult` |
-//! | `ebt curve` | [`curve`] | [`CurveRequest`] → the SVG written |
-//! | `ebt map` | [`map`] | [`MapRequest`] → the SVG written |
+//! | `ebt check` | [`check()`] | [`CheckRequest`] → a [`CheckedFile`] per file |
+//! | `ebt run` | [`run()`] | [`RunRequest`] → [`RunReport`] (trace and plot written) |
+//! | `ebt enumerate` | [`enumerate()`] | [`EnumerateRequest`] → [`Enumeration`] |
+//! | `ebt sweep` | [`sweep()`] | [`SweepRequest`], a [`SweepProgress`] → [`SweepReport`] |
+//! | `ebt tree` | [`tree()`] | [`TreeRequest`] → the drawing |
+//! | `ebt fmt` | [`fmt()`] | [`FmtRequest`] → a [`FmtFile`] per file |
+//! | `ebt merge` | [`merge()`] | [`MergeRequest`] → the merged `SweepResult` |
+//! | `ebt curve` | [`curve()`] | [`CurveRequest`] → the SVG written |
+//! | `ebt map` | [`map()`] | [`MapRequest`] → the SVG written |
 //! | refusals | [`Error`], [`Diagnostics`] | |
 
 mod check;

@@ -50,15 +50,21 @@ pub struct SweepRequest {
     pub max_file_bytes: u64,
 }
 
-/// Told how a sweep advances (a progress bar).
+/// Told how a sweep advances (a progress bar); `()` is told nothing.
 pub trait SweepProgress: Sync {
     /// The sweep is about to run `total` trials (a resumed shard's count among them).
-    fn start(&self, total: u64);
+    fn start(&self, total: u64) {
+        let _ = total;
+    }
     /// `trials` more are done.
-    fn advance(&self, trials: u64);
+    fn advance(&self, trials: u64) {
+        let _ = trials;
+    }
     /// Every trial is done.
-    fn finish(&self);
+    fn finish(&self) {}
 }
+
+impl SweepProgress for () {}
 
 /// A sweep's account.
 #[derive(Debug)]
@@ -117,8 +123,8 @@ pub fn sweep(request: &SweepRequest, progress: &dyn SweepProgress) -> Result<Swe
         .jobs
         .or_else(|| std::thread::available_parallelism().ok())
         .map_or(1, NonZeroUsize::get);
-    let total = (request.shard.unwrap_or(Shard::WHOLE))
-        .len((cells as u64).saturating_mul(request.trials as u64));
+    let trials = (cells as u64).saturating_mul(request.trials as u64);
+    let total = request.shard.unwrap_or(Shard::WHOLE).len(trials);
     progress.start(total);
     let results = Results::new(request, &checked.sources, &text);
     let resume = results.resume()?;
