@@ -26,8 +26,6 @@ pub(crate) struct Error {
     reports: Vec<DiagnosticReport>,
     /// The command printed its own account already (`check --format json`).
     printed: bool,
-    /// The input's warnings, rendered for people: stderr says them first.
-    warnings: String,
 }
 
 impl Error {
@@ -37,7 +35,6 @@ impl Error {
             human: String::new(),
             reports: Vec::new(),
             printed: false,
-            warnings: String::new(),
         }
     }
 
@@ -48,13 +45,11 @@ impl Error {
             human: String::new(),
             reports: Vec::new(),
             printed: true,
-            warnings: String::new(),
         }
     }
 }
 
-/// A library refusal: its diagnostics, then its summary (if any); or the input's
-/// warnings, then the reason.
+/// A library refusal: its diagnostics, then its summary (if any); or the reason.
 impl From<ebt_api::Error> for Error {
     fn from(e: ebt_api::Error) -> Error {
         match e {
@@ -70,12 +65,8 @@ impl From<ebt_api::Error> for Error {
                     .map(|d| DiagnosticReport::new(&diagnostics.sources, d))
                     .collect(),
                 printed: false,
-                warnings: String::new(),
             },
-            ebt_api::Error::Refused { reason, warnings } => Error {
-                warnings: render_diagnostics(&warnings),
-                ..Error::invalid(reason)
-            },
+            ebt_api::Error::Refused { reason } => Error::invalid(reason),
         }
     }
 }
@@ -97,7 +88,6 @@ pub(crate) fn exit_code(outcome: Outcome, json: bool) -> i32 {
         Ok(Exit::Failed) => 1,
         Err(e) if e.printed => 2,
         Err(e) if json => {
-            eprint!("{}", e.warnings);
             print_json(
                 &RefusalReport {
                     valid: false,
@@ -109,7 +99,7 @@ pub(crate) fn exit_code(outcome: Outcome, json: bool) -> i32 {
             2
         }
         Err(e) => {
-            eprint!("{}{}", e.warnings, e.human);
+            eprint!("{}", e.human);
             if let Some(m) = e.message {
                 eprintln!("error: {m}");
             }

@@ -44,7 +44,9 @@ pub(crate) struct RunArgs {
 }
 
 pub(crate) fn run(a: &RunArgs, limit: u64) -> Outcome {
-    let run = ebt_api::run(&ebt_api::RunRequest {
+    // The warnings go to stderr before the run starts, as the checker found them.
+    let print_warnings = &mut |w: &ebt_api::Diagnostics| print_diagnostics(&w.sources, &w.diags);
+    let request = ebt_api::RunRequest {
         file: a.file.clone(),
         world: a.world.clone(),
         skill: a.skill.clone(),
@@ -55,8 +57,8 @@ pub(crate) fn run(a: &RunArgs, limit: u64) -> Outcome {
         trace: a.trace.clone(),
         plot: a.plot.clone(),
         max_file_bytes: limit,
-    })?;
-    print_diagnostics(&run.warnings.sources, &run.warnings.diags);
+    };
+    let run = ebt_api::run(&request, print_warnings)?;
     let report = &run.report;
     match a.format {
         OutputFormat::Human => print_human(report),

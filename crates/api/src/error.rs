@@ -37,18 +37,14 @@ pub enum Error {
     Refused {
         /// Why, in one sentence.
         reason: String,
-        /// The warnings the input had, found before the refusal (`run` builds its
-        /// tree before it opens the trace and starts the runtime).
-        warnings: Diagnostics,
     },
 }
 
 impl Error {
-    /// A refusal without warnings.
+    /// A refusal.
     pub(crate) fn refused(reason: impl Into<String>) -> Error {
         Error::Refused {
             reason: reason.into(),
-            warnings: Diagnostics::default(),
         }
     }
 
@@ -57,17 +53,6 @@ impl Error {
         Error::Diagnosed {
             diagnostics: Diagnostics::take(checked),
             summary,
-        }
-    }
-
-    /// This refusal, after the input's `warnings`.
-    pub(crate) fn after(self, earlier: Diagnostics) -> Error {
-        match self {
-            Error::Refused { reason, .. } => Error::Refused {
-                reason,
-                warnings: earlier,
-            },
-            diagnosed @ Error::Diagnosed { .. } => diagnosed,
         }
     }
 }

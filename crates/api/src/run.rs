@@ -43,8 +43,13 @@ pub struct RunReport {
 }
 
 /// Checks the file, loads the world, builds the tree in it and runs it, writing
-/// the trace and the plot if asked for.
-pub fn run(request: &RunRequest) -> Result<RunReport, Error> {
+/// the trace and the plot if asked for. `on_warnings` hears the input's warnings
+/// (the checker's and the world's) as soon as the tree is built, before the run:
+/// a long run, or one on a robot, should not keep them until it ends.
+pub fn run(
+    request: &RunRequest,
+    on_warnings: &mut dyn FnMut(&Diagnostics),
+) -> Result<RunReport, Error> {
     // Refused before the run: a plot is SVG, whatever else the file name says.
     if let Some(path) = &request.plot
         && path.extension().and_then(|e| e.to_str()) != Some("svg")
@@ -64,10 +69,9 @@ pub fn run(request: &RunRequest) -> Result<RunReport, Error> {
         &mut checked,
     )?;
     let (mut exec, warnings) = build_exec(&mut checked, root, &world)?;
-    match simulate(request, &mut exec, &world) {
-        Ok(report) => Ok(RunReport { report, warnings }),
-        Err(e) => Err(e.after(warnings)),
-    }
+    on_warnings(&warnings);
+    let report = simulate(request, &mut exec, &world)?;
+    Ok(RunReport { report, warnings })
 }
 
 /// Runs the built tree in its runtime, with the request's outputs.

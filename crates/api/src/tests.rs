@@ -71,23 +71,28 @@ fn an_invalid_file_is_diagnosed_with_its_summary() {
 
 #[test]
 fn a_plot_that_is_not_svg_is_refused_before_the_run() {
-    let e = crate::run(&RunRequest {
-        file: repo("skills/insert.skill"),
-        world: repo("worlds/piston.yaml"),
-        skill: None,
-        sets: Vec::new(),
-        seed: 0,
-        runtime: ebt_sim::RuntimeKind::Free,
-        max_time: Some(0.1),
-        trace: None,
-        plot: Some("run.png".into()),
-        max_file_bytes: LIMIT,
-    })
+    let mut warned = false;
+    let e = crate::run(
+        &RunRequest {
+            file: repo("skills/insert.skill"),
+            world: repo("worlds/piston.yaml"),
+            skill: None,
+            sets: Vec::new(),
+            seed: 0,
+            runtime: ebt_sim::RuntimeKind::Free,
+            max_time: Some(0.1),
+            trace: None,
+            plot: Some("run.png".into()),
+            max_file_bytes: LIMIT,
+        },
+        &mut |_| warned = true,
+    )
     .unwrap_err();
     assert!(
-        matches!(&e, Error::Refused { reason, .. } if reason.contains("a plot is written as `.svg`")),
+        matches!(&e, Error::Refused { reason } if reason.contains("a plot is written as `.svg`")),
         "{e:?}"
     );
+    assert!(!warned, "refused before the file was even checked");
 }
 
 #[test]
