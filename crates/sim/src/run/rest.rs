@@ -9,7 +9,7 @@ const REST_WINDOW: f64 = 1.0;
 /// How far the end effector may drift over that window and still be at rest (m): a
 /// margin over how far the solver's soft contacts still move a held part (under 0.1 um
 /// over 20 s with Coulomb friction on the piston world's deck; rapier's default
-/// friction model crept 10 um/s, `rapier.rs`).
+/// friction model crept 10 um/s, `runtime/rapier/mod.rs`).
 const REST_DRIFT: f64 = 1e-5;
 
 /// Since when the run has held still: the tick's time, the contributions alive, where
