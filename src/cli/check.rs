@@ -2,8 +2,6 @@
 
 use std::path::PathBuf;
 
-use ebt_lang::CheckReport;
-
 use super::OutputFormat;
 use super::error::{Error, Exit, Outcome};
 use super::output::{plural, print_diagnostics, print_json};
@@ -34,13 +32,7 @@ pub(crate) fn run(a: &CheckArgs, limit: u64) -> Outcome {
     let all_valid = files.iter().all(|f| f.checked.is_valid());
     match a.format {
         OutputFormat::Human => files.iter().for_each(print_file),
-        OutputFormat::Json => {
-            let mut report = CheckReport::default();
-            for f in &files {
-                report.add(f.name.clone(), &f.checked);
-            }
-            print_json(&report, true);
-        }
+        OutputFormat::Json => print_json(&ebt_api::check_report(&files), true),
     }
     if all_valid {
         Ok(Exit::Success)

@@ -5,7 +5,6 @@ use std::path::PathBuf;
 use clap::ValueEnum;
 
 use ebt_api::Safety;
-use ebt_enumerate::{CombinationReport, Count, EnumerationReport, SafetyReport};
 
 use super::OutputFormat;
 use super::error::{Error, Exit, Outcome};
@@ -61,19 +60,7 @@ pub(crate) fn run(a: &EnumerateArgs, limit: u64) -> Outcome {
     print_diagnostics(&e.warnings.sources, &e.warnings.diags);
     match a.format {
         OutputFormat::Human => print_human(a, &e),
-        OutputFormat::Json => print_json(
-            &EnumerationReport {
-                count: Count::of(e.total),
-                count_log2: e.count_log2,
-                combinations: e.listed.iter().map(CombinationReport::from).collect(),
-                safety: match &e.safety {
-                    Safety::Summarised(s) => Some(SafetyReport::from(s)),
-                    Safety::OverBudget | Safety::NotAsked => None,
-                },
-                pruned: a.explain.then(|| e.pruned.clone()),
-            },
-            false,
-        ),
+        OutputFormat::Json => print_json(&e.report(a.explain), false),
     }
     if a.deny.is_some() {
         return match e.unsafe_known {

@@ -85,3 +85,27 @@ fn no_source_file_is_over_600_lines() {
         }
     }
 }
+
+/// `cargo package` takes only the crate's own folder: the grammar pest reads must be
+/// inside ebt-lang, and the top-level `grammar/skill.pest` readers open is that file.
+#[test]
+fn the_grammar_is_inside_its_crate() {
+    let src = root().join("crates/lang/src/syntax");
+    let attr = std::fs::read_to_string(src.join("grammar.rs")).unwrap();
+    let path = attr
+        .split("#[grammar = \"")
+        .nth(1)
+        .and_then(|rest| rest.split('"').next())
+        .expect("grammar.rs names its grammar");
+    // pest_derive resolves the path from the crate's `src/`.
+    let file = root().join("crates/lang/src").join(path);
+    let lang = root().join("crates/lang").canonicalize().unwrap();
+    let real = file.canonicalize().unwrap();
+    assert!(
+        real.starts_with(&lang),
+        "{} is outside ebt-lang",
+        real.display()
+    );
+    let top = root().join("grammar/skill.pest").canonicalize().unwrap();
+    assert_eq!(top, real, "grammar/skill.pest is not the crate's grammar");
+}

@@ -157,34 +157,18 @@ fn sweep(
     trials: &str,
     seed: &str,
 ) -> Vec<serde_json::Value> {
-    let mut args = vec![
-        "sweep",
-        skill,
-        "--world",
-        "worlds/piston.yaml",
-        "--vary",
-        key,
-        "--bins",
-        bins,
-        "--trials",
-        trials,
-        "--seed",
-        seed,
-        "--format",
-        "json",
-    ];
+    let mut extra = Vec::new();
     for s in sets {
-        args.extend_from_slice(&["--set", s]);
+        extra.extend(["--set", s]);
     }
-    let (code, doc) = ebt_json(&args);
-    assert_eq!(code, 0, "{doc}");
-    doc["bins"].as_array().unwrap().clone()
+    sweep_with(skill, &extra, key, bins, trials, seed)
 }
 
-/// [`sweep`] with `--only-bin N` when `only` holds N.
-fn sweep_bins(
+/// A sweep on the piston world with `extra` flags (`--set K=V`, `--only-bin N`):
+/// its bins.
+fn sweep_with(
     skill: &str,
-    only: &[String],
+    extra: &[&str],
     key: &str,
     bins: &str,
     trials: &str,
@@ -206,9 +190,7 @@ fn sweep_bins(
         "--format",
         "json",
     ];
-    for b in only {
-        args.extend_from_slice(&["--only-bin", b]);
-    }
+    args.extend_from_slice(extra);
     let (code, doc) = ebt_json(&args);
     assert_eq!(code, 0, "{doc}");
     doc["bins"].as_array().unwrap().clone()
@@ -234,12 +216,13 @@ fn table_two_row(x: &str, full: bool) {
     let published = published_table_two(x);
     let skill = format!("skills/insert_{x}.skill");
     let bin = crate::published::cheapest(&published);
-    let only: Vec<String> = if full {
+    let bin_text = bin.to_string();
+    let only: Vec<&str> = if full {
         Vec::new()
     } else {
-        vec![bin.to_string()]
+        vec!["--only-bin", &bin_text]
     };
-    let bins = sweep_bins(
+    let bins = sweep_with(
         &skill,
         &only,
         "misalignment=0..5mm",
@@ -290,8 +273,9 @@ fn table_two_row_c_emerges_from_the_physics() {
     table_two_row("c", true);
 }
 
-/// Each branch added never lowers a bin's rate, in the published table (which the
-/// tests above hold to the physics).
+/// Each branch added never lowers a bin's rate, in the published table. This reads
+/// docs/data only; the tests above hold that data to the physics (the full rows in
+/// the long checks).
 #[test]
 fn table_two_rows_are_ordered() {
     let rates: Vec<Vec<f64>> = ["a", "b", "c"]

@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use ebt_lang::Checked;
+use ebt_lang::{CheckReport, Checked};
 
 /// What to check.
 #[derive(Debug, Clone, Default)]
@@ -74,4 +74,13 @@ fn ground(checked: &mut Checked, path: &std::path::Path, limit: u64) -> bool {
             true
         }
     }
+}
+
+/// The files' accounts as `ebt check --format json` prints them.
+pub fn check_report(files: &[CheckedFile]) -> CheckReport {
+    let mut report = CheckReport::default();
+    for f in files {
+        report.add(f.name.clone(), &f.checked);
+    }
+    report
 }

@@ -2,7 +2,10 @@
 
 use std::path::PathBuf;
 
-use ebt_enumerate::{Analysis, Combination, PrunedReport, Summary};
+use ebt_enumerate::{
+    Analysis, Combination, CombinationReport, Count, EnumerationReport, PrunedReport, SafetyReport,
+    Summary,
+};
 use ebt_exec::{Executor, NodeId};
 
 use crate::error::{Diagnostics, Error};
@@ -58,6 +61,23 @@ pub struct Enumeration {
     pub unsafe_known: Option<u128>,
     /// The input's warnings (the checker's and the world's).
     pub warnings: Diagnostics,
+}
+
+impl Enumeration {
+    /// The account as `ebt enumerate --format json` prints it; `explain` keeps the
+    /// pruned pairs and why.
+    pub fn report(&self, explain: bool) -> EnumerationReport {
+        EnumerationReport {
+            count: Count::of(self.total),
+            count_log2: self.count_log2,
+            combinations: self.listed.iter().map(CombinationReport::from).collect(),
+            safety: match &self.safety {
+                Safety::Summarised(s) => Some(SafetyReport::from(s)),
+                Safety::OverBudget | Safety::NotAsked => None,
+            },
+            pruned: explain.then(|| self.pruned.clone()),
+        }
+    }
 }
 
 /// Checks the file, builds its tree (in the world, or in a stand-in world), and

@@ -5,7 +5,7 @@
 //!
 //! | command | function | request → report |
 //! |---|---|---|
-//! | `ebt check` | [`check()`] | [`CheckRequest`] → a [`CheckedFile`] per file |
+//! | `ebt check` | [`check()`], [`check_report`] | [`CheckRequest`] → a [`CheckedFile`] per file → the JSON [`ebt_lang::CheckReport`] |
 //! | `ebt run` | [`run()`] | [`RunRequest`] → [`RunReport`] (trace and plot written) |
 //! | `ebt enumerate` | [`enumerate()`] | [`EnumerateRequest`] → [`Enumeration`] |
 //! | `ebt sweep` | [`sweep()`] | [`SweepRequest`], a [`SweepProgress`] → [`SweepReport`] |
@@ -34,7 +34,7 @@ mod trace;
 mod tree;
 mod unit;
 
-pub use check::{CheckRequest, CheckedFile, check};
+pub use check::{CheckRequest, CheckedFile, check, check_report};
 pub use curve::{CurveRequest, curve};
 pub use enumerate::{EnumerateRequest, Enumeration, SUMMARY_BUDGET, Safety, enumerate};
 pub use error::{Diagnostics, Error};

@@ -38,4 +38,5 @@ pub use explain::{Cause, Reading};
 pub use lint::world_lint;
 pub use memory::{Memory, Status};
 pub use node_id::NodeId;
+pub use tick::TIME_SLACK;
 pub use tree::{Guard, Node, NodeKind, ResolvedSetting, Test, Tree};

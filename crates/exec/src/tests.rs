@@ -154,13 +154,14 @@ fn a_wait_of_half_a_second_ends_on_the_tenth_period_of_a_summed_clock() {
 #[test]
 fn a_new_run_of_the_same_tree_starts_from_nothing() {
     let (mut ex, world) = built(TWO_BRANCHES);
-    let fresh = Executor::new(ex.tree().clone());
     let mut first = Vec::new();
     for k in 0..3 {
         first.push(tick(&mut ex, &world, f64::from(k) * 0.05));
     }
     assert_eq!(ex.tick_count(), 3);
-    let mut again = fresh;
+    // The tree of a run that has ticked starts a new run from nothing: the run
+    // changed only its memory.
+    let mut again = Executor::new(ex.tree().clone());
     assert_eq!(again.tick_count(), 0);
     assert!(again.tree().ids().all(|n| again.last_status(n).is_none()));
     let second: Vec<Status> = (0..3)

@@ -15,7 +15,7 @@ use crate::tree::{Guard, NodeKind, Test, Tree};
 /// periods of 0.05 s sum to 0.49999999999999994), so a duration is met when the
 /// time passed is within this of it. One nanosecond is far below a tick
 /// (milliseconds) and far above the rounding of hours of ticks.
-pub(crate) const TIME_SLACK: f64 = 1e-9;
+pub const TIME_SLACK: f64 = 1e-9;
 
 impl Executor {
     /// Ticks the tree once from the root; `active` then lists the contributions alive.

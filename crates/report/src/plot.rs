@@ -9,6 +9,10 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use ebt_sim::Row;
 
+/// Added to the last time on the time axes, so that a run that ends at its first
+/// tick still has a range to draw (a nanosecond: invisible at any scale drawn).
+const TIME_PAD: f64 = 1e-9;
+
 /// What a run recorded for its plot, one sample per tick.
 #[derive(Default)]
 pub struct Recording {
@@ -68,7 +72,7 @@ impl Recording {
         let (f_area, rest) = rest.split_vertically(170);
         let (t_area, rest) = rest.split_vertically(150);
         let (lane_area, path_area) = rest.split_vertically(lanes_h);
-        let t_end = last + 1e-9;
+        let t_end = last + TIME_PAD;
         // z spans the approach (centimetres), x and y the fit (millimetres): two panels.
         self.panel(
             &z_area,

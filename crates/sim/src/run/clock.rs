@@ -2,10 +2,9 @@
 
 use ebt_world::Robot;
 
-/// Slack for comparing a run's time with a limit. A time is a count of controller
-/// steps times `dt` in floating point, so `40_000 * 0.001` need not be exactly `40.0`;
-/// a nanosecond is six orders below a 1 kHz step, so no real step is lost to it.
-pub(super) const TIME_SLACK: f64 = 1e-9;
+/// A run's time is a sum of controller steps, compared with its limit with the
+/// executor's slack (a nanosecond: far below a step, far above the rounding).
+pub(super) use ebt_exec::TIME_SLACK;
 
 /// Controller steps and ticks.
 #[derive(Clone, Copy, Debug)]

@@ -30,6 +30,14 @@ pub struct Sensing {
     pub(crate) torque: Vector3<f64>,
 }
 
+impl Sensing {
+    /// The end effector's state and the external force and torque on it: what a
+    /// runtime outside this crate (a robot bridge) returns from [`Runtime::step`].
+    pub fn new(ee: EeState, force: Vector3<f64>, torque: Vector3<f64>) -> Sensing {
+        Sensing { ee, force, torque }
+    }
+}
+
 /// What moves the end effector: a physics engine, free-space integration, or a robot.
 pub trait Runtime {
     /// The end effector's state before the first step.

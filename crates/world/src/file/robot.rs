@@ -2,6 +2,10 @@
 
 use super::*;
 
+/// Rates written in decimal (1000 Hz over 20 Hz) divide to a whole number within
+/// rounding; a rate that is really a fraction of a step is off by far more.
+const WHOLE_RATIO_SLACK: f64 = 1e-9;
+
 impl Validator<'_> {
     /// The `robot:` section: the motion generator's limits and rates, defaults for what is left out.
     pub(super) fn robot(&mut self, r: &RobotDef) -> Robot {
@@ -128,7 +132,9 @@ impl Validator<'_> {
     /// otherwise valid file.
     fn steps_per_tick(&mut self, r: &RobotDef, robot: &Robot) -> f64 {
         let ratio = robot.controller_rate / robot.tick_rate;
-        if self.diags.is_empty() && (ratio < 1.0 || (ratio - ratio.round()).abs() > 1e-9) {
+        if self.diags.is_empty()
+            && (ratio < 1.0 || (ratio - ratio.round()).abs() > WHOLE_RATIO_SLACK)
+        {
             let loc = r
                 .controller_rate
                 .as_ref()

@@ -118,7 +118,9 @@ fn physics_world(world: &World) -> PhysicsWorld {
     p.contact_softness = SpringCoefficients::new(500.0, 10.0);
     p.static_contact_softness = SpringCoefficients::new(1000.0, 10.0);
     p.contact_recycling = false;
-    p.normalized_prediction_distance = 0.0005 / p.length_unit.max(1e-9);
+    // The prediction distance is given in metres; rapier scales it by its length
+    // unit (1 here), guarded against a zero unit.
+    p.normalized_prediction_distance = 0.0005 / p.length_unit.max(f64::MIN_POSITIVE);
     p.normalized_max_corrective_velocity = 0.1;
     p.num_solver_iterations = 4;
     // Full Coulomb friction (two tangent constraints per contact point): the
