@@ -33,6 +33,11 @@ pub enum Error {
         /// The line that sums them up, if the command has one.
         summary: Option<String>,
     },
+    /// The caller stopped the run ([`crate::RunObserver::stop`]) before it ended.
+    Stopped {
+        /// Simulated seconds when it stopped.
+        sim_time: f64,
+    },
     /// The request, or a file it names, is refused.
     Refused {
         /// Why, in one sentence.
@@ -64,6 +69,7 @@ impl fmt::Display for Error {
                 summary: Some(s), ..
             } => f.write_str(s),
             Error::Diagnosed { summary: None, .. } => f.write_str("invalid input"),
+            Error::Stopped { sim_time } => write!(f, "stopped by the caller at {sim_time:.3} s"),
             Error::Refused { reason, .. } => f.write_str(reason),
         }
     }

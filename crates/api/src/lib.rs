@@ -6,7 +6,7 @@
 //! | command | function | request → report |
 //! |---|---|---|
 //! | `ebt check` | [`check()`], [`check_report`] | [`CheckRequest`] → a [`CheckedFile`] per file → the JSON [`ebt_lang::CheckReport`] |
-//! | `ebt run` | [`run()`] | [`RunRequest`] → [`RunReport`] (trace and plot written) |
+//! | `ebt run` | [`run()`], [`run_observed`] | [`RunRequest`] → [`RunReport`] (trace and plot written; a [`RunObserver`] sees each row, may stop it) |
 //! | `ebt enumerate` | [`enumerate()`] | [`EnumerateRequest`] → [`Enumeration`] |
 //! | `ebt sweep` | [`sweep()`] | [`SweepRequest`], a [`SweepProgress`] → [`SweepReport`] |
 //! | `ebt tree` | [`tree()`] | [`TreeRequest`] → the drawing |
@@ -41,6 +41,6 @@ pub use error::{Diagnostics, Error};
 pub use format::{FmtFile, FmtOutcome, FmtRequest, ReadFailure, fmt};
 pub use map::{MapRequest, map};
 pub use merge::{MergeRequest, merge};
-pub use run::{RunReport, RunRequest, run};
+pub use run::{RunObserver, RunReport, RunRequest, run, run_observed};
 pub use sweep::{SweepProgress, SweepReport, SweepRequest, sweep};
 pub use tree::{TreeFormat, TreeRequest, tree};

@@ -50,6 +50,40 @@ pub fn run(
     request: &RunRequest,
     on_warnings: &mut dyn FnMut(&Diagnostics),
 ) -> Result<RunReport, Error> {
+    run_observed(request, &mut Warnings(on_warnings))
+}
+
+/// What a caller of [`run_observed`] hears while the run goes, and how it stops it.
+pub trait RunObserver {
+    /// The input's warnings, as soon as the tree is built, before the run.
+    fn warnings(&mut self, warnings: &Diagnostics) {
+        let _ = warnings;
+    }
+    /// Each tick's row, after the trace file (if any) has it.
+    fn row(&mut self, row: &ebt_sim::Row<'_>) {
+        let _ = row;
+    }
+    /// Asked before every tick: `true` ends the run there, as [`Error::Stopped`].
+    fn stop(&self) -> bool {
+        false
+    }
+}
+
+/// [`run`]'s observer: only the warnings.
+struct Warnings<'a>(&'a mut dyn FnMut(&Diagnostics));
+
+impl RunObserver for Warnings<'_> {
+    fn warnings(&mut self, warnings: &Diagnostics) {
+        (self.0)(warnings);
+    }
+}
+
+/// [`run`], with an observer that sees every row and may stop the run (a Python
+/// caller collecting the trace in memory, Ctrl-C).
+pub fn run_observed(
+    request: &RunRequest,
+    observer: &mut dyn RunObserver,
+) -> Result<RunReport, Error> {
     // Refused before the run: a plot is SVG, whatever else the file name says.
     if let Some(path) = &request.plot
         && path.extension().and_then(|e| e.to_str()) != Some("svg")
@@ -69,8 +103,8 @@ pub fn run(
         &mut checked,
     )?;
     let (mut exec, warnings) = build_exec(&mut checked, root, &world)?;
-    on_warnings(&warnings);
-    let report = simulate(request, &mut exec, &world)?;
+    observer.warnings(&warnings);
+    let report = simulate(request, &mut exec, &world, observer)?;
     Ok(RunReport { report, warnings })
 }
 
@@ -79,6 +113,7 @@ fn simulate(
     request: &RunRequest,
     exec: &mut ebt_exec::Executor,
     world: &ebt_world::World,
+    observer: &mut dyn RunObserver,
 ) -> Result<ebt_sim::Report, Error> {
     let max_time = request.max_time.unwrap_or(world.robot.max_time);
     let mut runtime = request
@@ -86,9 +121,30 @@ fn simulate(
         .build(world)
         .map_err(|why| Error::refused(format!("the world cannot be simulated: {why}")))?;
     let mut outputs = Outputs::open(request.trace.as_deref(), request.plot.is_some(), world)?;
-    let report = ebt_sim::run(exec, world, runtime.as_mut(), max_time, false, &mut |row| {
+    // The loop asks one closure and tells the other, never both at once.
+    let observer = std::cell::RefCell::new(observer);
+    let stop = || observer.borrow().stop();
+    let mut rows = |row: &ebt_sim::Row<'_>| {
         outputs.row(row);
-    });
+        observer.borrow_mut().row(row);
+    };
+    let ran = ebt_sim::run_until(
+        exec,
+        world,
+        runtime.as_mut(),
+        max_time,
+        false,
+        &mut rows,
+        &stop,
+    );
+    let report = match ran {
+        Ok(report) => report,
+        Err(ebt_sim::Stopped { report }) => {
+            return Err(Error::Stopped {
+                sim_time: report.sim_time,
+            });
+        }
+    };
     let title = format!(
         "{} on {}: {} after {:.2} s",
         request.file.display(),

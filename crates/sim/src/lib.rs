@@ -4,7 +4,7 @@
 //! | what | items |
 //! |---|---|
 //! | runtimes | the [`Runtime`] trait, [`Free`], [`Rapier`]; [`RuntimeKind`] picks one by name; [`SceneError`] |
-//! | one run | [`run`]: ticks, controller steps, the goal → [`Report`] with its [`Outcome`]; each tick a [`Row`] |
+//! | one run | [`run`]: ticks, controller steps, the goal → [`Report`] with its [`Outcome`]; each tick a [`Row`]; [`run_until`] a caller can stop ([`Stopped`]) |
 //! | for tools | [`RunSummary`], [`SweepResult`] (`--format json`; `curve`, `map` and `merge` read the latter back) |
 //! | many processes | a [`Shard`] of a sweep, [`merge`] of the shards' results ([`MergeError`]), [`content_hash`] |
 //! | many runs | [`sweep`] over a [`Plan`] of one or more [`Axis`] → [`CellResult`]s with their [`FailureResult`]s; [`trial_seed`]; [`template`] |
@@ -21,7 +21,7 @@ mod tally;
 
 pub use done::Done;
 pub use reports::{GoalSummary, RunSummary};
-pub use run::{Outcome, Report, Row, run};
+pub use run::{Outcome, Report, Row, Stopped, run, run_until};
 pub use runtime::{Free, Rapier, Runtime, RuntimeKind, SceneError, Sensing};
 pub use shard::{MergeError, Shard, content_hash, merge, shard_info};
 pub use sweep::{

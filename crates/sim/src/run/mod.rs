@@ -40,10 +40,39 @@ pub fn run(
     early_end: bool,
     trace: &mut dyn FnMut(&Row),
 ) -> Report {
+    let never = || false;
+    match run_until(exec, world, runtime, max_time, early_end, trace, &never) {
+        Ok(report) | Err(Stopped { report }) => report,
+    }
+}
+
+/// A run its caller stopped before it ended (Ctrl-C in Python, a robot's stop).
+#[derive(Debug)]
+pub struct Stopped {
+    /// The run as far as it went: the time-out it would be, at the tick it stopped.
+    pub report: Report,
+}
+
+/// [`run`], asking `stop` before every tick: when it says yes, the run ends there,
+/// as [`Stopped`]. A caller on another thread stops a long run within one tick.
+pub fn run_until(
+    exec: &mut Executor,
+    world: &World,
+    runtime: &mut dyn Runtime,
+    max_time: f64,
+    early_end: bool,
+    trace: &mut dyn FnMut(&Row),
+    stop: &dyn Fn() -> bool,
+) -> Result<Report, Stopped> {
     let mut run = Run::setup(exec, world, runtime, max_time, early_end);
     let mut phase = Phase::Tick;
     loop {
         phase = match phase {
+            Phase::Tick if stop() => {
+                return Err(Stopped {
+                    report: run.stopped(),
+                });
+            }
             Phase::Tick => Phase::Sample(run.tick()),
             Phase::Sample(status) => {
                 trace(&run.row());
@@ -57,7 +86,7 @@ pub fn run(
                 run.step_physics();
                 Phase::Tick
             }
-            Phase::Finish(report) => return *report,
+            Phase::Finish(report) => return Ok(*report),
         };
     }
 }
@@ -287,6 +316,13 @@ impl<'r, 'rt> Run<'r, 'rt> {
         let cause = self.exec.interrupted();
         let what = format!("the time limit of {} s passed", self.max_time);
         self.end(t, Outcome::Timeout, what, self.verdict(), cause)
+    }
+
+    /// The caller stopped the run at this tick: a time-out at `now`, said so.
+    fn stopped(&self) -> Report {
+        let cause = self.exec.interrupted();
+        let what = format!("stopped by the caller at {:.3} s", self.now());
+        self.end(self.now(), Outcome::Timeout, what, self.verdict(), cause)
     }
 
     /// The referee's verdict on the true poses: read only once the run ends.
