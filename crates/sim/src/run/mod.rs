@@ -42,15 +42,17 @@ pub fn run(
 ) -> Report {
     let never = || false;
     match run_until(exec, world, runtime, max_time, early_end, trace, &never) {
-        Ok(report) | Err(Stopped { report }) => report,
+        Ok(report) => report,
+        Err(Stopped { report }) => *report,
     }
 }
 
 /// A run its caller stopped before it ended (Ctrl-C in Python, a robot's stop).
 #[derive(Debug)]
 pub struct Stopped {
-    /// The run as far as it went: the time-out it would be, at the tick it stopped.
-    pub report: Report,
+    /// The run as far as it went: the time-out it would be, at the tick it stopped
+    /// (boxed: a report is large, and a stop is rare).
+    pub report: Box<Report>,
 }
 
 /// [`run`], asking `stop` before every tick: when it says yes, the run ends there,
@@ -70,7 +72,7 @@ pub fn run_until(
         phase = match phase {
             Phase::Tick if stop() => {
                 return Err(Stopped {
-                    report: run.stopped(),
+                    report: Box::new(run.stopped()),
                 });
             }
             Phase::Tick => Phase::Sample(run.tick()),
