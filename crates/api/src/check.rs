@@ -57,7 +57,7 @@ pub fn check(request: &CheckRequest) -> Vec<CheckedFile> {
 
 /// Grounds a valid file's program in the world at `path`, its diagnostics added
 /// to the file's; true when the world itself was refused.
-fn ground(checked: &mut Checked, path: &std::path::Path, limit: u64) -> bool {
+pub(crate) fn ground(checked: &mut Checked, path: &std::path::Path, limit: u64) -> bool {
     match ebt_world::load(path, &[], 0, limit, &mut checked.sources) {
         Ok(world) => {
             // The world decides what the checker could only suspect.

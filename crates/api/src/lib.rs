@@ -5,7 +5,7 @@
 //!
 //! | command | function | request → report |
 //! |---|---|---|
-//! | `ebt check` | [`check()`], [`check_report`] | [`CheckRequest`] → a [`CheckedFile`] per file → the JSON [`ebt_lang::CheckReport`] |
+//! | `ebt check` | [`check()`], [`check_text`] (text in memory), [`check_report`] | [`CheckRequest`] → a [`CheckedFile`] per file → the JSON [`ebt_lang::CheckReport`] |
 //! | `ebt run` | [`run()`], [`run_observed`] | [`RunRequest`] → [`RunReport`] (trace and plot written; a [`RunObserver`] sees each row, may stop it) |
 //! | `ebt enumerate` | [`enumerate()`] | [`EnumerateRequest`] → [`Enumeration`] |
 //! | `ebt sweep` | [`sweep()`] | [`SweepRequest`], a [`SweepProgress`] → [`SweepReport`] |
@@ -17,6 +17,7 @@
 //! | refusals | [`Error`], [`Diagnostics`] | |
 
 mod check;
+mod check_text;
 mod checkpoint;
 mod curve;
 mod enumerate;
@@ -35,6 +36,7 @@ mod tree;
 mod unit;
 
 pub use check::{CheckRequest, CheckedFile, check, check_report};
+pub use check_text::check_text;
 pub use curve::{CurveRequest, curve};
 pub use enumerate::{EnumerateRequest, Enumeration, SUMMARY_BUDGET, Safety, enumerate};
 pub use error::{Diagnostics, Error};
