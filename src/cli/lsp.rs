@@ -5,8 +5,12 @@ use super::error::{Error, Exit, Outcome};
 #[derive(clap::Args, Debug)]
 pub(crate) struct LspArgs {}
 
+/// Exit 0 after `shutdown` and `exit`, 1 on `exit` without `shutdown` (as the
+/// protocol asks), 2 when standard input or output fails.
 pub(crate) fn run(_: &LspArgs) -> Outcome {
-    ebt_lsp::stdio()
-        .map(|()| Exit::Success)
-        .map_err(|e| Error::invalid(format!("the language server stopped: {e}")))
+    match ebt_lsp::stdio() {
+        Ok(ebt_lsp::Stopped::AfterShutdown) => Ok(Exit::Success),
+        Ok(ebt_lsp::Stopped::WithoutShutdown) => Ok(Exit::Failed),
+        Err(e) => Err(Error::invalid(format!("the language server stopped: {e}"))),
+    }
 }

@@ -15,7 +15,9 @@ mod generated {
 
 fn refresh(c: &mut Criterion) {
     let (server, client) = Connection::memory();
-    let handle = std::thread::spawn(move || ebt_lsp::serve(&server).unwrap());
+    let handle = std::thread::spawn(move || {
+        ebt_lsp::serve(&server).unwrap();
+    });
     let init = Request::new(
         RequestId::from(1),
         "initialize".into(),

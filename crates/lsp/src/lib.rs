@@ -6,11 +6,11 @@
 //! names it (`# world: ../worlds/block.yaml`, relative to the file) or the
 //! client's `initializationOptions` give `{"world": "PATH"}`.
 //!
-//! ```no_run
-//! let (conn, threads) = lsp_server::Connection::stdio();
-//! ebt_lsp::serve(&conn).unwrap();
-//! drop(conn);
-//! threads.join().unwrap();
+//! ```
+//! let input = b"Content-Length: 17\r\n\r\n{\"method\":\"exit\"}";
+//! let mut output = Vec::new();
+//! let stopped = ebt_lsp::serve_io(&input[..], &mut output).unwrap();
+//! assert_eq!(stopped.exit_code(), 1, "exit without shutdown");
 //! ```
 
 mod analysis;
@@ -18,49 +18,55 @@ mod completion;
 mod definition;
 mod find;
 mod hover;
+mod jsonrpc;
 mod lines;
 mod server;
+mod session;
 mod symbols;
+mod transport;
+
+use std::io::{BufRead, BufWriter, Write};
 
 use lsp_types as lsp;
 
-/// Why the server stopped other than by the client's `shutdown` and `exit`.
+/// How the server stopped: what `ebt lsp` exits with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stopped {
+    /// `exit` (or the end of the input) after `shutdown`: exit code 0.
+    AfterShutdown,
+    /// `exit` (or the end of the input) without `shutdown`: exit code 1.
+    WithoutShutdown,
+}
+
+impl Stopped {
+    /// The exit code the protocol asks for.
+    pub fn exit_code(self) -> u8 {
+        match self {
+            Stopped::AfterShutdown => 0,
+            Stopped::WithoutShutdown => 1,
+        }
+    }
+}
+
+/// Why the server stopped other than by the client's `exit` or the end of its input.
 #[derive(Debug)]
 pub enum ServerError {
-    /// The client broke the protocol (no `initialize` first, a closed channel).
-    Protocol(lsp_server::ProtocolError),
     /// A message could not be sent: the client went away.
     Send(String),
-    /// A notification's parameters are not what the method takes.
-    Params(serde_json::Error),
-    /// Reading or writing standard input or output failed.
+    /// Reading or writing the stream failed.
     Io(std::io::Error),
 }
 
 impl std::fmt::Display for ServerError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            ServerError::Protocol(e) => write!(f, "protocol error: {e}"),
             ServerError::Send(e) => write!(f, "cannot send to the client: {e}"),
-            ServerError::Params(e) => write!(f, "invalid parameters: {e}"),
             ServerError::Io(e) => write!(f, "{e}"),
         }
     }
 }
 
 impl std::error::Error for ServerError {}
-
-impl From<lsp_server::ProtocolError> for ServerError {
-    fn from(e: lsp_server::ProtocolError) -> Self {
-        ServerError::Protocol(e)
-    }
-}
-
-impl From<serde_json::Error> for ServerError {
-    fn from(e: serde_json::Error) -> Self {
-        ServerError::Params(e)
-    }
-}
 
 impl<T> From<crossbeam_channel::SendError<T>> for ServerError {
     fn from(e: crossbeam_channel::SendError<T>) -> Self {
@@ -91,18 +97,21 @@ fn capabilities() -> lsp::ServerCapabilities {
     }
 }
 
-/// Serves one client on `conn` until it asks to shut down.
-pub fn serve(conn: &lsp_server::Connection) -> Result<(), ServerError> {
-    let caps = serde_json::to_value(capabilities())?;
-    let init = conn.initialize(caps)?;
-    let init: lsp::InitializeParams = serde_json::from_value(init)?;
-    server::Server::new(conn, &init).run()
+/// Serves one client on `conn` (a client in the same process) until it sends
+/// `exit` or closes its channel.
+pub fn serve(conn: &lsp_server::Connection) -> Result<Stopped, ServerError> {
+    session::serve(&mut transport::Channels(conn))
+}
+
+/// Serves one client on a byte stream framed by `Content-Length` headers, as
+/// standard input and output carry it, until it sends `exit` or `input` ends.
+/// A malformed message is answered with a JSON-RPC error and the server reads on.
+pub fn serve_io(input: impl BufRead, output: impl Write) -> Result<Stopped, ServerError> {
+    session::serve(&mut transport::Stream::new(input, output))
 }
 
 /// Serves a client on standard input and output (`ebt lsp`).
-pub fn stdio() -> Result<(), ServerError> {
-    let (conn, threads) = lsp_server::Connection::stdio();
-    serve(&conn)?;
-    drop(conn);
-    threads.join().map_err(ServerError::Io)
+pub fn stdio() -> Result<Stopped, ServerError> {
+    let stdout = std::io::stdout();
+    serve_io(std::io::stdin().lock(), BufWriter::new(stdout.lock()))
 }

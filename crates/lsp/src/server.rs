@@ -4,7 +4,7 @@
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
-use lsp_server::{Connection, Message, Notification, Request, Response};
+use lsp_server::{Notification, Request, Response};
 use lsp_types as lsp;
 use lsp_types::notification::Notification as _;
 
@@ -12,7 +12,7 @@ use ebt_lang::Reparse;
 
 use crate::analysis::{Analysis, analyse};
 use crate::lines::Lines;
-use crate::{ServerError, completion, definition, find, hover, symbols};
+use crate::{completion, definition, find, hover, symbols};
 
 struct Document {
     uri: lsp::Uri,
@@ -27,13 +27,14 @@ struct Document {
     reparse: Reparse,
 }
 
-pub(crate) struct Server<'c> {
-    conn: &'c Connection,
+pub(crate) struct Server {
     docs: HashMap<String, Document>,
     /// The world of documents that name none (`initializationOptions.world`).
     world: Option<PathBuf>,
     /// Files other than a document that its last analysis published diagnostics for.
     published: HashMap<String, Vec<String>>,
+    /// The notifications to send once the message at hand is handled.
+    outbox: Vec<Notification>,
 }
 
 fn path_of(uri: &lsp::Uri) -> Option<PathBuf> {
@@ -45,8 +46,8 @@ fn uri_of(path: &Path) -> Option<lsp::Uri> {
     url::Url::from_file_path(abs).ok()?.as_str().parse().ok()
 }
 
-impl<'c> Server<'c> {
-    pub(crate) fn new(conn: &'c Connection, init: &lsp::InitializeParams) -> Server<'c> {
+impl Server {
+    pub(crate) fn new(init: &lsp::InitializeParams) -> Server {
         let world = init
             .initialization_options
             .as_ref()
@@ -54,55 +55,53 @@ impl<'c> Server<'c> {
             .and_then(|w| w.as_str())
             .map(PathBuf::from);
         Server {
-            conn,
             docs: HashMap::new(),
             world,
             published: HashMap::new(),
+            outbox: Vec::new(),
         }
     }
 
-    pub(crate) fn run(&mut self) -> Result<(), ServerError> {
-        for msg in &self.conn.receiver {
-            match msg {
-                Message::Request(req) => {
-                    if self.conn.handle_shutdown(&req)? {
-                        return Ok(());
-                    }
-                    let resp = self.request(req);
-                    self.conn.sender.send(Message::Response(resp))?;
-                }
-                Message::Notification(n) => self.notification(n)?,
-                Message::Response(_) => {}
-            }
-        }
-        Ok(())
+    pub(crate) fn take_outbox(&mut self) -> Vec<Notification> {
+        std::mem::take(&mut self.outbox)
     }
 
-    fn notification(&mut self, n: Notification) -> Result<(), ServerError> {
+    /// Handles a notification; one whose parameters do not fit its method is
+    /// told to the client's log (a notification is never answered).
+    pub(crate) fn notification(&mut self, n: Notification) {
+        let method = n.method.clone();
+        if let Err(e) = self.document_notification(n) {
+            self.outbox.push(log_error(format!(
+                "`{method}` ignored: invalid parameters: {e}"
+            )));
+        }
+    }
+
+    fn document_notification(&mut self, n: Notification) -> Result<(), serde_json::Error> {
         use lsp::notification::*;
         match n.method.as_str() {
             DidOpenTextDocument::METHOD => {
                 let p: lsp::DidOpenTextDocumentParams = serde_json::from_value(n.params)?;
-                self.update(p.text_document.uri, p.text_document.text)?;
+                self.update(p.text_document.uri, p.text_document.text);
             }
             DidChangeTextDocument::METHOD => {
                 let p: lsp::DidChangeTextDocumentParams = serde_json::from_value(n.params)?;
                 // Full synchronisation: the last change holds the whole text.
                 if let Some(change) = p.content_changes.into_iter().last() {
-                    self.update(p.text_document.uri, change.text)?;
+                    self.update(p.text_document.uri, change.text);
                 }
             }
             DidSaveTextDocument::METHOD => {
                 let p: lsp::DidSaveTextDocumentParams = serde_json::from_value(n.params)?;
                 let key = p.text_document.uri.as_str().to_string();
                 if let Some(text) = self.docs.get(&key).map(|d| d.text.clone()) {
-                    self.update(p.text_document.uri, text)?;
+                    self.update(p.text_document.uri, text);
                 }
             }
             DidCloseTextDocument::METHOD => {
                 let p: lsp::DidCloseTextDocumentParams = serde_json::from_value(n.params)?;
                 self.docs.remove(p.text_document.uri.as_str());
-                self.publish(p.text_document.uri, Vec::new())?;
+                self.publish(p.text_document.uri, Vec::new());
             }
             _ => {}
         }
@@ -110,13 +109,13 @@ impl<'c> Server<'c> {
     }
 
     /// Analyses the document's new text and publishes its diagnostics.
-    fn update(&mut self, uri: lsp::Uri, text: String) -> Result<(), ServerError> {
+    fn update(&mut self, uri: lsp::Uri, text: String) {
         let key = uri.as_str().to_string();
         let path = path_of(&uri);
         let name = path
             .as_ref()
             .map_or_else(|| key.clone(), |p| p.display().to_string());
-        // Taken, not removed: should publishing fail, the document stays.
+        // Taken, not removed: the document stays until its new version replaces it.
         let mut reparse = self
             .docs
             .get_mut(&key)
@@ -133,10 +132,10 @@ impl<'c> Server<'c> {
         let mut others = Vec::new();
         for (file, diags) in &analysis.diagnostics {
             if *file == name {
-                self.publish(uri_key.clone(), diags.clone())?;
+                self.publish(uri_key.clone(), diags.clone());
             } else if let Some(u) = uri_of(Path::new(file)) {
                 others.push(u.as_str().to_string());
-                self.publish(u, diags.clone())?;
+                self.publish(u, diags.clone());
             }
         }
         // A file that had diagnostics from this document's last analysis and has none now.
@@ -144,7 +143,7 @@ impl<'c> Server<'c> {
             if !others.contains(&old)
                 && let Ok(u) = old.parse()
             {
-                self.publish(u, Vec::new())?;
+                self.publish(u, Vec::new());
             }
         }
         self.published.insert(key.clone(), others);
@@ -161,10 +160,9 @@ impl<'c> Server<'c> {
                 reparse,
             },
         );
-        Ok(())
     }
 
-    fn publish(&self, uri: lsp::Uri, diagnostics: Vec<lsp::Diagnostic>) -> Result<(), ServerError> {
+    fn publish(&mut self, uri: lsp::Uri, diagnostics: Vec<lsp::Diagnostic>) {
         let params = lsp::PublishDiagnosticsParams {
             uri,
             diagnostics,
@@ -174,11 +172,10 @@ impl<'c> Server<'c> {
             lsp::notification::PublishDiagnostics::METHOD.to_string(),
             params,
         );
-        self.conn.sender.send(Message::Notification(n))?;
-        Ok(())
+        self.outbox.push(n);
     }
 
-    fn request(&self, req: Request) -> Response {
+    pub(crate) fn request(&self, req: Request) -> Response {
         use lsp::request::*;
         let id = req.id.clone();
         let result = match req.method.as_str() {
@@ -294,6 +291,17 @@ impl<'c> Server<'c> {
         };
         Ok(serde_json::to_value(f(doc)).unwrap_or_default())
     }
+}
+
+/// A message for the client's log.
+fn log_error(message: String) -> Notification {
+    Notification::new(
+        lsp::notification::LogMessage::METHOD.to_string(),
+        lsp::LogMessageParams {
+            typ: lsp::MessageType::ERROR,
+            message,
+        },
+    )
 }
 
 fn invalid(req: &Request, e: &serde_json::Error) -> Response {

@@ -26,7 +26,10 @@ struct Client {
 impl Client {
     fn start(options: Value) -> Client {
         let (server, conn) = Connection::memory();
-        let handle = std::thread::spawn(move || ebt_lsp::serve(&server).unwrap());
+        let handle = std::thread::spawn(move || {
+            let stopped = ebt_lsp::serve(&server).unwrap();
+            assert_eq!(stopped, ebt_lsp::Stopped::AfterShutdown);
+        });
         let mut c = Client {
             conn,
             server: Some(handle),
