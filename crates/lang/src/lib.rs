@@ -12,7 +12,7 @@
 //! | what | items |
 //! |---|---|
 //! | load and parse | [`load`], [`load_str`], [`Loaded`], the syntax tree [`ast`] |
-//! | format | [`format()`] (`ebt fmt`), [`FormatError`] |
+//! | format | [`format()`] (`ebt fmt`), [`FormatError`]; [`format_one_line`] a condition or call as drawings show it |
 //! | check | [`check()`], [`check_path`], [`check_bytes`] → [`Checked`] holding a [`Program`] |
 //! | the checked program | [`Program`], [`Skill`], [`SkillBody`], [`Child`], [`Processor`], [`Condition`], [`Setting`], ... |
 //! | diagnostics | [`Diagnostic`], [`Span`], [`SourceMap`], [`render_human`], [`DiagnosticReport`] |
@@ -41,7 +41,7 @@ pub use diag::{
 pub use read::{MAX_FILE_BYTES, ReadError, read_file};
 pub use suggest::{closest, did_you_mean};
 pub use syntax::{
-    Brackets, FormatError, Loaded, Reparse, WIDTH, ast, brackets, format, load, load_edited,
-    load_limited, load_str, opens_bracket, reload,
+    Brackets, FormatError, Fragment, Loaded, Reparse, WIDTH, ast, brackets, format,
+    format_one_line, load, load_edited, load_limited, load_str, opens_bracket, reload,
 };
 pub use vocab::{allen, params, sensed, units};

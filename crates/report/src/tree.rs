@@ -1,70 +1,37 @@
 //! Drawing a checked tree: indented text with box-drawing guides, or Graphviz DOT.
 //!
-//! Conditions and primitive arguments are shown as the user wrote them.
+//! Conditions and calls are shown as `ebt fmt` writes them, on one line and
+//! without comments: the drawing follows the syntax tree, not the layout.
 
 use std::collections::HashSet;
 use std::fmt::Write;
 
-use ebt_lang::{Builtin, Child, Program, Skill, SkillBody, SkillId};
+use ebt_lang::{Builtin, Child, Fragment, Program, Skill, SkillBody, SkillId};
 use ebt_lang::{SourceMap, Span};
 
 /// Deeper levels than this are summarised, so that the output stays linear in the tree's size.
 pub const MAX_DEPTH_LIMIT: usize = 512;
 
-/// The source text of a span on one line: comments dropped, blanks collapsed,
-/// and none of the layout a list takes over several lines (`ConfigMotion(` then
-/// one argument a line, each with its comma), so a formatted file draws as the
-/// unformatted one.
-fn text(sources: &SourceMap, span: Span) -> String {
-    one_line(sources.slice(span))
+/// The condition or call at `span` as `ebt fmt` writes it, on one line.
+pub(crate) fn written(sources: &SourceMap, span: Span, what: Fragment) -> String {
+    canonical(sources.slice(span), what)
 }
 
-fn one_line(src: &str) -> String {
-    let mut out = String::with_capacity(src.len());
-    let (mut in_string, mut escaped, mut in_comment, mut blank) = (false, false, false, false);
-    for c in src.chars() {
-        if in_comment {
-            in_comment = c != '\n';
-            continue;
-        }
-        if in_string {
-            out.push(c);
-            (in_string, escaped) = (escaped || c != '"', !escaped && c == '\\');
-            continue;
-        }
-        match c {
-            '#' => in_comment = true,
-            c if c.is_whitespace() => blank = true,
-            ')' | ']' | '}' => {
-                // `a, )` was a list broken over lines; `{ a }` keeps its blanks.
-                if out.ends_with(',') {
-                    out.pop();
-                }
-                if blank && c == '}' {
-                    out.push(' ');
-                }
-                out.push(c);
-                blank = false;
-            }
-            c => {
-                let after_open = out.ends_with('(') || out.ends_with('[');
-                if blank && !out.is_empty() && !after_open {
-                    out.push(' ');
-                }
-                out.push(c);
-                in_string = c == '"';
-                blank = false;
-            }
-        }
-    }
-    out
+fn canonical(src: &str, what: Fragment) -> String {
+    // A checked program's spans hold what they parsed from; the blanks collapsed
+    // are only a fallback for a span that would not.
+    ebt_lang::format_one_line(src, what)
+        .unwrap_or_else(|| src.split_whitespace().collect::<Vec<_>>().join(" "))
 }
 
 fn conditions(sources: &SourceMap, s: &Skill) -> String {
     let mut out = String::new();
     for (word, conds) in [("pre", &s.pre), ("post", &s.post)] {
         if !conds.is_empty() {
-            let list: Vec<String> = conds.iter().map(|c| text(sources, c.span)).collect();
+            let list: Vec<String> = conds
+                .iter()
+                .map(|c| written(sources, c.span, Fragment::Condition))
+                .collect();
             let _ = write!(out, "  {word} {{ {} }}", list.join(", "));
         }
     }
@@ -93,7 +60,7 @@ fn line(p: &Program, sources: &SourceMap, id: SkillId) -> String {
     let s = p.skill(id);
     let kind = match &s.body {
         SkillBody::Compound { processor, .. } => format!("[{}]", processor.name()),
-        SkillBody::Primitive(b) => format!("primitive {}", text(sources, b.span)),
+        SkillBody::Primitive(b) => format!("primitive {}", builtin(sources, b)),
     };
     format!("{}  {kind}{}", heading(s), conditions(sources, s))
 }
@@ -158,7 +125,7 @@ fn draw_children(
 }
 
 fn builtin(sources: &SourceMap, b: &Builtin) -> String {
-    text(sources, b.span)
+    written(sources, b.span, Fragment::Call)
 }
 
 fn dot_escape(s: &str) -> String {
@@ -189,7 +156,8 @@ pub fn dot(p: &Program, sources: &SourceMap, root: SkillId) -> String {
         }
         for (word, conds) in [("pre", &s.pre), ("post", &s.post)] {
             for c in conds {
-                let _ = write!(label, "\\n{word}: {}", dot_escape(&text(sources, c.span)));
+                let cond = written(sources, c.span, Fragment::Condition);
+                let _ = write!(label, "\\n{word}: {}", dot_escape(&cond));
             }
         }
         let shape = if matches!(s.body, SkillBody::Primitive(_)) {
@@ -245,16 +213,17 @@ fn dot_escape_label(s: &str) -> String {
 
 #[cfg(test)]
 mod tests {
-    use super::one_line;
+    use super::{Fragment, canonical};
 
     #[test]
-    fn a_list_broken_over_lines_draws_as_written_on_one() {
+    fn a_list_broken_over_lines_draws_on_one_as_fmt_writes_it() {
         let broken = "ConfigMotion(\n    x_g: target,  # aim\n    k.z: 0 N/m,\n)";
-        assert_eq!(one_line(broken), "ConfigMotion(x_g: target, k.z: 0 N/m)");
+        let call = |s| canonical(s, Fragment::Call);
+        assert_eq!(call(broken), "ConfigMotion(x_g: target, k.z: 0 N/m)");
         let vector = "ConfigMotion( # in vector\n x_off: [0, 0, 0.2] m,\n)";
-        assert_eq!(one_line(vector), "ConfigMotion(x_off: [0, 0, 0.2] m)");
+        assert_eq!(call(vector), "ConfigMotion(x_off: [0, 0, 0.2] m)");
         assert_eq!(
-            one_line("property(> gripper[ForceNorm]   10 N)"),
+            canonical("property(> gripper[ForceNorm]   10 N)", Fragment::Condition),
             "property(> gripper[ForceNorm] 10 N)"
         );
     }
@@ -262,6 +231,6 @@ mod tests {
     #[test]
     fn strings_keep_their_text() {
         let s = r#"isType(x, "a  # not, a comment \" )")"#;
-        assert_eq!(one_line(s), s);
+        assert_eq!(canonical(s, Fragment::Condition), s);
     }
 }

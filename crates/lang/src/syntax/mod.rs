@@ -16,6 +16,6 @@ mod shift;
 mod unclosed;
 
 pub use brackets::{Brackets, brackets, opens as opens_bracket};
-pub use format::{FormatError, WIDTH, format};
+pub use format::{FormatError, Fragment, WIDTH, format, format_one_line};
 pub use load::{Loaded, load, load_edited, load_limited, load_str, reload};
 pub use reparse::Reparse;

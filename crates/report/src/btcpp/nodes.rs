@@ -5,14 +5,15 @@ use std::collections::HashMap;
 
 use ebt_lang::params::{self, MgParam, ParamShape};
 use ebt_lang::{
-    Binding, Builtin, BuiltinKind, Child, CondKind, Condition, Processor, Program, Setting, Skill,
-    SkillBody, SourceMap, Span,
+    Binding, Builtin, BuiltinKind, Child, CondKind, Condition, Fragment, Processor, Program,
+    Setting, Skill, SkillBody, SourceMap,
 };
 
 use super::model::{Models, PortUse};
 use super::tree_id::tree_id;
 use super::values::{key, literal, literal_type, msec, operand, relation_name};
 use super::xml::{Attr, Xml, attr};
+use crate::tree::written;
 
 /// The document being written, and the models of the custom nodes it used so far.
 pub(crate) struct Out {
@@ -238,7 +239,7 @@ impl Out {
                 ],
             ),
         };
-        let label = text(src, c.span);
+        let label = written(src, c.span, Fragment::Condition);
         if c.negated {
             self.xml.start("Inverter", vec![attr("name", &label)]);
             self.leaf("Condition", id, None, ports);
@@ -305,13 +306,4 @@ fn setting(s: &Skill, st: &Setting) -> PortUse {
     };
     let value = operand(s, &st.value, vector);
     PortUse::new(&name, value, ty, &format!("{written}: {what}"))
-}
-
-/// The source text of a span on one line, blanks collapsed.
-fn text(sources: &SourceMap, span: Span) -> String {
-    sources
-        .slice(span)
-        .split_whitespace()
-        .collect::<Vec<_>>()
-        .join(" ")
 }

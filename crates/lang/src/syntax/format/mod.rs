@@ -49,6 +49,48 @@ pub fn format(name: &str, bytes: &[u8]) -> Result<String, FormatError> {
     })
 }
 
+/// What a piece of skill text is, for [`format_one_line`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Fragment {
+    /// A pre- or post-condition: `not relation(zone, dz, gripper)`.
+    Condition,
+    /// A child or an `exec:` target: `ConfigMotion(k.z: 0 N/m)`, `MotionCtrl`.
+    Call,
+}
+
+/// A condition or a call (the text its span covers) laid out as `ebt fmt` lays
+/// it out, on one line whatever its length, its comments dropped: what drawings
+/// of the tree show, so that they follow the syntax tree, not the layout.
+/// `None` if the text does not start with one.
+///
+/// ```
+/// use ebt_lang::{Fragment, format_one_line};
+/// let written = "property( > # more than\n g[ForceNorm]  10N )";
+/// let line = format_one_line(written, Fragment::Condition);
+/// assert_eq!(line.as_deref(), Some("property(> g[ForceNorm] 10 N)"));
+/// ```
+pub fn format_one_line(text: &str, what: Fragment) -> Option<String> {
+    let rule = match what {
+        Fragment::Condition => Rule::condition,
+        Fragment::Call => Rule::call,
+    };
+    // The parser recurses into brackets: bound their nesting first, as for a file.
+    if super::parser::check_nesting(FileId(0), text).is_some() {
+        return None;
+    }
+    let pair = SkillParser::parse(rule, text).ok()?.next()?;
+    let mut p = Printer::unbounded(text);
+    let lines = match what {
+        Fragment::Condition => rules::condition(&mut p, pair, 0),
+        Fragment::Call => rules::call(&mut p, pair, 0),
+    };
+    // Without comments or a width, every list fits on its line.
+    match lines.as_slice() {
+        [one] => Some(one.clone()),
+        _ => None,
+    }
+}
+
 /// Files from this size on are formatted in two halves on two threads.
 const PARALLEL_BYTES: usize = 1 << 18;
 

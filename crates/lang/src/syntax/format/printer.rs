@@ -72,6 +72,8 @@ pub(super) struct Printer<'s> {
     used: Vec<bool>,
     /// Where the item being printed starts: pest's offsets are relative to it.
     pub(super) base: usize,
+    /// The column a one-line list must end by.
+    width: usize,
 }
 
 /// A bracketed list to lay out.
@@ -98,6 +100,18 @@ impl<'s> Printer<'s> {
             used: vec![false; comments.len()],
             comments,
             base: 0,
+            width: WIDTH,
+        }
+    }
+
+    /// A printer of `src` that sees no comment and no width: every list fits on one line.
+    pub(super) fn unbounded(src: &'s str) -> Printer<'s> {
+        Printer {
+            text: Text::new(src),
+            comments: Vec::new(),
+            used: Vec::new(),
+            base: 0,
+            width: usize::MAX,
         }
     }
 }
@@ -207,7 +221,8 @@ impl Printer<'_> {
             }
         }
         if dangling.is_empty()
-            && let Some(one) = one_line(list.head, &pieces, list.shape, list.seps, col)
+            && let Some(one) =
+                one_line(list.head, &pieces, list.shape, list.seps, (col, self.width))
         {
             return smallvec![one];
         }
@@ -359,14 +374,14 @@ impl Printer<'_> {
 }
 
 /// The list on one line after `head`, if it may take one (each element one line,
-/// no comment, not a body that always breaks) and then ends by column [`WIDTH`]
+/// no comment, not a body that always breaks) and then ends by column `width`
 /// when written at column `col`.
 fn one_line(
     head: &str,
     pieces: &[Piece],
     shape: &Shape,
     seps: &[&str],
-    col: usize,
+    (col, width): (usize, usize),
 ) -> Option<String> {
     let plain = (!shape.always_break || pieces.is_empty())
         && pieces
@@ -396,7 +411,7 @@ fn one_line(
     }
     one.push_str(pad);
     one.push_str(shape.close);
-    (col + cols(&one[head.len()..]) <= WIDTH).then_some(one)
+    (col.saturating_add(cols(&one[head.len()..])) <= width).then_some(one)
 }
 
 /// `line` after `indent` blanks.

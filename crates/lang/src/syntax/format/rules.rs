@@ -128,7 +128,7 @@ fn param(pair: Pair<Rule>) -> String {
 
 /// `not`* `name(args)`; after a comparator the arguments are separated by blanks,
 /// as the paper writes `property(> gripper[ForceNorm] 10 N)`.
-fn condition(p: &mut Printer, pair: Pair<Rule>, indent: usize) -> Lines {
+pub(super) fn condition(p: &mut Printer, pair: Pair<Rule>, indent: usize) -> Lines {
     let (start, end) = p.range(&pair);
     let mut head = String::new();
     let mut args = Elems::new();
@@ -200,7 +200,7 @@ fn proc_expr(pair: Pair<Rule>) -> String {
 }
 
 /// `name` or `name(args)`: a child, or an `exec:` target.
-fn call(p: &mut Printer, pair: Pair<Rule>, indent: usize) -> Lines {
+pub(super) fn call(p: &mut Printer, pair: Pair<Rule>, indent: usize) -> Lines {
     let (start, end) = p.range(&pair);
     let mut inner = pair.into_inner();
     let name = inner.next().expect("a call has a name");
