@@ -7,8 +7,8 @@
  * look-ahead that a tree-sitter token cannot express, and generated lexers
  * cannot read a NUL character, which pest's ANY accepts in comments and
  * strings; src/scanner.c handles:
- *   - a quantity's unit: only spaces before it (the same line), and not
- *     followed by spaces and `:` (then the word is the next parameter's name);
+ *   - a quantity's unit: only spaces and tabs before it (the same line), and
+ *     not followed by those and `:` (then the word is the next parameter's name);
  *   - a vector's unit: the same, but after any blanks and comments (pest's
  *     implicit whitespace between `]` and the unit);
  *   - the `[` of `obj[Prop]`: only when `ident]` follows at once, so that
@@ -197,13 +197,13 @@ module.exports = grammar({
     // (value_start, a look at the first character, only spares pest tries)
     _value: $ => choice($.boolean, $.vector, $.quantity, $.string),
 
-    // pest: quantity = ${ (number | non_finite) ~ (" "* ~ unit)? }
+    // pest: quantity = ${ (number | non_finite) ~ (unit_gap ~ unit)? }, unit_gap = (" " | "\t")*
     quantity: $ => seq(
       choice($.number, $.non_finite, alias($._signed_non_finite, $.non_finite)),
       optional(alias($._quantity_unit, $.unit)),
     ),
 
-    // pest: vector = { "[" ~ (quantity ~ ("," ~ quantity)*)? ~ ","? ~ "]" ~ (" "* ~ unit)? }
+    // pest: vector = { "[" ~ (quantity ~ ("," ~ quantity)*)? ~ ","? ~ "]" ~ (unit_gap ~ unit)? }
     vector: $ => seq(
       '[',
       optional(seq($.quantity, repeat(seq(',', $.quantity)))),

@@ -173,6 +173,26 @@ fn keywords_are_whole_words() {
 }
 
 #[test]
+fn a_tab_between_a_number_and_its_unit_is_a_blank() {
+    let f = parse(
+        "skill a { children { ConfigMotion(x_off.z: 5\tmm, c_F.z: -8 \t N), Wait(2\t\ts) } }",
+    );
+    assert_eq!(q(&f, 0, 0, 0), (0.005, Some(Dim::LENGTH)));
+    assert_eq!(q(&f, 0, 0, 1), (-8.0, Some(Dim::FORCE)));
+    assert_eq!(q(&f, 0, 1, 0), (2.0, Some(Dim::TIME)));
+    let f = parse(
+        "skill a { params { off: [0, 0, 2]\tcm, f: 80\tg: Gripper } children { MotionCtrl } }",
+    );
+    assert_eq!(
+        f.decls[0].params.len(),
+        3,
+        "a word before a colon is still a name"
+    );
+    // The unit stays on the number's line.
+    assert!(!errors("skill a { children { Wait(5\n s) } }").is_empty());
+}
+
+#[test]
 fn a_word_before_a_colon_is_a_name_not_a_unit() {
     let f = parse("skill a { params { force: 80  gripper: Gripper } children { MotionCtrl } }");
     assert_eq!(f.decls[0].params.len(), 2);

@@ -1,8 +1,9 @@
 // The look-aheads of grammar/skill.pest that a tree-sitter token cannot express.
 //
-// pest:  quantity = ${ (number | non_finite) ~ (" "* ~ unit)? }
-//        vector   = { "[" ~ ... ~ "]" ~ (" "* ~ unit)? }   (non-atomic: blanks and comments before the unit)
-//        unit     = @{ unit_factor ~ (("*" | "/") ~ unit_factor)* ~ !(" "* ~ ":") }
+// pest:  quantity = ${ (number | non_finite) ~ (unit_gap ~ unit)? }
+//        vector   = { "[" ~ ... ~ "]" ~ (unit_gap ~ unit)? }   (non-atomic: blanks and comments before the unit)
+//        unit_gap = _{ (" " | "\t")* }
+//        unit     = @{ unit_factor ~ (("*" | "/") ~ unit_factor)* ~ !(unit_gap ~ ":") }
 //        unit_factor = @{ ("µ" | ASCII_ALPHA)+ ~ ("^" ~ "-"? ~ ASCII_DIGIT+)? }
 //        access   = ${ ident ~ "[" ~ ident ~ "]" }
 //        string   = ${ "\"" ~ string_body ~ "\"" }
@@ -60,6 +61,9 @@ static bool is_unit_letter(int32_t c) { return is_alpha(c) || c == 0xB5; }
 
 static void advance(TSLexer *lexer) { lexer->advance(lexer, false); }
 
+// pest's unit_gap: what may stand between a number and its unit, on its line.
+static bool is_gap(int32_t c) { return c == ' ' || c == '\t'; }
+
 // One unit_factor at the lookahead, which is a unit letter. The token's end is
 // marked after it. Returns whether the lexer stands at that end: false when a
 // `^` without digits was read past it (pest backtracks; the unit ends there).
@@ -99,8 +103,8 @@ static bool scan_unit(TSLexer *lexer, enum TokenType token) {
     at_end = scan_factor(lexer);
   }
   if (at_end) {
-    // !(" "* ~ ":"): a word followed by `:` is the next parameter's name.
-    while (lexer->lookahead == ' ') {
+    // !(unit_gap ~ ":"): a word followed by `:` is the next parameter's name.
+    while (is_gap(lexer->lookahead)) {
       advance(lexer);
     }
     if (lexer->lookahead == ':') {
@@ -194,7 +198,7 @@ bool tree_sitter_ebt_external_scanner_scan(void *payload, TSLexer *lexer,
     }
     bool vector_unit = valid_symbols[VECTOR_UNIT];
     if (vector_unit || valid_symbols[QUANTITY_UNIT]) {
-      while (lexer->lookahead == ' ' || (vector_unit && is_blank(lexer->lookahead))) {
+      while (is_gap(lexer->lookahead) || (vector_unit && is_blank(lexer->lookahead))) {
         lexer->advance(lexer, true);
       }
       if (is_unit_letter(lexer->lookahead)) {
