@@ -49,10 +49,11 @@ pub(crate) struct SweepArgs {
     /// What moves the end effector.
     #[arg(long, value_enum, default_value_t = RuntimeKind::Rapier)]
     runtime: RuntimeKind,
-    /// Run only shard I of N (`3/8`): the trials whose global index k has k mod N = I,
-    /// with their seeds of the whole sweep; prints a partial result for `ebt merge`.
-    /// `auto` reads SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT, or
-    /// JOB_COMPLETION_INDEX with `--shards N` (Kubernetes Indexed Jobs).
+    /// Run only shard I of N, counting from 0 (`0/8` to `7/8`): the trials whose global
+    /// index k has k mod N = I, with their seeds of the whole sweep; prints a partial
+    /// result for `ebt merge`. `auto` reads a Slurm array's SLURM_ARRAY_TASK_ID
+    /// (I = (ID - MIN) / STEP) and SLURM_ARRAY_TASK_COUNT, or JOB_COMPLETION_INDEX
+    /// with `--shards N` (Kubernetes Indexed Jobs).
     #[arg(long, value_name = "I/N|auto")]
     shard: Option<String>,
     /// With `--shard auto` under JOB_COMPLETION_INDEX: how many shards there are.
@@ -100,9 +101,7 @@ fn shard(a: &SweepArgs) -> Result<Option<Shard>, Error> {
             var("SLURM_ARRAY_TASK_COUNT"),
             var("JOB_COMPLETION_INDEX"),
         ) {
-            (Some(id), Some(count), _) => {
-                (id - var("SLURM_ARRAY_TASK_MIN").unwrap_or(0).min(id), count)
-            }
+            (Some(id), Some(count), _) => slurm_shard(id, count, &var)?,
             (_, _, Some(index)) => match a.shards {
                 Some(count) => (index, count),
                 None => {
@@ -142,6 +141,28 @@ pub(crate) fn run(a: &SweepArgs, limit: u64) -> Outcome {
     let axes = super::vary::axes(&a.vary, &a.bins)?;
     let shard = shard(a)?;
     let bar = Bar(std::sync::OnceLock::new());
+/// Task `id` of a Slurm array of `count` tasks as a shard: the array is the range
+/// SLURM_ARRAY_TASK_MIN to _MAX by _STEP (`--array=1-9:2`: tasks 1, 3, .., 9 are
+/// shards 0 to 4 of 5); an array that is not one such range is refused.
+fn slurm_shard(
+    id: u64,
+    count: u64,
+    var: &dyn Fn(&str) -> Option<u64>,
+) -> Result<(u64, u64), Error> {
+    let min = var("SLURM_ARRAY_TASK_MIN").unwrap_or(0);
+    let step = var("SLURM_ARRAY_TASK_STEP").unwrap_or(1).max(1);
+    let last = min.saturating_add((count.max(1) - 1).saturating_mul(step));
+    let max = var("SLURM_ARRAY_TASK_MAX").unwrap_or(last);
+    let off_step = id < min || id > max || (id - min) % step != 0;
+    let range = max.checked_sub(min).map(|d| d / step + 1);
+    if off_step || range != Some(count) {
+        return Err(Error::invalid(format!(
+            "--shard auto: SLURM_ARRAY_TASK_ID {id} is not on the array {min}-{max}:{step} of SLURM_ARRAY_TASK_COUNT {count} tasks (an array given as a list?); give --shard I/N"
+        )));
+    }
+    Ok(((id - min) / step, count))
+}
+
     let sweep = ebt_api::sweep(
         &ebt_api::SweepRequest {
             file: a.file.clone(),

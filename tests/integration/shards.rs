@@ -77,7 +77,14 @@ fn a_missing_repeated_or_foreign_shard_is_named() {
     let (p0, p1, p2) = (part(0, &[]), part(1, &[]), part(2, &[]));
     let r = ebt(&["merge", &p0, &p2]);
     assert_eq!(r.code, 2);
-    assert!(r.stderr.contains("shard is 1 of 3 missing"), "{}", r.stderr);
+    assert!(r.stderr.contains("shard 1 of 3 is missing"), "{}", r.stderr);
+    let r = ebt(&["merge", &p1]);
+    assert_eq!(r.code, 2);
+    assert!(
+        r.stderr.contains("shards 0 and 2 of 3 are missing"),
+        "{}",
+        r.stderr
+    );
     let r = ebt(&["merge", &p0, &p1, &p1, &p2]);
     assert_eq!(r.code, 2);
     assert!(r.stderr.contains("shard 1 is given twice"), "{}", r.stderr);
@@ -132,6 +139,61 @@ fn shard_auto_reads_the_schedulers_index() {
     assert_eq!(String::from_utf8_lossy(&k8s.stdout), direct);
     let none = run(&[], &[]);
     assert_eq!(none.status.code(), Some(2));
+}
+
+#[test]
+fn shard_auto_follows_a_slurm_array_with_a_step_and_a_first_id() {
+    let run = |env: &[(&str, &str)]| {
+        let mut args: Vec<&str> = SWEEP.to_vec();
+        args.extend(["json", "--shard", "auto"]);
+        let mut c = std::process::Command::new(env!("CARGO_BIN_EXE_ebt"));
+        c.args(&args).current_dir(root());
+        for (k, v) in env {
+            c.env(k, v);
+        }
+        c.output().unwrap()
+    };
+    // `sbatch --array=1-9:2`: tasks 1, 3, 5, 7, 9 are shards 0 to 4 of 5.
+    for (id, index) in [("1", 0), ("5", 2), ("9", 4)] {
+        let out = run(&[
+            ("SLURM_ARRAY_TASK_ID", id),
+            ("SLURM_ARRAY_TASK_MIN", "1"),
+            ("SLURM_ARRAY_TASK_MAX", "9"),
+            ("SLURM_ARRAY_TASK_STEP", "2"),
+            ("SLURM_ARRAY_TASK_COUNT", "5"),
+        ]);
+        let direct = sweep(&["--shard", &format!("{index}/5")]);
+        assert_eq!(
+            String::from_utf8_lossy(&out.stdout),
+            direct,
+            "task {id}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    // A task off the step, or an array that is not one range: refused, not guessed.
+    for env in [
+        [
+            ("SLURM_ARRAY_TASK_ID", "4"),
+            ("SLURM_ARRAY_TASK_COUNT", "5"),
+        ],
+        [
+            ("SLURM_ARRAY_TASK_ID", "3"),
+            ("SLURM_ARRAY_TASK_COUNT", "4"),
+        ],
+    ] {
+        let mut env = env.to_vec();
+        env.extend([
+            ("SLURM_ARRAY_TASK_MIN", "1"),
+            ("SLURM_ARRAY_TASK_MAX", "9"),
+            ("SLURM_ARRAY_TASK_STEP", "2"),
+        ]);
+        let out = run(&env);
+        assert_eq!(out.status.code(), Some(2), "{env:?}");
+        // With --format json the refusal is a JSON document on stdout.
+        let said = [out.stdout, out.stderr].concat();
+        let said = String::from_utf8_lossy(&said);
+        assert!(said.contains("is not on the array 1-9:2"), "{said}");
+    }
 }
 
 #[test]

@@ -5,7 +5,7 @@ use std::num::NonZeroUsize;
 use std::path::PathBuf;
 
 use ebt_lang::{FileId, SourceMap};
-use ebt_sim::{Axis, Progress, RuntimeKind, Shard, SweepResult};
+use ebt_sim::{Axis, Progress, RuntimeKind, Shard, ShardInfo, SweepIdentity, SweepResult};
 
 use crate::checkpoint::checkpoint;
 use crate::error::Error;
@@ -126,7 +126,8 @@ pub fn sweep(request: &SweepRequest, progress: &dyn SweepProgress) -> Result<Swe
     let trials = (cells as u64).saturating_mul(request.trials as u64);
     let total = request.shard.unwrap_or(Shard::WHOLE).len(trials);
     progress.start(total);
-    let results = Results::new(request, &checked.sources, &text);
+    let skill = checked.program.skill(root).name.clone();
+    let results = Results::new(request, &checked.sources, &text, skill);
     let resume = results.resume()?;
     if let Some(p) = &resume {
         progress.advance(p.done.len());
@@ -193,31 +194,54 @@ fn name_vary(diags: &mut [ebt_lang::Diagnostic], axes: &[Axis]) {
     }
 }
 
-/// The sweep's result at any point: the request it answers, and the hashes that
-/// tie a partial result to its sweep.
+/// The sweep's result at any point: the request it answers, and what ties a
+/// partial result to its sweep (every input that can change an outcome).
 struct Results<'a> {
     request: &'a SweepRequest,
     file_hash: String,
     world_hash: String,
+    identity: SweepIdentity,
 }
 
 impl<'a> Results<'a> {
     /// The sweep a partial result belongs to: the skill files (every source but the
-    /// world, loaded last), the world's text and its overrides.
-    fn new(request: &'a SweepRequest, sources: &SourceMap, world_text: &str) -> Results<'a> {
+    /// world, loaded last: the entry file and every file reached through `use`), the
+    /// world's text, the root `skill` and the request's settings.
+    fn new(
+        request: &'a SweepRequest,
+        sources: &SourceMap,
+        world_text: &str,
+        skill: String,
+    ) -> Results<'a> {
         let skills = (0..sources.len() - 1).map(|i| &*sources.get(FileId(i as u32)).text);
-        let overrides = request.sets.iter().map(String::as_str);
+        let r = request;
         Results {
             request,
             file_hash: ebt_sim::content_hash(skills),
-            world_hash: ebt_sim::content_hash(std::iter::once(world_text).chain(overrides)),
+            world_hash: ebt_sim::content_hash([world_text]),
+            identity: SweepIdentity {
+                ebt: env!("CARGO_PKG_VERSION").to_owned(),
+                skill,
+                sets: r.sets.clone(),
+                bins: r.axes.iter().map(|a| a.edges.clone()).collect(),
+                max_time: r.max_time,
+                runtime: r.runtime.name().to_owned(),
+                early_end: r.early_end,
+            },
         }
     }
 
-    /// The shard's information, with the trials it has `done`.
-    fn shard_info(&self, shard: Shard, done: &ebt_sim::Done) -> ebt_sim::ShardInfo {
-        let (file, world) = (self.file_hash.clone(), self.world_hash.clone());
-        ebt_sim::shard_info(shard, file, world, done)
+    /// The shard's information: which shard, of which sweep, what its trials gave.
+    fn shard_info(&self, shard: Shard, progress: &Progress) -> ShardInfo {
+        ShardInfo {
+            index: shard.index,
+            count: shard.count,
+            file_hash: self.file_hash.clone(),
+            world_hash: self.world_hash.clone(),
+            done: progress.done.ranges().to_vec(),
+            identity: Some(self.identity.clone()),
+            record: progress.record.clone(),
+        }
     }
 
     /// The result of the trials counted in `progress`.
@@ -230,7 +254,7 @@ impl<'a> Results<'a> {
             seed: r.seed,
             trials: r.trials,
             cells: progress.cells.clone(),
-            shard: r.shard.map(|s| self.shard_info(s, &progress.done)),
+            shard: r.shard.map(|s| self.shard_info(s, progress)),
         }
     }
 
@@ -239,14 +263,13 @@ impl<'a> Results<'a> {
         let r = self.request;
         match (&r.resume, r.shard) {
             (None, _) => Ok(None),
-            (Some(path), Some(shard)) => {
-                let nothing = ebt_sim::Done::default();
+            (Some(path), Some(_)) => {
                 let this = self.result(&Progress {
                     cells: Vec::new(),
                     done: ebt_sim::Done::default(),
+                    record: None,
                 });
-                let mine = self.shard_info(shard, &nothing);
-                checkpoint(path, r.max_file_bytes, &this, &mine, &r.axes).map(Some)
+                checkpoint(path, r.max_file_bytes, &this).map(Some)
             }
             (Some(_), None) => Err(Error::refused(
                 "--resume continues a shard: give its --shard I/N",

@@ -9,6 +9,7 @@ use std::time::{Duration, Instant};
 use rayon::prelude::*;
 
 use crate::done::Done;
+use crate::record::Record;
 use crate::run;
 use crate::runtime::{RuntimeKind, SceneError};
 use crate::shard::Shard;
@@ -130,6 +131,15 @@ pub fn trial_seed(seed: u64, c: usize, t: usize) -> u64 {
     splitmix(splitmix(seed ^ splitmix(c as u64)) ^ t as u64)
 }
 
+/// The varied values of the trial with seed `seed` in a cell with these bounds (one
+/// `[from, to)` per axis), and the seed its world's own random values draw from.
+pub(crate) fn trial_values(bounds: &[[f64; 2]], seed: u64) -> (Vec<f64>, u64) {
+    let values = (bounds.iter().enumerate())
+        .map(|(i, &[lo, hi])| lo + (hi - lo) * draw(seed, i))
+        .collect();
+    (values, splitmix(seed))
+}
+
 /// Where in `[0, 1)` axis `i`'s value of the trial with seed `seed` lies: axis 0
 /// draws from the seed itself (one-key sweeps keep their published values), the
 /// others each from a stream of their own.
@@ -183,13 +193,16 @@ fn trial(plan: &Plan, values: &[f64], seed: u64) -> Result<run::Report, SweepErr
 }
 
 /// A sweep's state while it runs, and what a checkpoint holds: the cells counted so
-/// far (failures with their trial indices) and the shard-local trials done.
+/// far (failures with their trial indices), the shard-local trials done and, in a
+/// shard, what each gave.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Progress {
     /// The cells as counted so far.
     pub cells: Vec<CellResult>,
     /// The trials counted.
     pub done: Done,
+    /// In a shard: each trial's outcome, that its counts are checked against.
+    pub record: Option<Record>,
 }
 
 /// Where a running sweep saves its progress, and how often.
@@ -221,15 +234,18 @@ pub fn sweep(
     let per_bin = plan.trials as u64;
     let total = (cell_count(plan.axes) as u64).saturating_mul(per_bin);
     let shard = plan.shard.unwrap_or(Shard::WHOLE);
-    let (tally, done) = match resume {
-        Some(p) => (Tally::resume(p.cells), p.done),
-        None => (Tally::new(cell_bounds(plan.axes)), Done::default()),
+    let len = usize::try_from(shard.len(total)).unwrap_or(usize::MAX);
+    let (tally, done, record) = match resume {
+        Some(p) => (Tally::resume(p.cells), p.done, p.record),
+        None => (Tally::new(cell_bounds(plan.axes)), Done::default(), None),
     };
+    let record = record.or_else(|| plan.shard.map(|_| Record::new(len)));
     let skip = done.clone();
-    let state = Mutex::new((tally, done, Instant::now()));
+    let bounds = cell_bounds(plan.axes);
+    let state = Mutex::new((tally, done, record, Instant::now()));
     pool.install(|| {
         // A range of indices, split lazily: no list of trials is ever made.
-        (0..usize::try_from(shard.len(total)).unwrap_or(usize::MAX))
+        (0..len)
             .into_par_iter()
             .with_max_len(1)
             .filter(|&j| !skip.contains(j as u64))
@@ -240,21 +256,11 @@ pub fn sweep(
             .try_for_each(|j| {
                 let k = shard.nth(j as u64);
                 let (c, t) = ((k / per_bin) as usize, (k % per_bin) as usize);
-                let seed = trial_seed(plan.seed, c, t);
-                let values: Vec<f64> = cell_bins(plan.axes, c)
-                    .iter()
-                    .zip(plan.axes)
-                    .enumerate()
-                    .map(|(i, (&b, a))| {
-                        let (lo, hi) = (a.edges[b], a.edges[b + 1]);
-                        lo + (hi - lo) * draw(seed, i)
-                    })
-                    .collect();
                 // The world's own random values draw from a seed of their own.
-                let world_seed = splitmix(seed);
+                let (values, world_seed) = trial_values(&bounds[c], trial_seed(plan.seed, c, t));
                 let report = trial(plan, &values, world_seed)?;
                 let mut s = state.lock().unwrap_or_else(PoisonError::into_inner);
-                let (tally, done, saved) = &mut *s;
+                let (tally, done, record, saved) = &mut *s;
                 tally.add(&Trial {
                     index: k,
                     cell: c,
@@ -263,6 +269,9 @@ pub fn sweep(
                     report: &report,
                 });
                 done.insert(j as u64);
+                if let Some(r) = record {
+                    r.set(j, &report);
+                }
                 if let Some(c) = checkpoints
                     && saved.elapsed() >= c.every
                 {
@@ -270,6 +279,7 @@ pub fn sweep(
                     (c.save)(&Progress {
                         cells: tally.snapshot(),
                         done: done.clone(),
+                        record: record.clone(),
                     });
                     *saved = Instant::now();
                 }
@@ -278,10 +288,11 @@ pub fn sweep(
                 Ok::<(), SweepError>(())
             })
     })?;
-    let (tally, done, _) = state.into_inner().unwrap_or_else(PoisonError::into_inner);
+    let (tally, done, record, _) = state.into_inner().unwrap_or_else(PoisonError::into_inner);
     Ok(Progress {
         cells: tally.finish(plan.shard.is_some()),
         done,
+        record,
     })
 }
 

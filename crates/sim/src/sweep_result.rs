@@ -6,6 +6,7 @@
 
 use std::collections::BTreeMap;
 
+use crate::record::Record;
 use crate::run::Outcome;
 
 /// A sweep over one key or a grid of several.
@@ -28,7 +29,7 @@ pub struct SweepResult {
 }
 
 /// Which part of which sweep a partial result holds (`ebt sweep --shard I/N`).
-#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ShardInfo {
     /// This shard: it ran the trials whose global index k has k mod `count` = `index`.
     pub index: u64,
@@ -36,12 +37,39 @@ pub struct ShardInfo {
     pub count: u64,
     /// A hash of the skill files' contents (the entry file and those it uses).
     pub file_hash: String,
-    /// A hash of the world file's contents and the overrides.
+    /// A hash of the world file's contents.
     pub world_hash: String,
     /// The shard-local trial indices done, as `[from, to)` ranges: all of them once the
     /// shard has finished, fewer in a checkpoint of an interrupted one.
     #[serde(default)]
     pub done: Vec<[u64; 2]>,
+    /// The rest of what can change an outcome (absent in files of older versions,
+    /// which cannot be verified).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub identity: Option<SweepIdentity>,
+    /// What each of its trials gave: the counts are recomputed from it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub record: Option<Record>,
+}
+
+/// What a shard records of its sweep besides the fields every result has (keys,
+/// seed, trials) and the content hashes of [`ShardInfo`].
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct SweepIdentity {
+    /// The version of ebt that ran it.
+    pub ebt: String,
+    /// The root skill.
+    pub skill: String,
+    /// The `--set` overrides, in order.
+    pub sets: Vec<String>,
+    /// Each varied key's bin edges (SI), in `--vary` order.
+    pub bins: Vec<Vec<f64>>,
+    /// `--max-time` in seconds, if given (else the world's `robot.max_time`).
+    pub max_time: Option<f64>,
+    /// The runtime's name (`--runtime`).
+    pub runtime: String,
+    /// Whether a trial at a fixed point ends early (`--no-early-end` turns it off).
+    pub early_end: bool,
 }
 
 /// One cell of a [`SweepResult`]: a bin of each varied key.
@@ -68,7 +96,7 @@ pub struct CellResult {
 
 impl CellResult {
     /// A cell with no trial counted.
-    pub(crate) fn empty(bounds: Vec<[f64; 2]>) -> CellResult {
+    pub fn empty(bounds: Vec<[f64; 2]>) -> CellResult {
         CellResult {
             bounds,
             trials: 0,
