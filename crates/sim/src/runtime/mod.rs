@@ -73,6 +73,15 @@ pub enum RuntimeKind {
 }
 
 impl RuntimeKind {
+    /// Every runtime, the default first: what a caller other than the command line
+    /// (the Python bindings) lists and parses names from.
+    pub const ALL: [RuntimeKind; 2] = [RuntimeKind::Rapier, RuntimeKind::Free];
+
+    /// The runtime called `name` ([`RuntimeKind::name`]).
+    pub fn from_name(name: &str) -> Option<RuntimeKind> {
+        RuntimeKind::ALL.into_iter().find(|k| k.name() == name)
+    }
+
     /// The name the command line and the JSON outputs use.
     pub fn name(self) -> &'static str {
         match self {

@@ -1,0 +1,36 @@
+"""Python values turned into the command line's arguments."""
+
+from __future__ import annotations
+
+import os
+from typing import Mapping, Union
+
+Value = Union[str, float, int, "list[float]", "tuple[float, ...]"]
+PathLike = Union[str, "os.PathLike[str]"]
+
+
+def value_text(value: Value) -> str:
+    """A value as ``--set`` reads it: text as it is, numbers in full precision (SI)."""
+    if isinstance(value, bool):
+        raise TypeError(f"{value!r} is not a world value: write a number or text")
+    if isinstance(value, str):
+        return value
+    if isinstance(value, (int, float)):
+        return repr(float(value)) if isinstance(value, float) else str(value)
+    if isinstance(value, (list, tuple)):
+        return "[" + ", ".join(value_text(v) for v in value) + "]"
+    raise TypeError(f"{value!r} is not a world value: write a number, a list of numbers or text")
+
+
+def sets(set: Mapping[str, Value] | None) -> list[str]:
+    """``set={"key": value}`` as the ``KEY=VALUE`` list ``--set`` takes."""
+    if set is None:
+        return []
+    if not isinstance(set, Mapping):
+        raise TypeError("set= takes a dict of world keys to values, e.g. {'misalignment': '1.5mm'}")
+    return [f"{key}={value_text(value)}" for key, value in set.items()]
+
+
+def path(p: PathLike | None) -> str | None:
+    """A path as text, or None."""
+    return None if p is None else os.fspath(p)

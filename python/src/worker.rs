@@ -1,0 +1,67 @@
+//! Work off the interpreter's thread: on a thread with a big stack (deep trees
+//! are ticked and analysed recursively, as the binary does on its 512 MiB
+//! thread), the GIL released so other Python threads run, and Ctrl-C heard.
+
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Duration;
+
+use pyo3::prelude::*;
+
+use crate::error::EbtError;
+
+/// The stack the work runs on: reserved, not committed.
+const STACK: usize = 512 << 20;
+
+/// How often the waiting interpreter thread looks for a signal (Ctrl-C).
+const POLL: Duration = Duration::from_millis(20);
+
+/// A flag the work reads to stop early: set when Python is interrupted.
+#[derive(Clone, Default)]
+pub(crate) struct StopFlag(Arc<AtomicBool>);
+
+impl StopFlag {
+    /// Whether the work should stop now.
+    pub(crate) fn is_set(&self) -> bool {
+        self.0.load(Ordering::Relaxed)
+    }
+
+    fn set(&self) {
+        self.0.store(true, Ordering::Relaxed);
+    }
+}
+
+/// Runs `work` on its own thread and waits for it with the GIL released. A
+/// signal (KeyboardInterrupt) sets the flag `work` was given, waits for it to
+/// return (it stops within a tick of the run, or a trial of a sweep) and raises
+/// the signal's exception: no thread is left running.
+pub(crate) fn on_worker<T: Send + 'static>(
+    py: Python<'_>,
+    work: impl FnOnce(StopFlag) -> T + Send + 'static,
+) -> PyResult<T> {
+    let stop = StopFlag::default();
+    let flag = stop.clone();
+    let handle = std::thread::Builder::new()
+        .name("ebt".into())
+        .stack_size(STACK)
+        .spawn(move || work(flag))
+        .map_err(|e| EbtError::new_err(format!("cannot start a thread: {e}")))?;
+    let mut interrupted = None;
+    while !handle.is_finished() {
+        py.detach(|| std::thread::sleep(POLL));
+        if interrupted.is_none()
+            && let Err(e) = py.check_signals()
+        {
+            stop.set();
+            interrupted = Some(e);
+        }
+    }
+    let joined = py.detach(|| handle.join());
+    match (interrupted, joined) {
+        (Some(e), _) => Err(e),
+        (None, Ok(value)) => Ok(value),
+        (None, Err(_)) => Err(EbtError::new_err(
+            "ebt stopped unexpectedly (a defect: please report it)",
+        )),
+    }
+}
