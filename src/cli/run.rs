@@ -21,7 +21,8 @@ pub(crate) struct RunArgs {
     /// Override a world value: `--set robot.mass=2`, `--set block.error.position.x=1.5mm`.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     sets: Vec<String>,
-    /// Seed of the world's random values (the free runtime has none).
+    /// Seed of the world's `random:` values (the piston world's misalignment, start
+    /// direction, swing), under either runtime; the runtimes draw nothing of their own.
     #[arg(long, value_name = "N", default_value_t = 0)]
     seed: u64,
     /// What moves the end effector.

@@ -25,6 +25,7 @@ mod piston;
 mod properties;
 mod published;
 mod rough_edges;
+mod seeds;
 mod semantics;
 mod shards;
 mod skill_setting;
