@@ -46,6 +46,6 @@ pub(crate) fn from_api(py: Python<'_>, e: ebt_api::Error) -> PyErr {
             input_error(py, text, all)
         }
         ebt_api::Error::Refused { reason } => input_error(py, reason, Vec::new()),
-        e @ ebt_api::Error::Stopped { .. } => EbtError::new_err(e.to_string()),
+        e @ ebt_api::Error::Stopped => EbtError::new_err(e.to_string()),
     }
 }

@@ -66,7 +66,7 @@ impl From<ebt_api::Error> for Error {
                     .collect(),
                 printed: false,
             },
-            e @ ebt_api::Error::Stopped { .. } => Error::invalid(e.to_string()),
+            e @ ebt_api::Error::Stopped => Error::invalid(e.to_string()),
             ebt_api::Error::Refused { reason } => Error::invalid(reason),
         }
     }

@@ -33,11 +33,9 @@ pub enum Error {
         /// The line that sums them up, if the command has one.
         summary: Option<String>,
     },
-    /// The caller stopped the run ([`crate::RunObserver::stop`]) before it ended.
-    Stopped {
-        /// Simulated seconds when it stopped.
-        sim_time: f64,
-    },
+    /// The caller stopped the run or the sweep ([`crate::RunObserver::stop`],
+    /// [`crate::SweepProgress::stop`]) before it ended.
+    Stopped,
     /// The request, or a file it names, is refused.
     Refused {
         /// Why, in one sentence.
@@ -69,7 +67,7 @@ impl fmt::Display for Error {
                 summary: Some(s), ..
             } => f.write_str(s),
             Error::Diagnosed { summary: None, .. } => f.write_str("invalid input"),
-            Error::Stopped { sim_time } => write!(f, "stopped by the caller at {sim_time:.3} s"),
+            Error::Stopped => f.write_str("stopped by the caller"),
             Error::Refused { reason, .. } => f.write_str(reason),
         }
     }

@@ -27,6 +27,9 @@ pub struct RunRequest {
     pub max_time: Option<f64>,
     /// Write one row per tick here: `.csv`, `.jsonl` or `.mcap`.
     pub trace: Option<PathBuf>,
+    /// Decimals of a CSV or JSON-lines trace's numbers; `None`: every bit (the
+    /// shortest decimal that reads back as the same double).
+    pub precision: Option<u8>,
     /// Draw the run here as an SVG (the paper's Fig. 8).
     pub plot: Option<PathBuf>,
     /// The largest input file read, in bytes.
@@ -120,7 +123,12 @@ fn simulate(
         .runtime
         .build(world)
         .map_err(|why| Error::refused(format!("the world cannot be simulated: {why}")))?;
-    let mut outputs = Outputs::open(request.trace.as_deref(), request.plot.is_some(), world)?;
+    let mut outputs = Outputs::open(
+        request.trace.as_deref(),
+        request.precision,
+        request.plot.is_some(),
+        world,
+    )?;
     // The loop asks one closure and tells the other, never both at once.
     let observer = std::cell::RefCell::new(observer);
     let stop = || observer.borrow().stop();
@@ -139,11 +147,7 @@ fn simulate(
     );
     let report = match ran {
         Ok(report) => report,
-        Err(ebt_sim::Stopped { report }) => {
-            return Err(Error::Stopped {
-                sim_time: report.sim_time,
-            });
-        }
+        Err(ebt_sim::Stopped { .. }) => return Err(Error::Stopped),
     };
     let title = format!(
         "{} on {}: {} after {:.2} s",

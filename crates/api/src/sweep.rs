@@ -62,6 +62,29 @@ pub trait SweepProgress: Sync {
     }
     /// Every trial is done.
     fn finish(&self) {}
+    /// `trial` has finished (told before [`advance`](Self::advance) counts it).
+    fn trial(&self, trial: &ebt_sim::Trial<'_>) {
+        let _ = trial;
+    }
+    /// Asked before every trial and every tick: `true` stops the sweep, as
+    /// [`Error::Stopped`], within a tick of each running trial.
+    fn stop(&self) -> bool {
+        false
+    }
+}
+
+/// A [`SweepProgress`] as the trial loop hears it.
+struct Told<'a>(&'a dyn SweepProgress);
+
+impl ebt_sim::TrialObserver for Told<'_> {
+    fn finished(&self, trial: &ebt_sim::Trial<'_>) {
+        self.0.trial(trial);
+        self.0.advance(1);
+    }
+
+    fn stop(&self) -> bool {
+        self.0.stop()
+    }
 }
 
 impl SweepProgress for () {}
@@ -297,8 +320,13 @@ impl<'a> Results<'a> {
                 save: &save,
                 every: std::time::Duration::from_secs(1),
             });
-        let done = ebt_sim::sweep(plan, jobs, resume, &|| progress.advance(1), checkpoints)
-            .map_err(|why| Error::refused(format!("a trial could not run: {why}")))?;
+        let done =
+            ebt_sim::sweep(plan, jobs, resume, &Told(progress), checkpoints).map_err(|why| {
+                match why {
+                    ebt_sim::SweepError::Stopped => Error::Stopped,
+                    why => Error::refused(format!("a trial could not run: {why}")),
+                }
+            })?;
         progress.finish();
         Ok(done)
     }

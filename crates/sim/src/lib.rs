@@ -7,7 +7,7 @@
 //! | one run | [`run`]: ticks, controller steps, the goal → [`Report`] with its [`Outcome`]; each tick a [`Row`]; [`run_until`] a caller can stop ([`Stopped`]) |
 //! | for tools | [`RunSummary`], [`SweepResult`] (`--format json`; `curve`, `map` and `merge` read the latter back) |
 //! | many processes | a [`Shard`] of a sweep, [`merge`] of the shards' results ([`MergeError`], [`Untrusted`]) and [`resume`] from a checkpoint ([`ResumeError`]); a shard's [`SweepIdentity`] and [`Record`]; [`content_hash`] |
-//! | many runs | [`sweep`] over a [`Plan`] of one or more [`Axis`] → [`CellResult`]s with their [`FailureResult`]s; [`trial_seed`]; [`template`] |
+//! | many runs | [`sweep`] over a [`Plan`] of one or more [`Axis`] → [`CellResult`]s with their [`FailureResult`]s; each [`Trial`] told to a [`TrialObserver`], which may stop it; [`trial_seed`]; [`template`] |
 
 mod done;
 mod identity;
@@ -35,11 +35,11 @@ pub use run::{Outcome, Report, Row, Stopped, run, run_until};
 pub use runtime::{Free, Rapier, Runtime, RuntimeKind, SceneError, Sensing};
 pub use shard::{Shard, content_hash};
 pub use sweep::{
-    Axis, Checkpoints, Plan, Progress, SweepError, cell_bounds, cell_count, sweep, template,
-    trial_seed,
+    Axis, Checkpoints, Plan, Progress, SweepError, TrialObserver, cell_bounds, cell_count, sweep,
+    template, trial_seed,
 };
 pub use sweep_result::{
     CellResult, ContactCount, FailureResult, ShardInfo, SweepIdentity, SweepResult,
 };
-pub use tally::FAILURES_KEPT;
+pub use tally::{FAILURES_KEPT, Trial};
 pub use untrusted::{CellName, Count, Untrusted};

@@ -106,6 +106,8 @@ pub enum SweepError {
     Scene(SceneError),
     /// The thread pool could not start.
     Threads(rayon::ThreadPoolBuildError),
+    /// The caller stopped the sweep ([`TrialObserver::stop`]).
+    Stopped,
 }
 
 impl SweepError {
@@ -120,6 +122,7 @@ impl std::fmt::Display for SweepError {
             SweepError::World(d) => f.write_str(&d.message),
             SweepError::Scene(e) => e.fmt(f),
             SweepError::Threads(e) => e.fmt(f),
+            SweepError::Stopped => f.write_str("the sweep was stopped by its caller"),
         }
     }
 }
@@ -173,8 +176,14 @@ pub fn template(plan: &Plan) -> Result<Executor, Vec<Diagnostic>> {
     ebt_exec::build(plan.program, plan.root, &world)
 }
 
-/// One trial: the world with the drawn values, a run, its outcome.
-fn trial(plan: &Plan, values: &[f64], seed: u64) -> Result<run::Report, SweepError> {
+/// One trial: the world with the drawn values, a run, its outcome; `stop` is
+/// asked before every tick.
+fn trial(
+    plan: &Plan,
+    values: &[f64],
+    seed: u64,
+    stop: &dyn Fn() -> bool,
+) -> Result<run::Report, SweepError> {
     let sets = with_values(plan, values);
     let world = ebt_world::parse_seeded(plan.world_file, plan.world_text, &sets, seed)
         .map_err(SweepError::world)?;
@@ -182,15 +191,34 @@ fn trial(plan: &Plan, values: &[f64], seed: u64) -> Result<run::Report, SweepErr
     let mut exec = ebt_exec::build(plan.program, plan.root, &world).map_err(SweepError::world)?;
     let mut runtime = plan.runtime.build(&world).map_err(SweepError::Scene)?;
     let max_time = plan.max_time.unwrap_or(world.robot.max_time);
-    Ok(run(
+    let early_end = plan.early_end;
+    run::run_until(
         &mut exec,
         &world,
         runtime.as_mut(),
         max_time,
-        plan.early_end,
+        early_end,
         &mut |_| {},
-    ))
+        stop,
+    )
+    .map_err(|_| SweepError::Stopped)
 }
+
+/// Told of each trial as it finishes, and asked whether to stop (a progress bar,
+/// a Python caller's records and Ctrl-C); `()` is told nothing and never stops.
+pub trait TrialObserver: Sync {
+    /// `trial` has finished (in any order: trials run in parallel).
+    fn finished(&self, trial: &Trial<'_>) {
+        let _ = trial;
+    }
+    /// Asked before every trial and every tick of one: `true` ends the sweep as
+    /// [`SweepError::Stopped`], within a tick of each running trial.
+    fn stop(&self) -> bool {
+        false
+    }
+}
+
+impl TrialObserver for () {}
 
 /// A sweep's state while it runs, and what a checkpoint holds: the cells counted so
 /// far (failures with their trial indices), the shard-local trials done and, in a
@@ -215,7 +243,7 @@ pub struct Checkpoints<'a> {
 }
 
 /// Runs the trials of `plan.shard` on `jobs` threads, skipping those `resume` has
-/// done and counting on from its cells. `tick` is called once per finished trial,
+/// done and counting on from its cells. `observer` hears of each finished trial,
 /// `checkpoints.save` with the progress at most every `checkpoints.every`. The
 /// trials stream: memory holds the counts, the failures kept and the trials in
 /// flight, whatever the trial count.
@@ -223,7 +251,7 @@ pub fn sweep(
     plan: &Plan,
     jobs: usize,
     resume: Option<Progress>,
-    tick: &(dyn Fn() + Sync),
+    observer: &dyn TrialObserver,
     checkpoints: Option<Checkpoints>,
 ) -> Result<Progress, SweepError> {
     template(plan).map_err(SweepError::world)?;
@@ -258,16 +286,20 @@ pub fn sweep(
                 let (c, t) = ((k / per_bin) as usize, (k % per_bin) as usize);
                 // The world's own random values draw from a seed of their own.
                 let (values, world_seed) = trial_values(&bounds[c], trial_seed(plan.seed, c, t));
-                let report = trial(plan, &values, world_seed)?;
-                let mut s = state.lock().unwrap_or_else(PoisonError::into_inner);
-                let (tally, done, record, saved) = &mut *s;
-                tally.add(&Trial {
+                if observer.stop() {
+                    return Err(SweepError::Stopped);
+                }
+                let report = trial(plan, &values, world_seed, &|| observer.stop())?;
+                let finished = Trial {
                     index: k,
                     cell: c,
                     values,
                     seed: world_seed,
                     report: &report,
-                });
+                };
+                let mut s = state.lock().unwrap_or_else(PoisonError::into_inner);
+                let (tally, done, record, saved) = &mut *s;
+                tally.add(&finished);
                 done.insert(j as u64);
                 if let Some(r) = record {
                     r.set(j, &report);
@@ -284,7 +316,7 @@ pub fn sweep(
                     *saved = Instant::now();
                 }
                 drop(s);
-                tick();
+                observer.finished(&finished);
                 Ok::<(), SweepError>(())
             })
     })?;

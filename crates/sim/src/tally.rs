@@ -8,14 +8,18 @@ use crate::sweep_result::{CellResult, FailureResult};
 /// Failures kept per bin; the rest are counted in `failures_omitted`.
 pub const FAILURES_KEPT: usize = 1000;
 
-/// One finished trial, for counting.
-pub(crate) struct Trial<'r> {
+/// One finished trial of a sweep: what it was given and how it went.
+pub struct Trial<'r> {
     /// Its global index: cell * trials + its index in the cell.
-    pub(crate) index: u64,
-    pub(crate) cell: usize,
-    pub(crate) values: Vec<f64>,
-    pub(crate) seed: u64,
-    pub(crate) report: &'r Report,
+    pub index: u64,
+    /// Its cell (its bin, for one key), from 0.
+    pub cell: usize,
+    /// Its drawn value of each varied key, in SI, in the order of the axes.
+    pub values: Vec<f64>,
+    /// The seed of its world's random values: `ebt run --seed` replays it.
+    pub seed: u64,
+    /// How its run went.
+    pub report: &'r Report,
 }
 
 /// Per-cell counts of some trials.
