@@ -4,6 +4,7 @@
 # checkpoint (resubmit the task with `--resume` to finish an interrupted shard).
 #
 #   jid=$(sbatch --parsable --array=0-7 contrib/slurm/sweep.sbatch OUTDIR SWEEP_ARGS...)
+#   (any one range works: --array=1-9:2 runs shards 0 to 4 of 5)
 #   sbatch --dependency=afterok:$jid contrib/slurm/merge.sbatch OUTDIR
 #
 # SWEEP_ARGS are `ebt sweep`'s: FILE --world WORLD --vary KEY=A..B --bins EDGES ...

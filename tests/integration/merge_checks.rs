@@ -315,3 +315,132 @@ fn a_widened_done_range_is_refused_by_merge_and_rerun_by_resume() {
     let whole = run(&dir, &whole);
     assert_eq!(merged.stdout, whole.stdout, "every trial counted once");
 }
+
+/// docs/scale-out.md's list of checks: `- **TAG**: what ... ``ERROR``` per line.
+fn listed_checks() -> Vec<(String, String)> {
+    let text = std::fs::read_to_string(root().join("docs/scale-out.md")).unwrap();
+    let section = text
+        .split("\n## What merge and resume check\n")
+        .nth(1)
+        .expect("docs/scale-out.md has a section `What merge and resume check`");
+    let section = section.split("\n## ").next().unwrap();
+    // List items may wrap: join each item's lines.
+    let mut items: Vec<String> = Vec::new();
+    for line in section.lines() {
+        match (line.strip_prefix("- "), items.last_mut()) {
+            (Some(item), _) => items.push(item.to_string()),
+            (None, Some(last)) if line.starts_with("  ") => {
+                last.push(' ');
+                last.push_str(line.trim());
+            }
+            _ => {}
+        }
+    }
+    items
+        .iter()
+        .map(|item| {
+            let tag = item
+                .strip_prefix("**")
+                .and_then(|t| t.split_once("**"))
+                .unwrap();
+            let error = item
+                .split_once("`` ")
+                .and_then(|(_, e)| e.split_once(" ``"));
+            let error = error.unwrap_or_else(|| panic!("no ``error`` in: {item}")).0;
+            (tag.0.to_string(), error.to_string())
+        })
+        .collect()
+}
+
+/// Sets up the files of one listed check in `dir` and runs it: `p.json` is a
+/// complete shard 0/1 of the base sweep, `a.json`/`b.json` are made per check.
+fn listed_check(dir: &Path, tag: &str) -> Run {
+    let edit = |f: &dyn Fn(&mut Value)| {
+        let p = dir.join("a.json");
+        std::fs::copy(dir.join("p.json"), &p).unwrap();
+        let mut v = read(&p);
+        f(&mut v);
+        write(&p, &v);
+    };
+    let resume = |extra: &[&str], shard: &str| {
+        let mut args = with(extra);
+        args.extend(["--shard", shard, "--resume", "a.json"].map(String::from));
+        run(dir, &args)
+    };
+    match tag {
+        "json" => {
+            let text = std::fs::read_to_string(dir.join("p.json")).unwrap();
+            std::fs::write(dir.join("a.json"), &text[..100]).unwrap();
+        }
+        "shard" => {
+            let mut args = base();
+            args.extend(["-o", "a.json"].map(String::from));
+            assert_eq!(run(dir, &args).code, 0);
+        }
+        "verifiable" => edit(&|v| {
+            let s = v["shard"].as_object_mut().unwrap();
+            s.remove("identity");
+            s.remove("record");
+        }),
+        "identity" => {
+            part(dir, "a.json", "0/2", &[]);
+            part(dir, "b.json", "1/2", &["--max-time", "3"]);
+            return merge(dir, &["a.json", "b.json"]);
+        }
+        "index" => edit(&|v| v["shard"]["index"] = 3.into()),
+        "length" => edit(&|v| v["shard"]["count"] = 2.into()),
+        "letters" => edit(&|v| {
+            v["shard"]["record"]["outcomes"] = "TTTTXTTTT".into();
+        }),
+        "per-bin" => edit(&|v| v["bins"][1]["trials"] = 4.into()),
+        "impossible" => edit(&|v| v["bins"][0]["successes"] = 99.into()),
+        "recount" => edit(&|v| {
+            v["bins"][2]["successes"] = 1.into();
+            v["bins"][2]["timeouts"] = 2.into();
+            v["bins"][2]["failures"].as_array_mut().unwrap().pop();
+        }),
+        "failures" => edit(&|v| {
+            v["bins"][0]["failures"].as_array_mut().unwrap().pop();
+        }),
+        "failure" => edit(&|v| v["bins"][0]["failures"][0]["seed"] = "12345".into()),
+        "done" => edit(&|v| v["shard"]["done"] = serde_json::json!([[0, 10]])),
+        "interrupted" => edit(&|v| {
+            // The last trial not run yet: as a checkpoint has it.
+            v["shard"]["record"]["outcomes"] = "TTTTTTTT.".into();
+            v["shard"]["done"] = serde_json::json!([[0, 8]]);
+            v["bins"][2]["trials"] = 2.into();
+            v["bins"][2]["timeouts"] = 2.into();
+            v["bins"][2]["failures"].as_array_mut().unwrap().pop();
+        }),
+        "repeated" => return merge(dir, &["p.json", "p.json"]),
+        "missing" => {
+            part(dir, "a.json", "1/3", &[]);
+        }
+        "resume-shard" => {
+            part(dir, "a.json", "0/2", &[]);
+            return resume(&[], "1/2");
+        }
+        "resume-identity" => {
+            std::fs::copy(dir.join("p.json"), dir.join("a.json")).unwrap();
+            return resume(&["--max-time", "3"], "0/1");
+        }
+        other => panic!("docs/scale-out.md lists a check `{other}` this test does not know"),
+    }
+    merge(dir, &["a.json"])
+}
+
+#[test]
+fn scale_out_lists_each_check_with_the_error_it_gives() {
+    let checks = listed_checks();
+    assert!(checks.len() >= 15, "{checks:?}");
+    let first = tempdir();
+    part(&first, "p.json", "0/1", &[]);
+    for (tag, want) in checks {
+        let dir = tempdir();
+        std::fs::copy(first.join("p.json"), dir.join("p.json")).unwrap();
+        let r = listed_check(&dir, &tag);
+        assert_eq!(r.code, 2, "{tag}: exit {}: {}", r.code, r.stderr);
+        let said = crate::binary::unwrapped(&r.stderr);
+        assert!(said.contains(&want), "{tag}: want\n{want}\nin\n{said}");
+    }
+}
