@@ -6,6 +6,7 @@ mod binary;
 mod btcpp;
 mod cli;
 mod corpus;
+mod diagnostics;
 mod docs;
 mod drawings;
 mod enumerate;

@@ -10,7 +10,7 @@ pub(crate) mod program;
 mod report;
 
 use crate::Code;
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 
 pub(crate) use program::*;
 pub use report::{CheckReport, FileReport, RefusalReport};
@@ -78,6 +78,8 @@ struct Names {
     sigs: Vec<decl::Signature>,
     /// Per declaration, in load order: whether its name was accepted.
     keep: Vec<bool>,
+    /// The names of declarations that did not parse, whose errors are reported.
+    broken: HashSet<String>,
 }
 
 impl Names {
@@ -89,6 +91,11 @@ impl Names {
             ids: HashMap::with_capacity(count),
             sigs: Vec::with_capacity(count),
             keep: Vec::with_capacity(count),
+            broken: parsed
+                .iter()
+                .flat_map(|(_, f)| &f.broken)
+                .map(|name| name.text.to_string())
+                .collect(),
         };
         for d in parsed.iter().flat_map(|(_, f)| &f.decls) {
             let problem = names.refusal(d);
@@ -139,6 +146,7 @@ impl Names {
         let scope = decl::Scope {
             ids: &self.ids,
             sigs: &self.sigs,
+            broken: &self.broken,
         };
         let mut skills = Vec::with_capacity(self.sigs.len());
         let mut files = Vec::with_capacity(self.sigs.len());

@@ -22,6 +22,9 @@ pub struct File {
     pub library: Option<Span>,
     /// Its declarations, in order.
     pub decls: Vec<Decl>,
+    /// The names of the declarations that did not parse (their syntax errors
+    /// reported): they are declared, so their uses are no further error.
+    pub broken: Vec<Ident>,
 }
 
 /// `use "path"`.

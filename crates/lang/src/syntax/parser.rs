@@ -39,6 +39,15 @@ pub(super) enum Item {
     Use(Use),
     Library(Span),
     Decl(Box<Decl>),
+    /// The name of a declaration that did not parse.
+    Broken(Ident),
+}
+
+impl Item {
+    /// Whether the item parsed (a broken one is a syntax error's step).
+    pub(super) fn parsed(&self) -> bool {
+        !matches!(self, Item::Broken(_))
+    }
 }
 
 /// Parses one file's text into its AST and the syntax errors found.
@@ -144,12 +153,26 @@ pub(super) fn step_at(file: FileId, src: &str, pos: usize) -> Step {
             Step {
                 from: pos,
                 to: next.unwrap_or(src.len()),
-                item: None,
+                item: broken_name(file, &src[..failed_at.max(pos)], pos).map(Item::Broken),
                 diags: vec![d],
                 last: next.is_none(),
             }
         }
     }
+}
+
+/// The name of the declaration that starts at `pos` (before the point where it failed
+/// to parse, which `src` ends at), if its head is whole.
+fn broken_name(file: FileId, src: &str, pos: usize) -> Option<Ident> {
+    let head = SkillParser::parse(Rule::decl_head, &src[pos..])
+        .ok()?
+        .next()?;
+    let name = head.into_inner().find(|p| p.as_rule() == Rule::name)?;
+    let span = name.as_span();
+    Some(Ident {
+        text: name.as_str().into(),
+        span: Span::new(file, pos + span.start(), pos + span.end()),
+    })
 }
 
 /// The file the steps make, and their diagnostics in order.
@@ -172,6 +195,7 @@ pub(super) fn assemble(steps: impl IntoIterator<Item = Step>) -> (File, Vec<Diag
                 ast.library.get_or_insert(span);
             }
             Some(Item::Decl(d)) => ast.decls.push(*d),
+            Some(Item::Broken(name)) => ast.broken.push(name),
             None => {}
         }
     }

@@ -2,7 +2,7 @@
 //! the whole text after every keystroke, and most of it is what it was.
 
 use super::ast::File;
-use super::parser::{self, Step};
+use super::parser::{self, Item, Step};
 use super::shift::Shift;
 use crate::diag::{Diagnostic, FileId};
 
@@ -56,7 +56,7 @@ fn again(file: FileId, old: &str, steps: Vec<Step>, src: &str) -> Vec<Step> {
     // message and recovery may have read further: parsed again.
     let reused = steps
         .iter()
-        .take_while(|s| s.item.is_some() && s.to < prefix)
+        .take_while(|s| s.item.as_ref().is_some_and(Item::parsed) && s.to < prefix)
         .count();
     let mut pos = steps[..reused].last().map_or(0, |s| s.to);
     let mut old = steps.into_iter();

@@ -133,6 +133,7 @@ impl Shift for super::parser::Item {
             super::parser::Item::Use(u) => u.shift(by),
             super::parser::Item::Library(s) => s.shift(by),
             super::parser::Item::Decl(d) => d.shift(by),
+            super::parser::Item::Broken(name) => name.shift(by),
         }
     }
 }

@@ -27,7 +27,8 @@ impl Resolver<'_, '_> {
     fn child_skill(&mut self, call: &ast::Call) -> Option<SkillId> {
         let name = call.name.text.as_str();
         let found = self.scope.ids.get(name).copied();
-        if found.is_none() {
+        // A skill whose declaration did not parse has its syntax error already.
+        if found.is_none() && !self.scope.broken.contains(name) {
             let names = self.scope.ids.keys().map(String::as_str).chain(BUILTINS);
             self.err(
                 Diagnostic::error(Code::UnknownChild, format!("no skill or primitive is called `{name}`"))

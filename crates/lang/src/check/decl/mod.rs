@@ -4,7 +4,7 @@
 //! reports everything; a broken part is left out of the resolved skill.
 
 use crate::Code;
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 
 use super::program::*;
 use crate::allen;
@@ -26,6 +26,8 @@ mod processor;
 pub(super) struct Scope<'a> {
     pub ids: &'a HashMap<String, SkillId>,
     pub sigs: &'a [Signature],
+    /// Declared, but did not parse: a use of one is not unknown.
+    pub broken: &'a HashSet<String>,
 }
 
 /// What the uses of a skill need to know of it, so that its AST can be dropped once resolved.
