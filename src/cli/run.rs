@@ -19,6 +19,8 @@ pub(crate) struct RunArgs {
     #[arg(long, value_name = "NAME")]
     skill: Option<String>,
     /// Override a world value: `--set robot.mass=2`, `--set block.error.position.x=1.5mm`.
+    /// A bare number is SI (m, kg, rad, N, s); a unit must fit the key's dimension, and
+    /// a bare number for a key the world writes in another unit (mm) is warned of.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     sets: Vec<String>,
     /// Seed of the world's `random:` values (the piston world's misalignment, start
@@ -28,7 +30,8 @@ pub(crate) struct RunArgs {
     /// What moves the end effector.
     #[arg(long, value_enum, default_value_t = RuntimeKind::Rapier)]
     runtime: RuntimeKind,
-    /// Simulated time before the run times out, `40` or `40s` (default: the world's `robot.max_time`).
+    /// Simulated time before the run times out: a bare number is seconds (`40`), or
+    /// give a unit (`40s`, `500ms`) (default: the world's `robot.max_time`).
     #[arg(long, value_name = "SECONDS", allow_hyphen_values = true, value_parser = super::seconds)]
     max_time: Option<f64>,
     /// Write one row per tick to OUT.csv, OUT.jsonl for JSON lines, or OUT.mcap for

@@ -19,11 +19,13 @@ pub(crate) struct SweepArgs {
     world: PathBuf,
     /// A world value to vary and its range: `block.error.position.x=0..5mm`, or a
     /// skill's setting: `skill.push.c_F.z=-120N..-40N`. Give it once per key for a
-    /// grid over several keys.
+    /// grid over several keys. A bare number is SI (m, rad, N, s); a unit on one end
+    /// applies to both (`1..5mm`) and must fit the key's dimension.
     #[arg(long, value_name = "KEY=FROM..TO", required = true)]
     vary: Vec<String>,
     /// Bin edges within the range, comma-separated: `0,1mm,2mm,5mm`; with several
-    /// `--vary`, once per key as `KEY=EDGES`.
+    /// `--vary`, once per key as `KEY=EDGES`. A bare number is SI; a unit written on
+    /// one edge applies to the bare ones (`0,1,5mm`).
     #[arg(
         long,
         value_name = "[KEY=]EDGES",
@@ -43,7 +45,8 @@ pub(crate) struct SweepArgs {
     /// The root skill, when a file has several candidates.
     #[arg(long, value_name = "NAME")]
     skill: Option<String>,
-    /// Fixed overrides for every trial.
+    /// Fixed overrides for every trial, as `ebt run --set` takes them: a bare number
+    /// is SI (`misalignment=0.002` is 2 mm), or give a unit (`misalignment=2mm`).
     #[arg(long = "set", value_name = "KEY=VALUE")]
     sets: Vec<String>,
     /// What moves the end effector.
@@ -67,7 +70,8 @@ pub(crate) struct SweepArgs {
     /// file is brought up to date (unless `--out` names another).
     #[arg(long, value_name = "PARTIAL.json")]
     resume: Option<PathBuf>,
-    /// Simulated time before a trial times out, `40` or `40s` (default: the world's `robot.max_time`).
+    /// Simulated time before a trial times out: a bare number is seconds (`40`), or
+    /// give a unit (`40s`, `500ms`) (default: the world's `robot.max_time`).
     #[arg(long, value_name = "SECONDS", allow_hyphen_values = true, value_parser = super::seconds)]
     max_time: Option<f64>,
     /// Simulate every trial to its end. By default a trial that has come to a fixed
@@ -138,7 +142,7 @@ fn shard(a: &SweepArgs) -> Result<Option<Shard>, Error> {
 }
 
 pub(crate) fn run(a: &SweepArgs, limit: u64) -> Outcome {
-    let axes = super::vary::axes(&a.vary, &a.bins)?;
+    let axes = super::vary::axes(&a.vary, &a.bins, &a.world, &a.sets, limit)?;
     let shard = shard(a)?;
     let bar = Bar(std::sync::OnceLock::new());
 /// Task `id` of a Slurm array of `count` tasks as a shard: the array is the range

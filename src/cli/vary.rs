@@ -1,7 +1,16 @@
 //! The varied keys of a sweep, from `--vary KEY=FROM..TO` (once per key) and
 //! `--bins EDGES` (one key) or `--bins KEY=EDGES` (per key).
+//!
+//! A bare number is SI; a unit written once in a range or a list of edges applies
+//! to its bare numbers (`1..5mm`, `0,1,5mm`). Each unit is checked against the
+//! dimension the key takes in the world, and a bare range for a key the world
+//! writes in another unit is read in SI with a warning.
 
+use std::path::Path;
+
+use ebt_lang::units::Dim;
 use ebt_sim::Axis;
+use ebt_world::KeyUnit;
 
 use super::error::Error;
 
@@ -11,23 +20,109 @@ struct Range<'a> {
     text: &'a str,
     from: f64,
     to: f64,
-    dim: Option<ebt_lang::units::Dim>,
+    dim: Option<Dim>,
+    /// The unit written in the range, if one: the bins' bare numbers may want it.
+    unit: Option<String>,
+    /// What the world says of the key.
+    of_key: KeyUnit,
 }
 
-fn range(vary: &str) -> Result<Range<'_>, Error> {
+/// Numbers as written in one range or list: in SI, with their unit's dimension.
+struct Read {
+    values: Vec<f64>,
+    dim: Option<Dim>,
+    /// The one unit written, if there is exactly one.
+    unit: Option<String>,
+}
+
+/// `items` in SI; a bare number takes the one unit the others are written in.
+/// `what` names the argument in messages (`--bins 0,1,5mm`); `check` refuses an
+/// item (as written) whose own unit's dimension does not fit.
+fn read(
+    items: &[&str],
+    what: &str,
+    check: &dyn Fn(&str, Dim) -> Result<(), Error>,
+) -> Result<Read, Error> {
+    let split: Vec<(&str, &str)> = items.iter().map(|t| ebt_world::split_quantity(t)).collect();
+    let mut units: Vec<&str> = split
+        .iter()
+        .map(|s| s.1)
+        .filter(|u| !u.is_empty())
+        .collect();
+    units.dedup();
+    let sole = match units.as_slice() {
+        [u] => Some(*u),
+        _ => None,
+    };
+    let mut out = Read {
+        values: Vec::with_capacity(items.len()),
+        dim: None,
+        unit: sole.map(str::to_string),
+    };
+    for (item, (number, unit)) in items.iter().zip(&split) {
+        let bare = unit.is_empty();
+        if bare && units.len() > 1 && number.parse::<f64>().is_ok_and(|x| x != 0.0) {
+            return Err(Error::invalid(format!(
+                "{what}: `{}` has no unit, and the others have several ({}): write a unit on each",
+                item.trim(),
+                units.join(", ")
+            )));
+        }
+        let text = match (bare, sole) {
+            (true, Some(u)) => format!("{number}{u}"),
+            _ => item.to_string(),
+        };
+        let (x, dim) =
+            ebt_world::parse_quantity(&text).map_err(|e| Error::invalid(format!("{what}: {e}")))?;
+        if let (false, Some(d)) = (bare, dim) {
+            check(item.trim(), d)?;
+        }
+        if let (Some(d), Some(seen)) = (dim, out.dim)
+            && d != seen
+        {
+            return Err(Error::invalid(format!(
+                "{what}: `{}` is {}, the rest {}",
+                item.trim(),
+                d.describe(),
+                seen.describe()
+            )));
+        }
+        out.dim = out.dim.or(dim);
+        out.values.push(x);
+    }
+    Ok(out)
+}
+
+/// Refuses a number of dimension `dim` (as `what` gives it) for a key of another.
+fn same_dimension(what: &str, key: &str, of_key: &KeyUnit, dim: Dim) -> Result<(), Error> {
+    match of_key.dim {
+        Some(k) if dim != k => Err(Error::invalid(format!(
+            "{what}: `{key}` is {}, not {}",
+            of_key.describe().unwrap_or_else(|| k.describe()),
+            dim.describe()
+        ))),
+        _ => Ok(()),
+    }
+}
+
+fn range<'a>(vary: &'a str, world: &Path, limit: u64) -> Result<Range<'a>, Error> {
     let usage = || Error::invalid(format!("--vary takes KEY=FROM..TO, not `{vary}`"));
     let (key, text) = vary.split_once('=').ok_or_else(usage)?;
     let (from, to) = text.split_once("..").ok_or_else(usage)?;
-    match (
-        ebt_world::parse_quantity(from),
-        ebt_world::parse_quantity(to),
-    ) {
-        (Ok((from, d1)), Ok((to, d2))) if from < to => Ok(Range {
-            key: key.trim(),
+    let key = key.trim();
+    let of_key = ebt_api::given_unit(world, key, limit);
+    let what = format!("--vary {key}={text}");
+    let fits = |item: &str, d: Dim| same_dimension(&format!("{what} (`{item}`)"), key, &of_key, d);
+    let r = read(&[from, to], &what, &fits)?;
+    match r.values[..] {
+        [from, to] if from < to => Ok(Range {
+            key,
             text,
             from,
             to,
-            dim: d1.or(d2),
+            dim: r.dim,
+            unit: r.unit,
+            of_key,
         }),
         _ => Err(Error::invalid(format!(
             "--vary: `{text}` is not a range FROM..TO with FROM < TO"
@@ -37,46 +132,76 @@ fn range(vary: &str) -> Result<Range<'_>, Error> {
 
 /// The edges of `bins` (`0,1mm,2mm`), within and in the unit of `r`.
 fn edges(r: &Range, bins: &str) -> Result<Vec<f64>, Error> {
-    let mut edges = Vec::new();
-    for text in bins.split(',') {
-        let Ok((edge, dim)) = ebt_world::parse_quantity(text) else {
-            edges.clear();
-            break;
-        };
-        if let (Some(d), Some(want)) = (dim, r.dim)
-            && d != want
-        {
-            return Err(Error::invalid(format!(
-                "--bins: `{}` is {}, but the range `{}` is {}",
-                text.trim(),
-                d.describe(),
-                r.text,
-                want.describe()
-            )));
-        }
-        edges.push(edge);
-    }
+    let items: Vec<&str> = bins.split(',').collect();
+    let what = format!("--bins {bins}");
+    let fits = |item: &str, d: Dim| match r.dim {
+        Some(want) if d != want => Err(Error::invalid(format!(
+            "--bins: `{item}` is {}, but the range `{}` is {}",
+            d.describe(),
+            r.text,
+            want.describe()
+        ))),
+        _ => same_dimension(&format!("{what} (`{item}`)"), r.key, &r.of_key, d),
+    };
+    let read = read(&items, &what, &fits)?;
+    let edges = read.values;
     if edges.len() < 2 || edges.windows(2).any(|w| w[0] >= w[1]) {
         return Err(Error::invalid(format!(
             "--bins takes at least two increasing edges, not `{bins}`"
         )));
     }
     if edges[0] < r.from - 1e-12 || edges[edges.len() - 1] > r.to + 1e-12 {
+        let hint = match (&read.dim, &r.unit) {
+            (None, Some(u)) => format!(
+                "; bare numbers are SI ({}): write `{bins}{u}` for {u}",
+                r.dim.map_or_else(|| "SI".into(), |d| d.to_string())
+            ),
+            _ => String::new(),
+        };
         return Err(Error::invalid(format!(
-            "--bins {bins} lie outside the range {}..{} of `{}`",
-            r.from, r.to, r.key
+            "--bins {bins} lie outside the range {} of `{}`{hint}",
+            r.text, r.key
         )));
     }
     Ok(edges)
 }
 
+/// A bare range for a key the world writes in another unit: read in SI, said so.
+fn warn_if_bare(r: &Range) {
+    if let (None, Some(written)) = (r.dim, &r.of_key.written)
+        && (r.from != 0.0 || r.to != 0.0)
+    {
+        let (_, to) = r.text.split_once("..").unwrap_or(("", r.text));
+        let given = format!("--vary {}={}", r.key, r.text);
+        let d = ebt_world::bare_number_warning(&given, r.key, to.trim(), r.to, written);
+        super::output::print_diagnostics(&ebt_lang::SourceMap::default(), &[d]);
+    }
+}
+
 /// The sweep's axes, in `--vary` order. One `--vary` takes a plain `--bins EDGES`
-/// (or `--bins KEY=EDGES`); several take one `--bins KEY=EDGES` per key.
-pub(crate) fn axes(vary: &[String], bins: &[String]) -> Result<Vec<Axis>, Error> {
+/// (or `--bins KEY=EDGES`); several take one `--bins KEY=EDGES` per key. Each
+/// number is checked against the world's `world` key; the warnings of bare
+/// numbers (the `--set`s' among them) are printed.
+pub(crate) fn axes(
+    vary: &[String],
+    bins: &[String],
+    world: &Path,
+    sets: &[String],
+    limit: u64,
+) -> Result<Vec<Axis>, Error> {
     let ranges = vary
         .iter()
-        .map(|v| range(v))
+        .map(|v| range(v, world, limit))
         .collect::<Result<Vec<_>, _>>()?;
+    let axes = checked_axes(&ranges, bins)?;
+    let warnings = ebt_api::set_warnings(world, sets, limit);
+    super::output::print_diagnostics(&warnings.sources, &warnings.diags);
+    ranges.iter().for_each(warn_if_bare);
+    Ok(axes)
+}
+
+/// The axes of `ranges` with their `bins`.
+fn checked_axes(ranges: &[Range], bins: &[String]) -> Result<Vec<Axis>, Error> {
     for (i, r) in ranges.iter().enumerate() {
         if ranges[..i].iter().any(|p| p.key == r.key) {
             return Err(Error::invalid(format!(
@@ -85,7 +210,7 @@ pub(crate) fn axes(vary: &[String], bins: &[String]) -> Result<Vec<Axis>, Error>
             )));
         }
     }
-    if let ([r], [b]) = (&ranges[..], bins)
+    if let ([r], [b]) = (ranges, bins)
         && !b.contains('=')
     {
         return Ok(vec![Axis {
@@ -104,7 +229,7 @@ pub(crate) fn axes(vary: &[String], bins: &[String]) -> Result<Vec<Axis>, Error>
         let Some(i) = ranges.iter().position(|r| r.key == key) else {
             return Err(Error::invalid(format!(
                 "--bins {key}=...: `{key}` is not varied (the --vary keys: {})",
-                names(&ranges)
+                names(ranges)
             )));
         };
         if per_key[i].replace(list).is_some() {

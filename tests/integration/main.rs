@@ -33,3 +33,4 @@ mod skill_setting;
 mod sweep;
 mod units;
 mod world;
+mod world_refusals;

@@ -14,6 +14,7 @@
 //! | `ebt merge` | [`merge()`] | [`MergeRequest`] → the merged `SweepResult` |
 //! | `ebt curve` | [`curve()`] | [`CurveRequest`] → the SVG written |
 //! | `ebt map` | [`map()`] | [`MapRequest`] → the SVG written |
+//! | numbers on the command line | [`given_unit`], [`set_warnings`] | a key's dimension and the unit its world writes it in; bare `--set` numbers read in SI |
 //! | refusals | [`Error`], [`Diagnostics`] | |
 
 mod check;
@@ -46,3 +47,4 @@ pub use merge::{MergeRequest, merge};
 pub use run::{RunObserver, RunReport, RunRequest, run, run_observed};
 pub use sweep::{SweepProgress, SweepReport, SweepRequest, sweep};
 pub use tree::{TreeFormat, TreeRequest, tree};
+pub use unit::{given_unit, set_warnings};

@@ -51,9 +51,9 @@ pub(crate) fn load_world(
     limit: u64,
     checked: &mut Checked,
 ) -> Result<ebt_world::World, Error> {
-    ebt_world::load(path, sets, seed, limit, &mut checked.sources).map_err(|d| {
+    let world = ebt_world::load(path, sets, seed, limit, &mut checked.sources).map_err(|d| {
         // A `--set` that names nothing in a valid world is the flag's fault, not the file's.
-        let summary = if d.iter().all(|d| d.code == ebt_lang::Code::BadSet) {
+        let summary = if d.iter().all(ebt_world::refuses_a_set) {
             format!(
                 "the `--set` values do not apply to the world {}",
                 path.display()
@@ -63,7 +63,13 @@ pub(crate) fn load_world(
         };
         checked.diags = d;
         Error::diagnosed(checked, Some(summary))
-    })
+    })?;
+    let file = ebt_lang::FileId(checked.sources.len() as u32 - 1);
+    let text = checked.sources.get(file).text.clone();
+    checked
+        .diags
+        .extend(ebt_world::bare_number_warnings(&text, sets));
+    Ok(world)
 }
 
 /// Expands and grounds the tree under `root` in `world`; with it, the warnings

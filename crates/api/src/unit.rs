@@ -1,41 +1,42 @@
-//! The dimension a key has in a world file, for the units of tables and plots.
+//! What a key of a world file takes: its dimension and the unit the file writes
+//! it in, for the numbers the command line gives it and the units of tables and plots.
 
 use std::path::Path;
 
-use ebt_lang::units::Dim;
+use ebt_lang::SourceMap;
+use ebt_world::KeyUnit;
+
+use crate::error::Diagnostics;
 
 /// The unit a person reads `key` of the world file in (mm, deg, N); plain SI
-/// where [`key_dimension`] finds none.
+/// where the world tells no dimension.
 pub(crate) fn key_unit(world: &Path, key: &str, limit: u64) -> ebt_report::Unit {
-    ebt_report::Unit::person(key_dimension(world, key, limit))
+    ebt_report::Unit::person(given_unit(world, key, limit).dim)
 }
 
-/// The dimension the world file gives `key`, found by asking it: the first unit an
-/// override of the key is not refused for (`--set KEY=1mm`); none for a plain number,
-/// an unknown key or a world that cannot be read (then the plots stay in SI).
-fn key_dimension(world: &Path, key: &str, limit: u64) -> Option<Dim> {
-    const CANDIDATES: [(&str, Dim); 8] = [
-        ("m", Dim::LENGTH),
-        ("rad", Dim::ANGLE),
-        ("N/m", Dim::STIFFNESS),
-        ("N", Dim::FORCE),
-        ("s", Dim::TIME),
-        ("kg", Dim::MASS),
-        ("m/s", Dim::VELOCITY),
-        ("Hz", Dim::FREQUENCY),
-    ];
-    let text = String::from_utf8(ebt_lang::read_file(world, limit).ok()?).ok()?;
-    let mut sources = ebt_lang::SourceMap::default();
+/// What the world file at `world` says of `key`: the dimension it takes (found by
+/// asking the world: the one unit an override of the key is not refused for) and
+/// the unit the file writes it in; nothing for a world that cannot be read.
+pub fn given_unit(world: &Path, key: &str, limit: u64) -> KeyUnit {
+    let Some(text) = world_text(world, limit) else {
+        return KeyUnit::default();
+    };
+    let mut sources = SourceMap::default();
     let file = sources.add(world.display().to_string(), text.clone().into());
-    CANDIDATES.iter().find_map(|(unit, dim)| {
-        let sets = [format!("{key}=1{unit}")];
-        let refused = |d: &ebt_lang::Diagnostic| {
-            matches!(d.code, ebt_lang::Code::Dimension | ebt_lang::Code::BadSet)
-        };
-        match ebt_world::parse(file, &text, &sets) {
-            Ok(_) => Some(*dim),
-            Err(diags) if !diags.iter().any(refused) => Some(*dim),
-            Err(_) => None,
-        }
-    })
+    ebt_world::key_unit(file, &text, key)
+}
+
+/// The warnings of `sets` in the world at `world`: a bare number (SI) for a key the
+/// file writes in another unit (`--set misalignment=2` where it writes `0 mm`).
+pub fn set_warnings(world: &Path, sets: &[String], limit: u64) -> Diagnostics {
+    Diagnostics {
+        sources: SourceMap::default(),
+        diags: world_text(world, limit)
+            .map(|text| ebt_world::bare_number_warnings(&text, sets))
+            .unwrap_or_default(),
+    }
+}
+
+fn world_text(world: &Path, limit: u64) -> Option<String> {
+    String::from_utf8(ebt_lang::read_file(world, limit).ok()?).ok()
 }

@@ -8,7 +8,8 @@
 //!
 //! | what | items |
 //! |---|---|
-//! | read a world file | [`load`], [`parse`], [`parse_seeded`], [`parse_quantity`] |
+//! | read a world file | [`load`], [`parse`], [`parse_seeded`], [`parse_quantity`], [`split_quantity`] |
+//! | numbers from the command line | [`key_unit`] ([`KeyUnit`]: a key's dimension, the unit the file writes it in), [`bare_number_warnings`], [`bare_number_warning`], [`refuses_a_set`] |
 //! | the scene | [`World`], [`Object`], [`Pose`], [`Edge`], [`PropValue`], [`Body`], [`BodyKind`], [`Shape`], [`Joint`], [`JointKind`] |
 //! | the robot | [`Robot`] (the motion generator's limits and rates) |
 //! | what happens | [`ScriptEvent`], [`ScriptKind`] (the free runtime's disturbances), [`State`] (sensed values, poses) |
@@ -20,8 +21,11 @@ mod model;
 mod quantity;
 pub mod random;
 
-pub use file::{load, parse, parse_seeded};
-pub use quantity::{QuantityError, parse_quantity};
+pub use file::{
+    KeyUnit, bare_number_warning, bare_number_warnings, key_unit, load, parse, parse_seeded,
+    refuses_a_set,
+};
+pub use quantity::{QuantityError, parse_quantity, split_quantity};
 mod skill_setting;
 pub use model::{
     Body, BodyKind, ConstantRule, Edge, Goal, Joint, JointKind, Monitor, Object, Pose, PropValue,

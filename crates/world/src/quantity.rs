@@ -26,6 +26,20 @@ impl std::error::Error for QuantityError {}
 
 /// Reads `4 cm`, `1.5mm`, `0.2` or `90deg` into SI and its dimension (`None` for a bare number).
 pub fn parse_quantity(text: &str) -> Result<(f64, Option<Dim>), QuantityError> {
+    let (number, unit) = split_quantity(text);
+    let number: f64 = number
+        .parse()
+        .map_err(|_| QuantityError::NotANumber(text.trim().to_string()))?;
+    if unit.is_empty() {
+        return Ok((number, None));
+    }
+    let (factor, dim) =
+        units::parse_unit(unit).map_err(|e| QuantityError::UnknownUnit(e.word.clone()))?;
+    Ok((number * factor, Some(dim)))
+}
+
+/// `4 cm` as its number's text and its unit's (`""` for a bare number), both trimmed.
+pub fn split_quantity(text: &str) -> (&str, &str) {
     let t = text.trim();
     let split = t
         .char_indices()
@@ -39,14 +53,5 @@ pub fn parse_quantity(text: &str) -> Result<(f64, Option<Dim>), QuantityError> {
                     && t[i + 1..].starts_with(|d: char| d.is_ascii_digit() || d == '-')))
         })
         .map_or(t.len(), |(i, _)| i);
-    let number: f64 = t[..split]
-        .parse()
-        .map_err(|_| QuantityError::NotANumber(t.to_string()))?;
-    let unit = t[split..].trim();
-    if unit.is_empty() {
-        return Ok((number, None));
-    }
-    let (factor, dim) =
-        units::parse_unit(unit).map_err(|e| QuantityError::UnknownUnit(e.word.clone()))?;
-    Ok((number * factor, Some(dim)))
+    (&t[..split], t[split..].trim())
 }

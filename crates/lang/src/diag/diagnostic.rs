@@ -83,6 +83,11 @@ impl Diagnostic {
         self.help = help;
         self
     }
+    /// The same without its labels: for a fault of the command line, not of the file it points into.
+    pub fn without_labels(mut self) -> Diagnostic {
+        self.labels.clear();
+        self
+    }
     /// Whether it is an error.
     pub fn is_error(&self) -> bool {
         self.severity == Severity::Error

@@ -13,9 +13,11 @@ use ebt_lang::{Code, Diagnostic, FileId, SourceMap, Span};
 
 use crate::model::*;
 
+mod blame;
 mod bodies;
 mod goal;
 mod joints;
+mod key_unit;
 mod objects;
 mod overrides;
 mod robot;
@@ -26,7 +28,10 @@ mod values;
 mod yaml_span;
 
 pub(crate) use crate::quantity::{QuantityError, parse_quantity};
+use blame::blame_sets;
+pub use blame::refuses_a_set;
 use bodies::pose;
+pub use key_unit::{KeyUnit, bare_number_warning, bare_number_warnings, key_unit};
 use overrides::apply_set;
 use schema::*;
 use validate::Validator;
@@ -66,8 +71,19 @@ pub fn parse(file: FileId, text: &str, sets: &[String]) -> Result<World, Vec<Dia
     parse_seeded(file, text, sets, 0)
 }
 
-/// Parses world text registered as `file`, drawing its random values from `seed`.
+/// Parses world text registered as `file`, drawing its random values from `seed`;
+/// a world refused only with its `--set`s is refused as the first such argument's fault.
 pub fn parse_seeded(
+    file: FileId,
+    text: &str,
+    sets: &[String],
+    seed: u64,
+) -> Result<World, Vec<Diagnostic>> {
+    validated(file, text, sets, seed).map_err(|d| blame_sets(file, text, sets, seed, d))
+}
+
+/// The world `text` with `sets` applied, validated, its diagnostics as they are.
+fn validated(
     file: FileId,
     text: &str,
     sets: &[String],

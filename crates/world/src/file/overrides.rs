@@ -85,7 +85,7 @@ fn set_robot(r: &mut RobotDef, parts: &[&str], value: &str) -> Result<(), SetPro
 }
 
 /// The robot's scalar setting `field`, if it has one.
-fn robot_number<'r>(r: &'r mut RobotDef, field: &str) -> Option<&'r mut Option<Num>> {
+pub(super) fn robot_number<'r>(r: &'r mut RobotDef, field: &str) -> Option<&'r mut Option<Num>> {
     match field {
         "mass" => Some(&mut r.mass),
         "inertia" => Some(&mut r.inertia),
@@ -155,7 +155,14 @@ fn set_error(
 
 /// `OBJECT.body.FIELD`: one of the body's numbers.
 fn set_body(b: &mut BodyDef, what: &str, value: &str) -> Result<(), SetProblem> {
-    let slot = match what {
+    let slot = body_number(b, what).ok_or_else(|| SetProblem::NoBodyField(what.to_string()))?;
+    *slot = Some(given(value));
+    Ok(())
+}
+
+/// The body's number `what`, if it has one.
+pub(super) fn body_number<'b>(b: &'b mut BodyDef, what: &str) -> Option<&'b mut Option<Num>> {
+    Some(match what {
         "mass" => &mut b.mass,
         "friction" => &mut b.friction,
         "radius" => &mut b.radius,
@@ -163,10 +170,8 @@ fn set_body(b: &mut BodyDef, what: &str, value: &str) -> Result<(), SetProblem> 
         "chamfer" => &mut b.chamfer,
         "edge_radius" => &mut b.edge_radius,
         "segments" => &mut b.segments,
-        _ => return Err(SetProblem::NoBodyField(what.to_string())),
-    };
-    *slot = Some(given(value));
-    Ok(())
+        _ => return None,
+    })
 }
 
 /// A vector key: whole as `[x, y, z]` with an optional unit after it, or one

@@ -109,7 +109,7 @@ impl Validator<'_> {
             self.err(
                 &v.referenced,
                 Code::VectorSize,
-                format!("{what} has 3 elements, not {}", v.value.len()),
+                format!("{what} has {} elements, not 3", v.value.len()),
                 "write `[x, y, z]`",
             );
             return default;
