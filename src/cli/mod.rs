@@ -19,7 +19,6 @@ mod run;
 mod sweep;
 mod sweep_table;
 mod tree;
-mod vary;
 
 use std::ffi::OsString;
 

@@ -141,10 +141,6 @@ fn shard(a: &SweepArgs) -> Result<Option<Shard>, Error> {
     Ok(Some(Shard { index, count }))
 }
 
-pub(crate) fn run(a: &SweepArgs, limit: u64) -> Outcome {
-    let axes = super::vary::axes(&a.vary, &a.bins, &a.world, &a.sets, limit)?;
-    let shard = shard(a)?;
-    let bar = Bar(std::sync::OnceLock::new());
 /// Task `id` of a Slurm array of `count` tasks as a shard: the array is the range
 /// SLURM_ARRAY_TASK_MIN to _MAX by _STEP (`--array=1-9:2`: tasks 1, 3, .., 9 are
 /// shards 0 to 4 of 5); an array that is not one such range is refused.
@@ -167,6 +163,11 @@ fn slurm_shard(
     Ok(((id - min) / step, count))
 }
 
+pub(crate) fn run(a: &SweepArgs, limit: u64) -> Outcome {
+    let (axes, warnings) = ebt_api::axes(&a.vary, &a.bins, &a.world, &a.sets, limit)?;
+    super::output::print_diagnostics(&warnings.sources, &warnings.diags);
+    let shard = shard(a)?;
+    let bar = Bar(std::sync::OnceLock::new());
     let sweep = ebt_api::sweep(
         &ebt_api::SweepRequest {
             file: a.file.clone(),

@@ -14,7 +14,7 @@
 //! | `ebt merge` | [`merge()`] | [`MergeRequest`] → the merged `SweepResult` |
 //! | `ebt curve` | [`curve()`] | [`CurveRequest`] → the SVG written |
 //! | `ebt map` | [`map()`] | [`MapRequest`] → the SVG written |
-//! | numbers on the command line | [`given_unit`], [`set_warnings`] | a key's dimension and the unit its world writes it in; bare `--set` numbers read in SI |
+//! | a sweep's varied keys | [`axes`] | `--vary`, `--bins` → the [`ebt_sim::Axis`]es, checked against each key's dimension, and the warnings of bare numbers |
 //! | refusals | [`Error`], [`Diagnostics`] | |
 
 mod check;
@@ -35,6 +35,7 @@ mod tests;
 mod trace;
 mod tree;
 mod unit;
+mod vary;
 
 pub use check::{CheckRequest, CheckedFile, check, check_report};
 pub use check_text::check_text;
@@ -47,4 +48,4 @@ pub use merge::{MergeRequest, merge};
 pub use run::{RunObserver, RunReport, RunRequest, run, run_observed};
 pub use sweep::{SweepProgress, SweepReport, SweepRequest, sweep};
 pub use tree::{TreeFormat, TreeRequest, tree};
-pub use unit::{given_unit, set_warnings};
+pub use vary::axes;

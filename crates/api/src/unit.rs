@@ -17,7 +17,7 @@ pub(crate) fn key_unit(world: &Path, key: &str, limit: u64) -> ebt_report::Unit 
 /// What the world file at `world` says of `key`: the dimension it takes (found by
 /// asking the world: the one unit an override of the key is not refused for) and
 /// the unit the file writes it in; nothing for a world that cannot be read.
-pub fn given_unit(world: &Path, key: &str, limit: u64) -> KeyUnit {
+pub(crate) fn given_unit(world: &Path, key: &str, limit: u64) -> KeyUnit {
     let Some(text) = world_text(world, limit) else {
         return KeyUnit::default();
     };
@@ -28,7 +28,7 @@ pub fn given_unit(world: &Path, key: &str, limit: u64) -> KeyUnit {
 
 /// The warnings of `sets` in the world at `world`: a bare number (SI) for a key the
 /// file writes in another unit (`--set misalignment=2` where it writes `0 mm`).
-pub fn set_warnings(world: &Path, sets: &[String], limit: u64) -> Diagnostics {
+pub(crate) fn set_warnings(world: &Path, sets: &[String], limit: u64) -> Diagnostics {
     Diagnostics {
         sources: SourceMap::default(),
         diags: world_text(world, limit)

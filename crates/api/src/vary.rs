@@ -12,7 +12,8 @@ use ebt_lang::units::Dim;
 use ebt_sim::Axis;
 use ebt_world::KeyUnit;
 
-use super::error::Error;
+use crate::error::{Diagnostics, Error};
+use crate::unit::{given_unit, set_warnings};
 
 /// One `--vary`: the key and its range, with the range's dimension if it has a unit.
 struct Range<'a> {
@@ -62,7 +63,7 @@ fn read(
     for (item, (number, unit)) in items.iter().zip(&split) {
         let bare = unit.is_empty();
         if bare && units.len() > 1 && number.parse::<f64>().is_ok_and(|x| x != 0.0) {
-            return Err(Error::invalid(format!(
+            return Err(Error::refused(format!(
                 "{what}: `{}` has no unit, and the others have several ({}): write a unit on each",
                 item.trim(),
                 units.join(", ")
@@ -73,14 +74,14 @@ fn read(
             _ => item.to_string(),
         };
         let (x, dim) =
-            ebt_world::parse_quantity(&text).map_err(|e| Error::invalid(format!("{what}: {e}")))?;
+            ebt_world::parse_quantity(&text).map_err(|e| Error::refused(format!("{what}: {e}")))?;
         if let (false, Some(d)) = (bare, dim) {
             check(item.trim(), d)?;
         }
         if let (Some(d), Some(seen)) = (dim, out.dim)
             && d != seen
         {
-            return Err(Error::invalid(format!(
+            return Err(Error::refused(format!(
                 "{what}: `{}` is {}, the rest {}",
                 item.trim(),
                 d.describe(),
@@ -96,7 +97,7 @@ fn read(
 /// Refuses a number of dimension `dim` (as `what` gives it) for a key of another.
 fn same_dimension(what: &str, key: &str, of_key: &KeyUnit, dim: Dim) -> Result<(), Error> {
     match of_key.dim {
-        Some(k) if dim != k => Err(Error::invalid(format!(
+        Some(k) if dim != k => Err(Error::refused(format!(
             "{what}: `{key}` is {}, not {}",
             of_key.describe().unwrap_or_else(|| k.describe()),
             dim.describe()
@@ -106,11 +107,11 @@ fn same_dimension(what: &str, key: &str, of_key: &KeyUnit, dim: Dim) -> Result<(
 }
 
 fn range<'a>(vary: &'a str, world: &Path, limit: u64) -> Result<Range<'a>, Error> {
-    let usage = || Error::invalid(format!("--vary takes KEY=FROM..TO, not `{vary}`"));
+    let usage = || Error::refused(format!("--vary takes KEY=FROM..TO, not `{vary}`"));
     let (key, text) = vary.split_once('=').ok_or_else(usage)?;
     let (from, to) = text.split_once("..").ok_or_else(usage)?;
     let key = key.trim();
-    let of_key = ebt_api::given_unit(world, key, limit);
+    let of_key = given_unit(world, key, limit);
     let what = format!("--vary {key}={text}");
     let fits = |item: &str, d: Dim| same_dimension(&format!("{what} (`{item}`)"), key, &of_key, d);
     let r = read(&[from, to], &what, &fits)?;
@@ -124,7 +125,7 @@ fn range<'a>(vary: &'a str, world: &Path, limit: u64) -> Result<Range<'a>, Error
             unit: r.unit,
             of_key,
         }),
-        _ => Err(Error::invalid(format!(
+        _ => Err(Error::refused(format!(
             "--vary: `{text}` is not a range FROM..TO with FROM < TO"
         ))),
     }
@@ -135,7 +136,7 @@ fn edges(r: &Range, bins: &str) -> Result<Vec<f64>, Error> {
     let items: Vec<&str> = bins.split(',').collect();
     let what = format!("--bins {bins}");
     let fits = |item: &str, d: Dim| match r.dim {
-        Some(want) if d != want => Err(Error::invalid(format!(
+        Some(want) if d != want => Err(Error::refused(format!(
             "--bins: `{item}` is {}, but the range `{}` is {}",
             d.describe(),
             r.text,
@@ -146,7 +147,7 @@ fn edges(r: &Range, bins: &str) -> Result<Vec<f64>, Error> {
     let read = read(&items, &what, &fits)?;
     let edges = read.values;
     if edges.len() < 2 || edges.windows(2).any(|w| w[0] >= w[1]) {
-        return Err(Error::invalid(format!(
+        return Err(Error::refused(format!(
             "--bins takes at least two increasing edges, not `{bins}`"
         )));
     }
@@ -158,7 +159,7 @@ fn edges(r: &Range, bins: &str) -> Result<Vec<f64>, Error> {
             ),
             _ => String::new(),
         };
-        return Err(Error::invalid(format!(
+        return Err(Error::refused(format!(
             "--bins {bins} lie outside the range {} of `{}`{hint}",
             r.text, r.key
         )));
@@ -167,44 +168,52 @@ fn edges(r: &Range, bins: &str) -> Result<Vec<f64>, Error> {
 }
 
 /// A bare range for a key the world writes in another unit: read in SI, said so.
-fn warn_if_bare(r: &Range) {
-    if let (None, Some(written)) = (r.dim, &r.of_key.written)
-        && (r.from != 0.0 || r.to != 0.0)
-    {
-        let (_, to) = r.text.split_once("..").unwrap_or(("", r.text));
-        let given = format!("--vary {}={}", r.key, r.text);
-        let d = ebt_world::bare_number_warning(&given, r.key, to.trim(), r.to, written);
-        super::output::print_diagnostics(&ebt_lang::SourceMap::default(), &[d]);
+fn bare_warning(r: &Range) -> Option<ebt_lang::Diagnostic> {
+    let (None, Some(written)) = (r.dim, &r.of_key.written) else {
+        return None;
+    };
+    if r.from == 0.0 && r.to == 0.0 {
+        return None;
     }
+    let (_, to) = r.text.split_once("..").unwrap_or(("", r.text));
+    let given = format!("--vary {}={}", r.key, r.text);
+    Some(ebt_world::bare_number_warning(
+        &given,
+        r.key,
+        to.trim(),
+        r.to,
+        written,
+    ))
 }
 
 /// The sweep's axes, in `--vary` order. One `--vary` takes a plain `--bins EDGES`
 /// (or `--bins KEY=EDGES`); several take one `--bins KEY=EDGES` per key. Each
-/// number is checked against the world's `world` key; the warnings of bare
-/// numbers (the `--set`s' among them) are printed.
-pub(crate) fn axes(
+/// number is checked against the world's `world` key. With the axes come the
+/// warnings of bare numbers, the `--set`s' first.
+pub fn axes(
     vary: &[String],
     bins: &[String],
     world: &Path,
     sets: &[String],
     limit: u64,
-) -> Result<Vec<Axis>, Error> {
+) -> Result<(Vec<Axis>, Diagnostics), Error> {
     let ranges = vary
         .iter()
         .map(|v| range(v, world, limit))
         .collect::<Result<Vec<_>, _>>()?;
     let axes = checked_axes(&ranges, bins)?;
-    let warnings = ebt_api::set_warnings(world, sets, limit);
-    super::output::print_diagnostics(&warnings.sources, &warnings.diags);
-    ranges.iter().for_each(warn_if_bare);
-    Ok(axes)
+    let mut warnings = set_warnings(world, sets, limit);
+    warnings
+        .diags
+        .extend(ranges.iter().filter_map(bare_warning));
+    Ok((axes, warnings))
 }
 
 /// The axes of `ranges` with their `bins`.
 fn checked_axes(ranges: &[Range], bins: &[String]) -> Result<Vec<Axis>, Error> {
     for (i, r) in ranges.iter().enumerate() {
         if ranges[..i].iter().any(|p| p.key == r.key) {
-            return Err(Error::invalid(format!(
+            return Err(Error::refused(format!(
                 "--vary {} is given twice: vary a key once",
                 r.key
             )));
@@ -221,19 +230,19 @@ fn checked_axes(ranges: &[Range], bins: &[String]) -> Result<Vec<Axis>, Error> {
     let mut per_key: Vec<Option<&str>> = vec![None; ranges.len()];
     for b in bins {
         let Some((key, list)) = b.split_once('=') else {
-            return Err(Error::invalid(format!(
+            return Err(Error::refused(format!(
                 "--bins `{b}`: with several --vary, give each key's bins as KEY=EDGES"
             )));
         };
         let key = key.trim();
         let Some(i) = ranges.iter().position(|r| r.key == key) else {
-            return Err(Error::invalid(format!(
+            return Err(Error::refused(format!(
                 "--bins {key}=...: `{key}` is not varied (the --vary keys: {})",
                 names(ranges)
             )));
         };
         if per_key[i].replace(list).is_some() {
-            return Err(Error::invalid(format!("--bins {key}=... is given twice")));
+            return Err(Error::refused(format!("--bins {key}=... is given twice")));
         }
     }
     ranges
@@ -241,7 +250,7 @@ fn checked_axes(ranges: &[Range], bins: &[String]) -> Result<Vec<Axis>, Error> {
         .zip(per_key)
         .map(|(r, list)| {
             let list = list.ok_or_else(|| {
-                Error::invalid(format!("--vary {}: no --bins {}=EDGES", r.key, r.key))
+                Error::refused(format!("--vary {}: no --bins {}=EDGES", r.key, r.key))
             })?;
             Ok(Axis {
                 key: r.key.to_string(),
