@@ -70,3 +70,61 @@ fn a_use_of_a_skill_that_failed_to_parse_is_no_second_error() {
         run.stderr
     );
 }
+
+/// The unknown-unit errors of a skill with `children` and `pre`, as their `Debug`
+/// text (which holds the help).
+fn unit_help(children: &str, pre: &str) -> String {
+    let text = format!(
+        "skill a {{\n    params {{ gripper: Gripper }}\n    pre {{ {pre} }}\n    \
+         processor: Parallel\n    children {{ {children}, MotionCtrl }}\n}}\n"
+    );
+    let checked = ebt_lang::check_bytes("u.skill", text.as_bytes(), &Default::default());
+    let typos: Vec<_> = checked
+        .diags
+        .iter()
+        .filter(|d| d.code == ebt_lang::Code::UnknownUnit)
+        .collect();
+    assert_eq!(typos.len(), 1, "{text}\n{:#?}", checked.diags);
+    format!("{typos:?}")
+}
+
+/// The units a help offers: the one of "did you mean `x`?", or those listed after "one of".
+fn offered(help: &str) -> Vec<String> {
+    if let Some((_, rest)) = help.split_once("did you mean `") {
+        return vec![rest.split('`').next().unwrap().to_string()];
+    }
+    let (_, list) = help.split_once("one of ").expect("a list of units");
+    let list = list.split('"').next().unwrap();
+    list.split(", ").map(str::to_string).collect()
+}
+
+const LENGTHS: [&str; 6] = ["m", "km", "cm", "mm", "um", "µm"];
+const FORCES: [&str; 3] = ["N", "kN", "mN"];
+const TIMES: [&str; 3] = ["s", "ms", "min"];
+
+/// Whether every unit the help offers is one of `units` (and it offers one).
+fn offers_only(help: &str, units: &[&str]) -> bool {
+    let got = offered(help);
+    !got.is_empty() && got.iter().all(|u| units.contains(&u.as_str()))
+}
+
+#[test]
+fn a_unit_typo_is_offered_the_units_of_the_dimension_its_slot_expects() {
+    let grounded = "isGrounded(gripper)";
+    // `x_off` is a length: not `mN`, a force.
+    let help = unit_help("ConfigMotion(x_off.z: 5 mn)", grounded);
+    assert!(offers_only(&help, &LENGTHS), "{help}");
+    // `c_F` is a force: not `Nm`, a torque; nor is a sensed force norm.
+    let help = unit_help("ConfigMotion(c_F.z: -8 nm)", grounded);
+    assert!(offers_only(&help, &FORCES), "{help}");
+    let help = unit_help("Wait(1 s)", "property(> gripper[ForceNorm] 10 nm)");
+    assert!(offers_only(&help, &FORCES), "{help}");
+    // A wait is a time; a vector's unit is its elements'.
+    let help = unit_help("Wait(2 mn)", grounded);
+    assert!(offers_only(&help, &TIMES), "{help}");
+    let help = unit_help("ConfigMotion(x_off: [0, 0, 2] mn)", grounded);
+    assert!(offers_only(&help, &LENGTHS), "{help}");
+    // A close unit of the right dimension is named alone.
+    let help = unit_help("ConfigMotion(x_off.z: 5 CM)", grounded);
+    assert!(help.contains("did you mean `cm`?"), "{help}");
+}

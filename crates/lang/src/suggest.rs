@@ -1,5 +1,7 @@
 //! "Did you mean": the closest known name to a misspelt one.
 
+use crate::units::{self, Dim};
+
 /// Names longer than this get no suggestion: comparing them would cost more than it helps.
 const MAX_LEN: usize = 64;
 
@@ -27,6 +29,25 @@ pub fn closest<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str>) ->
         }
     }
     best.map(|(_, c)| c)
+}
+
+/// The help for a unit that is not one, in a place that expects `dim` (any
+/// dimension when `None`): the closest unit of that dimension, or all of them.
+pub(crate) fn unit_help(word: &str, dim: Option<Dim>) -> String {
+    let fits = |name: &&str| dim.is_none_or(|d| units::parse_unit(name).is_ok_and(|(_, u)| u == d));
+    let names: Vec<&str> = units::unit_names().filter(fits).collect();
+    if let Some(close) = closest(word, names.iter().copied()) {
+        return format!("did you mean `{close}`?");
+    }
+    match dim {
+        Some(d) if !names.is_empty() => {
+            format!("write {} in one of {}", d.describe(), names.join(", "))
+        }
+        _ => format!(
+            "known units: {}",
+            units::unit_names().collect::<Vec<_>>().join(", ")
+        ),
+    }
 }
 
 /// `Some("did you mean `x`?")` when a close name exists.

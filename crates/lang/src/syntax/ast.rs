@@ -142,6 +142,9 @@ pub struct Quantity {
     pub value: f64,
     /// The dimension of its unit, if it had one.
     pub dim: Option<Dim>,
+    /// A unit that is not one (the loader reported it): the checker words its
+    /// help for the dimension the quantity's place expects.
+    pub(crate) unknown_unit: Option<Ident>,
     pub(crate) span: Span,
 }
 

@@ -246,7 +246,7 @@ impl Builder<'_> {
                 }
                 if let Some(unit) = unit {
                     let unit_span = self.span(&unit);
-                    let (factor, dim) = self.build_unit(unit);
+                    let (factor, dim, unknown) = self.build_unit(unit);
                     for q in &mut items {
                         if q.dim.is_some() {
                             self.diags.push(
@@ -261,6 +261,7 @@ impl Builder<'_> {
                         }
                         q.value *= factor;
                         q.dim = dim;
+                        q.unknown_unit.clone_from(&unknown);
                     }
                 }
                 if items.len() != 3 {
@@ -301,13 +302,18 @@ impl Builder<'_> {
         } else {
             self.build_number(number.as_str(), self.span(&number))
         };
-        let mut dim = None;
+        let (mut dim, mut unknown_unit) = (None, None);
         if let Some(unit) = inner.next() {
-            let (factor, d) = self.build_unit(unit);
+            let (factor, d, unknown) = self.build_unit(unit);
             value *= factor;
-            dim = d;
+            (dim, unknown_unit) = (d, unknown);
         }
-        Quantity { value, dim, span }
+        Quantity {
+            value,
+            dim,
+            unknown_unit,
+            span,
+        }
     }
 
     pub(super) fn build_number(&mut self, text: &str, span: Span) -> f64 {
@@ -327,30 +333,28 @@ impl Builder<'_> {
         }
     }
 
-    /// The unit's factor to SI and its dimension; an unknown unit is reported and read as SI.
-    pub(super) fn build_unit(&mut self, pair: Pair<Rule>) -> (f64, Option<Dim>) {
+    /// The unit's factor to SI and its dimension; an unknown unit is reported, read
+    /// as SI and returned (the word that is not a unit), for the checker to word its help.
+    pub(super) fn build_unit(&mut self, pair: Pair<Rule>) -> (f64, Option<Dim>, Option<Ident>) {
         let span = self.span(&pair);
         match units::parse_unit(pair.as_str()) {
-            Ok((f, d)) => (f, Some(d)),
+            Ok((f, d)) => (f, Some(d), None),
             Err(e) => {
                 let at = Span::new(
                     self.file,
                     span.start as usize + e.start,
                     span.start as usize + e.end,
                 );
-                let suggestion = crate::suggest::closest(&e.word, units::unit_names());
                 self.diags.push(
                     Diagnostic::error(Code::UnknownUnit, format!("unknown unit `{}`", e.word))
                         .label(at, "not a unit")
-                        .help(match suggestion {
-                            Some(s) => format!("did you mean `{s}`?"),
-                            None => format!(
-                                "known units: {}",
-                                units::unit_names().collect::<Vec<_>>().join(", ")
-                            ),
-                        }),
+                        .help(crate::suggest::unit_help(&e.word, None)),
                 );
-                (1.0, None)
+                let word = Ident {
+                    text: e.word.as_str().into(),
+                    span: at,
+                };
+                (1.0, None, Some(word))
             }
         }
     }

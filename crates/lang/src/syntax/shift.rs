@@ -55,7 +55,7 @@ shift_fields! {
     Ident => span;
     Use => span;
     Str => span;
-    Quantity => span;
+    Quantity => span, unknown_unit;
     Decl => name, ty, params, pre, post, processor, children, exec, keyword, span;
     Param => name, kind;
     Condition => name, args, span;

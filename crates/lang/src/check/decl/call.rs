@@ -234,6 +234,7 @@ impl Resolver<'_, '_> {
 
     /// A literal operand: a number (or a vector where one is allowed) of dimension `dim`.
     fn literal_operand(&mut self, val: &ast::Value, dim: Dim, vector_ok: bool) -> Option<Operand> {
+        self.unit_typos(val, dim);
         let lit = literal(val);
         let ok_shape = match &lit {
             Literal::Number { .. } => true,

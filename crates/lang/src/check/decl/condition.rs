@@ -230,6 +230,9 @@ impl Resolver<'_, '_> {
 
     /// A sensed property is compared with a value of its own dimension (or a bare number).
     fn sensed_dimension(&mut self, property: &ast::Ident, v: &ast::Value, value: &Literal) -> bool {
+        if let Some(known) = sensed::dimension(&property.text) {
+            self.unit_typos(v, known);
+        }
         let (Some(known), Some(given)) = (sensed::dimension(&property.text), value.dim()) else {
             return true;
         };

@@ -159,6 +159,26 @@ impl Resolver<'_, '_> {
         self.diags.push(d);
     }
 
+    /// The loader reported each unit of `v` that is not one, not knowing where it
+    /// stood: its help now offers the units of `dim`, what this place expects.
+    pub(super) fn unit_typos(&mut self, v: &ast::Value, dim: Dim) {
+        let quantities = match v {
+            ast::Value::Quantity(q) => std::slice::from_ref(q),
+            ast::Value::Vector { items, .. } => items.as_slice(),
+            _ => return,
+        };
+        for word in quantities.iter().filter_map(|q| q.unknown_unit.as_ref()) {
+            let at = |s: Span| (s.file, s.start, s.end);
+            let reported = self.diags.iter_mut().find(|d| {
+                d.code == Code::UnknownUnit
+                    && d.primary().is_some_and(|l| at(l.span) == at(word.span))
+            });
+            if let Some(d) = reported {
+                d.help = Some(crate::suggest::unit_help(&word.text, Some(dim)));
+            }
+        }
+    }
+
     pub(super) fn params(&mut self) -> Vec<Param> {
         let mut out: Vec<Param> = Vec::new();
         for p in &self.decl.params {
