@@ -45,6 +45,7 @@ def run(
     max_time: Optional[float] = None,
     root: Optional[str] = None,
     trace: Optional[str] = None,
+    precision: Optional[int] = None,
     plot: Optional[str] = None,
     max_file_bytes: int = ...,
 ) -> dict[str, Any]: ...
@@ -55,13 +56,13 @@ def sweep(
     vary: list[str],
     bins: list[str] = ...,
     trials: int = 20,
-    seed: int = 1,
+    seed: int = 0,
     jobs: Optional[int] = None,
     set: list[str] = ...,
     runtime: str = "rapier",
     max_time: Optional[float] = None,
     root: Optional[str] = None,
-    early_end: bool = False,
+    early_end: bool = True,
     progress: Optional[Callable[[int, int], Any]] = None,
     max_file_bytes: int = ...,
 ) -> dict[str, Any]: ...

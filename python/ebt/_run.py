@@ -155,6 +155,7 @@ def run(
     max_time: float | None = None,
     root: str | None = None,
     trace: PathLike | None = None,
+    precision: int | None = None,
     plot: PathLike | None = None,
 ) -> RunResult:
     """Runs the root skill of ``skill`` in ``world`` (``ebt run``).
@@ -163,7 +164,8 @@ def run(
     ``seed`` seeds the world's random values, ``runtime`` is ``"rapier"``
     (contact physics) or ``"free"``, ``max_time`` is in simulated seconds (the
     world's ``robot.max_time`` by default), ``root`` is ``--skill``. ``trace``
-    and ``plot`` also write the files ``ebt run --trace/--plot`` write.
+    and ``plot`` also write the files ``ebt run --trace/--plot`` write
+    (``precision``: ``--precision``, the trace file's decimals; every bit by default).
 
     A failed or timed-out run is a result, not an exception; invalid input
     raises :class:`InputError`. Ctrl-C stops the run within a tick.
@@ -177,6 +179,7 @@ def run(
         max_time=max_time,
         root=root,
         trace=path(trace),
+        precision=precision,
         plot=path(plot),
     )
     s = out["summary"]

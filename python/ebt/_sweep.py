@@ -9,6 +9,7 @@ import numpy as np
 
 from . import _native
 from ._args import PathLike, Value, path, sets, value_text
+from ._native import Diagnostic
 
 Range = Union[str, "tuple[Value, Value]"]
 Edges = Union[str, Sequence[Value]]
@@ -93,6 +94,7 @@ class SweepResult:
     trials_per_bin: int
     jobs: int
     wall_seconds: float
+    warnings: list[Diagnostic]
     document: dict[str, Any] = field(repr=False)
 
     def to_pandas(self):  # -> pandas.DataFrame
@@ -167,13 +169,13 @@ def sweep(
     vary: Mapping[str, Range] | Sequence[str] | str,
     bins: Mapping[str, Edges] | Edges | None = None,
     trials: int = 20,
-    seed: int = 1,
+    seed: int = 0,
     jobs: int | None = None,
     set: dict[str, Value] | None = None,
     runtime: str = "rapier",
     max_time: float | None = None,
     root: str | None = None,
-    early_end: bool = False,
+    early_end: bool = True,
     progress: Callable[[int, int], Any] | str | None = None,
 ) -> SweepResult:
     """Monte-Carlo success rates per bin (``ebt sweep``).
@@ -184,6 +186,9 @@ def sweep(
     default). The GIL is released while the trials run; Ctrl-C stops the sweep
     within a second and raises KeyboardInterrupt. ``progress`` is called with
     (trials done, total) after each trial; ``progress="tqdm"`` draws a bar.
+    ``early_end`` ends a trial at a fixed point as the time-out it would become,
+    as ``ebt sweep`` does unless ``--no-early-end``. The input's warnings are in
+    the result's ``warnings``.
     """
     out = _native.sweep(
         path(skill),
@@ -235,5 +240,6 @@ def sweep(
         trials_per_bin=trials,
         jobs=out["jobs"],
         wall_seconds=out["wall_seconds"],
+        warnings=list(out["warnings"]),
         document=out["document"],
     )

@@ -11,6 +11,7 @@ mod error;
 mod run;
 mod samples;
 mod static_views;
+mod sweep;
 mod worker;
 
 /// The module: the functions, the diagnostic class and the exceptions.
@@ -23,6 +24,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("InputError", py.get_type::<error::InputError>())?;
     m.add_function(wrap_pyfunction!(check::check, m)?)?;
     m.add_function(wrap_pyfunction!(run::run, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep, m)?)?;
     m.add_function(wrap_pyfunction!(static_views::enumerate, m)?)?;
     m.add_function(wrap_pyfunction!(static_views::tree, m)?)?;
     Ok(())

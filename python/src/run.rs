@@ -29,7 +29,7 @@ pub(crate) fn runtime(name: &str) -> PyResult<RuntimeKind> {
 /// --format json`'s document), `explanation`, `warnings` (Diagnostic objects)
 /// and the trace's columns as little-endian bytes with their names.
 #[pyfunction]
-#[pyo3(signature = (skill, world, *, set=Vec::new(), seed=0, runtime="rapier", max_time=None, root=None, trace=None, plot=None, max_file_bytes=ebt_lang::MAX_FILE_BYTES))]
+#[pyo3(signature = (skill, world, *, set=Vec::new(), seed=0, runtime="rapier", max_time=None, root=None, trace=None, precision=None, plot=None, max_file_bytes=ebt_lang::MAX_FILE_BYTES))]
 #[allow(clippy::too_many_arguments)] // the keyword arguments of `ebt run`'s flags
 pub(crate) fn run<'py>(
     py: Python<'py>,
@@ -41,6 +41,7 @@ pub(crate) fn run<'py>(
     max_time: Option<f64>,
     root: Option<String>,
     trace: Option<PathBuf>,
+    precision: Option<u8>,
     plot: Option<PathBuf>,
     max_file_bytes: u64,
 ) -> PyResult<Bound<'py, PyDict>> {
@@ -61,6 +62,7 @@ pub(crate) fn run<'py>(
         runtime: kind,
         max_time,
         trace,
+        precision,
         plot,
         max_file_bytes,
     };

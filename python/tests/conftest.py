@@ -45,7 +45,10 @@ def cli_json(cli):
     return call
 
 
-@pytest.fixture(autouse=True)
-def in_root(monkeypatch):
+@pytest.fixture(autouse=True, scope="session")
+def in_root():
     """Paths in the tests are the repository's, as in the docs."""
-    monkeypatch.chdir(ROOT)
+    before = os.getcwd()
+    os.chdir(ROOT)
+    yield
+    os.chdir(before)
