@@ -38,6 +38,10 @@ pub(crate) struct RunArgs {
     /// Foxglove and Rerun (poses, wrench, twist, the MG's configuration, node statuses, the scene).
     #[arg(long, value_name = "OUT")]
     trace: Option<PathBuf>,
+    /// Decimals of the numbers of a CSV or JSON-lines trace (0 to 17); by default
+    /// each is written in the shortest form that reads back as the same double.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u8).range(0..=17))]
+    precision: Option<u8>,
     /// Draw the run as an SVG in the manner of the paper's Fig. 8: the x, y, z error to
     /// the goal's target and the force norm over time, the active primitives as bars.
     #[arg(long, value_name = "OUT.svg")]
@@ -59,6 +63,7 @@ pub(crate) fn run(a: &RunArgs, limit: u64) -> Outcome {
         runtime: a.runtime,
         max_time: a.max_time,
         trace: a.trace.clone(),
+        precision: a.precision,
         plot: a.plot.clone(),
         max_file_bytes: limit,
     };

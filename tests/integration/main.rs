@@ -25,6 +25,7 @@ mod one_model;
 mod physics;
 mod piston;
 mod properties;
+mod precision;
 mod published;
 mod rough_edges;
 mod seeds;

@@ -82,6 +82,7 @@ fn a_plot_that_is_not_svg_is_refused_before_the_run() {
             runtime: ebt_sim::RuntimeKind::Free,
             max_time: Some(0.1),
             trace: None,
+            precision: None,
             plot: Some("run.png".into()),
             max_file_bytes: LIMIT,
         },

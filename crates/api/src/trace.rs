@@ -11,8 +11,9 @@ enum TraceOut {
 }
 
 impl TraceOut {
-    /// Opens the trace file in the format its extension names.
-    fn open(path: &Path) -> Result<TraceOut, Error> {
+    /// Opens the trace file in the format its extension names; text writes its
+    /// numbers with `decimals` decimals (`None`: every bit).
+    fn open(path: &Path, decimals: Option<u8>) -> Result<TraceOut, Error> {
         let cannot = |e: &dyn std::fmt::Display| {
             Error::refused(format!("cannot write the trace `{}`: {e}", path.display()))
         };
@@ -27,7 +28,7 @@ impl TraceOut {
         let file = std::fs::File::create(path).map_err(|e| cannot(&e))?;
         match format {
             Some(format) => ebt_report::Trace::new(std::io::BufWriter::new(file), format)
-                .map(TraceOut::Text)
+                .map(|t| TraceOut::Text(t.with_decimals(decimals)))
                 .map_err(|e| cannot(&e)),
             None => ebt_report::McapTrace::new(file)
                 .map(TraceOut::Mcap)
@@ -80,13 +81,15 @@ pub(crate) struct Outputs {
 }
 
 impl Outputs {
-    /// Opens the trace (if asked for) and starts the plot's recording (if asked for).
+    /// Opens the trace (if asked for, its text numbers with `decimals` decimals)
+    /// and starts the plot's recording (if asked for).
     pub(crate) fn open(
         trace: Option<&Path>,
+        decimals: Option<u8>,
         plot: bool,
         world: &ebt_world::World,
     ) -> Result<Outputs, Error> {
-        let trace = trace.map(TraceOut::open).transpose()?;
+        let trace = trace.map(|p| TraceOut::open(p, decimals)).transpose()?;
         let reference = world.goal.as_ref().map_or(nalgebra::Vector3::zeros(), |g| {
             let mut poses = Vec::new();
             world.poses(None, &mut poses);

@@ -103,7 +103,12 @@ pub const COLUMNS: [&str; 19] = [
 pub struct Trace<W: Write> {
     out: W,
     format: TraceFormat,
+    /// Decimals of every number; `None`: the shortest decimal that reads back as the
+    /// same double (Rust's `Display`, serde_json's `ryu`).
+    decimals: Option<u8>,
     line: String,
+    /// A number written with its decimals, for JSON lines.
+    number: String,
 }
 
 impl<W: Write> Trace<W> {
@@ -115,13 +120,38 @@ impl<W: Write> Trace<W> {
         Ok(Trace {
             out,
             format,
+            decimals: None,
             line: String::with_capacity(256),
+            number: String::with_capacity(32),
         })
+    }
+
+    /// Every number with `decimals` decimals; `None` (the default) keeps every bit.
+    pub fn with_decimals(mut self, decimals: Option<u8>) -> Trace<W> {
+        self.decimals = decimals;
+        self
+    }
+
+    /// `x` in CSV: with the trace's decimals, or the shortest round-trip form.
+    fn csv_number(&mut self, x: f64) {
+        use std::fmt::Write as _;
+        let _ = match self.decimals {
+            Some(n) => write!(self.line, "{x:.*}", usize::from(n)),
+            None => write!(self.line, "{x}"),
+        };
+    }
+
+    /// `x` for JSON: the double nearest its decimals, which serde_json writes as them.
+    fn json_number(&mut self, x: f64) -> f64 {
+        use std::fmt::Write as _;
+        let Some(n) = self.decimals else { return x };
+        self.number.clear();
+        let _ = write!(self.number, "{x:.*}", usize::from(n));
+        self.number.parse().unwrap_or(x)
     }
 
     /// Writes one row.
     pub fn row(&mut self, r: &Row) -> std::io::Result<()> {
-        use std::fmt::Write as _;
         self.line.clear();
         let v = [
             r.t,
@@ -141,36 +171,38 @@ impl<W: Write> Trace<W> {
         match self.format {
             TraceFormat::Csv => {
                 for x in v {
-                    let _ = write!(self.line, "{x:.6},");
+                    self.csv_number(x);
+                    self.line.push(',');
                 }
                 self.line.push_str(r.active);
                 for x in extra {
-                    let _ = write!(self.line, ",{x:.6}");
+                    self.line.push(',');
+                    self.csv_number(x);
                 }
             }
             TraceFormat::Jsonl => {
-                // Six decimals, as the CSV: the same run gives the same bytes.
-                let six = |x: f64| (x * 1e6).round() / 1e6;
+                let v = v.map(|x| self.json_number(x));
+                let extra = extra.map(|x| self.json_number(x));
                 let row = JsonRow {
-                    t: six(v[0]),
-                    x: six(v[1]),
-                    y: six(v[2]),
-                    z: six(v[3]),
-                    vx: six(v[4]),
-                    vy: six(v[5]),
-                    vz: six(v[6]),
-                    fx: six(v[7]),
-                    fy: six(v[8]),
-                    fz: six(v[9]),
-                    force_norm: six(v[10]),
+                    t: v[0],
+                    x: v[1],
+                    y: v[2],
+                    z: v[3],
+                    vx: v[4],
+                    vy: v[5],
+                    vz: v[6],
+                    fx: v[7],
+                    fy: v[8],
+                    fz: v[9],
+                    force_norm: v[10],
                     active: r.active,
-                    qw: six(extra[0]),
-                    qx: six(extra[1]),
-                    qy: six(extra[2]),
-                    qz: six(extra[3]),
-                    tx: six(extra[4]),
-                    ty: six(extra[5]),
-                    tz: six(extra[6]),
+                    qw: extra[0],
+                    qx: extra[1],
+                    qy: extra[2],
+                    qz: extra[3],
+                    tx: extra[4],
+                    ty: extra[5],
+                    tz: extra[6],
                     nodes: r
                         .tree
                         .tree()
