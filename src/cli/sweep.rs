@@ -153,7 +153,7 @@ fn slurm_shard(
     let step = var("SLURM_ARRAY_TASK_STEP").unwrap_or(1).max(1);
     let last = min.saturating_add((count.max(1) - 1).saturating_mul(step));
     let max = var("SLURM_ARRAY_TASK_MAX").unwrap_or(last);
-    let off_step = id < min || id > max || (id - min) % step != 0;
+    let off_step = id < min || id > max || !(id - min).is_multiple_of(step);
     let range = max.checked_sub(min).map(|d| d / step + 1);
     if off_step || range != Some(count) {
         return Err(Error::invalid(format!(
