@@ -4,6 +4,8 @@ use std::path::PathBuf;
 
 use ebt_lang::{CheckReport, Checked};
 
+use crate::load::scene_diagnostic;
+
 /// What to check.
 #[derive(Debug, Clone, Default)]
 pub struct CheckRequest {
@@ -67,7 +69,15 @@ pub(crate) fn ground(checked: &mut Checked, path: &std::path::Path, limit: u64) 
             checked
                 .diags
                 .extend(ebt_exec::ground_check(&checked.program, &world));
-            false
+            // The default runtime's scene, built and never stepped: what `run` refuses
+            // only once it builds it (a start inside a body) is refused here too.
+            match ebt_sim::RuntimeKind::Rapier.build(&world) {
+                Ok(_) => false,
+                Err(why) => {
+                    checked.diags.push(scene_diagnostic(&world, &why));
+                    true
+                }
+            }
         }
         Err(d) => {
             checked.diags.extend(d);

@@ -111,3 +111,67 @@ pub(crate) fn build_exec(
         }
     }
 }
+
+/// Builds the runtime for `world`, as `run` steps it and `check --world` only builds
+/// it; a world it cannot model is refused at the line of the object (or of the
+/// `robot:` block) at fault, with the world's source from `checked`.
+pub(crate) fn runtime(
+    kind: ebt_sim::RuntimeKind,
+    world: &ebt_world::World,
+    checked: &mut Checked,
+) -> Result<Box<dyn ebt_sim::Runtime>, Error> {
+    kind.build(world).map_err(|why| {
+        checked.diags.retain(ebt_lang::Diagnostic::is_error);
+        checked.diags.push(scene_diagnostic(world, &why));
+        Error::diagnosed(checked, Some("the world cannot be simulated".into()))
+    })
+}
+
+/// A runtime's refusal of a world, at the place in the file it is about.
+pub(crate) fn scene_diagnostic(
+    world: &ebt_world::World,
+    why: &ebt_sim::SceneError,
+) -> ebt_lang::Diagnostic {
+    use ebt_lang::{Code, Diagnostic};
+    use ebt_sim::SceneError as E;
+    let at = |name: &str| world.find(name).and_then(|i| world.objects[i].span);
+    let (code, help, place, also) = match why {
+        E::NoEndEffector => {
+            let d = Diagnostic::error(
+                Code::MissingEe,
+                "the world names no end effector: `robot.ee` is missing",
+            )
+            .help("name the object the motion generator drives: `robot: { ee: gripper }`");
+            return match world.robot_span {
+                Some(s) if s.is_empty() => d.label(s, "no `robot:` block names one"),
+                Some(s) => d.label(s, "no `ee` in this block"),
+                None => d,
+            };
+        }
+        E::EdgeDoesNotFit { object, .. }
+        | E::BoreDoesNotFit { object, .. }
+        | E::DegenerateWedge { object } => (
+            Code::BadShape,
+            "make the body fit its object's size",
+            (at(object), "this body"),
+            None,
+        ),
+        E::StartsInside { part, body } => (
+            Code::BadBody,
+            "a held part may touch another body at the start (0.1 mm), not overlap it",
+            (at(part), "starts here"),
+            at(body).map(|s| (s, "inside this body")),
+        ),
+        E::JointNeedsBodies { parent, child } => (
+            Code::JointBody,
+            "a joint connects two objects with a `body`",
+            (at(parent), "this joint's parent"),
+            at(child).map(|s| (s, "and its child")),
+        ),
+    };
+    let mut d = Diagnostic::error(code, why.to_string()).help(help);
+    for (span, label) in place.0.map(|s| (s, place.1)).into_iter().chain(also) {
+        d = d.label(span, label);
+    }
+    d
+}

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use ebt_sim::RuntimeKind;
 
 use crate::error::{Diagnostics, Error};
-use crate::load::{build_exec, checked_root, load_world};
+use crate::load::{build_exec, checked_root, load_world, runtime};
 use crate::trace::Outputs;
 
 /// What to run.
@@ -105,9 +105,10 @@ pub fn run_observed(
         limit,
         &mut checked,
     )?;
+    let runtime = runtime(request.runtime, &world, &mut checked)?;
     let (mut exec, warnings) = build_exec(&mut checked, root, &world)?;
     observer.warnings(&warnings);
-    let report = simulate(request, &mut exec, &world, observer)?;
+    let report = simulate(request, &mut exec, &world, runtime, observer)?;
     Ok(RunReport { report, warnings })
 }
 
@@ -116,13 +117,10 @@ fn simulate(
     request: &RunRequest,
     exec: &mut ebt_exec::Executor,
     world: &ebt_world::World,
+    mut runtime: Box<dyn ebt_sim::Runtime>,
     observer: &mut dyn RunObserver,
 ) -> Result<ebt_sim::Report, Error> {
     let max_time = request.max_time.unwrap_or(world.robot.max_time);
-    let mut runtime = request
-        .runtime
-        .build(world)
-        .map_err(|why| Error::refused(format!("the world cannot be simulated: {why}")))?;
     let mut outputs = Outputs::open(
         request.trace.as_deref(),
         request.precision,

@@ -113,13 +113,15 @@ pub fn sweep(request: &SweepRequest, progress: &dyn SweepProgress) -> Result<Swe
     let limit = request.max_file_bytes;
     let (mut checked, root) = checked_root(&request.file, &request.skill, limit)?;
     // Load once to report a broken world with positions; trials re-parse the same text.
-    load_world(
+    let world = load_world(
         &request.world,
         &request.sets,
         request.seed,
         limit,
         &mut checked,
     )?;
+    // A world no runtime can build is refused at its line, not by every trial.
+    crate::load::runtime(request.runtime, &world, &mut checked)?;
     let file = FileId(checked.sources.len() as u32 - 1);
     let text = checked.sources.get(file).text.clone();
     let plan = ebt_sim::Plan {

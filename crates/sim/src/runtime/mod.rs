@@ -90,8 +90,10 @@ impl RuntimeKind {
         }
     }
 
-    /// Builds this runtime for `world`.
+    /// Builds this runtime for `world`: every runtime needs the end effector it
+    /// drives (the free one would start at the origin without it).
     pub fn build(self, world: &World) -> Result<Box<dyn Runtime>, SceneError> {
+        world.ee.ok_or(SceneError::NoEndEffector)?;
         Ok(match self {
             RuntimeKind::Free => Box::new(Free::new(world)),
             RuntimeKind::Rapier => Box::new(Rapier::new(world)?),

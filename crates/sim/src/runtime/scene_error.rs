@@ -54,7 +54,7 @@ impl fmt::Display for SceneError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             SceneError::NoEndEffector => f.write_str(
-                "the contact runtime needs `robot.ee`: the object the motion generator drives",
+                "the world names no end effector: a run needs `robot.ee`, the object the motion generator drives",
             ),
             SceneError::EdgeDoesNotFit {
                 object,

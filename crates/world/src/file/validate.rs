@@ -175,10 +175,25 @@ impl Validator<'_> {
             .map(|(k, v, _)| (k.clone(), *v))
             .collect();
         let mut world = World::new(objects, robot, ee, script, values);
+        world.robot_span = Some(self.robot_block());
         world.joints = joints;
         world.goal = goal;
         world.monitors = monitors;
         world
+    }
+
+    /// The top-level `robot:` key, or the file's start when it has none: where a
+    /// key missing from the block (`ee`) is reported.
+    fn robot_block(&self) -> Span {
+        let mut start = 0;
+        for line in self.text.split_inclusive('\n') {
+            let key = line.strip_prefix("robot").map(str::trim_start);
+            if key.is_some_and(|k| k.starts_with(':')) {
+                return Span::new(self.file, start, start + "robot".len());
+            }
+            start += line.len();
+        }
+        Span::new(self.file, 0, 0)
     }
 
     /// A perception error moves only what the physics or the referee reads: a body

@@ -17,8 +17,12 @@ pub struct World {
     pub objects: Vec<Object>,
     /// The robot and its motion generator's limits.
     pub robot: Robot,
-    /// The object the motion generator drives; its subtree moves with it.
+    /// The object the motion generator drives; its subtree moves with it. A world
+    /// without one serves static analysis; every runtime refuses it.
     pub ee: Option<usize>,
+    /// Where the file writes its `robot:` block (its start without one), for a
+    /// runtime's refusal of the robot's keys; none for a world built in code.
+    pub robot_span: Option<ebt_lang::Span>,
     /// The free runtime's script.
     pub script: Vec<ScriptEvent>,
     /// Named values for the physics (`misalignment`, ...).
@@ -60,6 +64,7 @@ impl World {
             objects,
             robot,
             ee,
+            robot_span: None,
             script,
             values,
             joints: Vec::new(),
