@@ -70,9 +70,28 @@ fn crates_depend_only_on_lower_layers() {
     }
 }
 
+/// The Python bindings sit beside the binary, over the same library: they call
+/// ebt-api, and may name the library's types, never the binary's code.
+#[test]
+fn the_python_package_is_over_the_library() {
+    let manifest = std::fs::read_to_string(root().join("python/Cargo.toml")).unwrap();
+    let deps: Vec<&str> = manifest
+        .lines()
+        .filter_map(|l| l.trim().strip_prefix("ebt-"))
+        .map(|d| d.split(['.', ' ', '=']).next().unwrap())
+        .collect();
+    assert!(deps.contains(&"api"), "ebt-python does not call ebt-api");
+    for dep in deps {
+        assert!(
+            LAYERS.contains(&dep) && dep != "lsp",
+            "ebt-python depends on ebt-{dep}, which is not a library layer it converts"
+        );
+    }
+}
+
 #[test]
 fn no_source_file_is_over_600_lines() {
-    let mut stack = vec![root().join("crates"), root().join("src")];
+    let mut stack = vec![root().join("crates"), root().join("src"), root().join("python/src")];
     while let Some(d) = stack.pop() {
         for e in std::fs::read_dir(&d).unwrap() {
             let p = e.unwrap().path();

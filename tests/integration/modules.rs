@@ -19,6 +19,7 @@ fn source_dirs() -> Vec<(String, PathBuf)> {
         })
         .collect();
     dirs.push(("ebt".into(), root().join("src")));
+    dirs.push(("ebt-python".into(), root().join("python/src")));
     dirs.sort();
     dirs
 }
