@@ -31,6 +31,11 @@ def sets(set: Mapping[str, Value] | None) -> list[str]:
     return [f"{key}={value_text(value)}" for key, value in set.items()]
 
 
-def path(p: PathLike | None) -> str | None:
+def path(p: PathLike) -> str:
+    """A path as text."""
+    return os.fspath(p)
+
+
+def maybe_path(p: PathLike | None) -> str | None:
     """A path as text, or None."""
     return None if p is None else os.fspath(p)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import os
 
 from . import _native
-from ._args import PathLike, path
+from ._args import PathLike, maybe_path, path
 from ._native import Diagnostic
 
 
@@ -37,6 +37,6 @@ def check(
     its message is the rustc-style text ``ebt check`` prints, and its
     ``diagnostics`` say where (file, line, column), what and the fix.
     """
-    if _is_path(skill):
-        return _native.check(path(skill), world=path(world), skill=root)
-    return _native.check(source=skill, name=name, world=path(world), skill=root)
+    if isinstance(skill, str) and not _is_path(skill):
+        return _native.check(source=skill, name=name, world=maybe_path(world), skill=root)
+    return _native.check(path(skill), world=maybe_path(world), skill=root)

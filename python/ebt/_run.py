@@ -3,13 +3,17 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from . import _native
-from ._args import PathLike, Value, path, sets
+from ._args import PathLike, Value, maybe_path, path, sets
 from ._native import Diagnostic
+
+if TYPE_CHECKING:
+    import pandas
+    import pyarrow
 
 
 @dataclass(frozen=True)
@@ -64,12 +68,14 @@ class Trace:
     @property
     def force_norm(self) -> np.ndarray:
         """The sensed force's norm at each tick (N): the CSV's ``force_norm``."""
-        return np.linalg.norm(self.force, axis=1)
+        norm: np.ndarray = np.linalg.norm(self.force, axis=1)
+        return norm
 
     @property
     def active(self) -> np.ndarray:
         """The contributions in force after each tick, joined by ``;`` (the CSV's ``active``)."""
-        return np.asarray(self.active_names, dtype=object)[self.active_codes]
+        active: np.ndarray = np.asarray(self.active_names, dtype=object)[self.active_codes]
+        return active
 
     def status(self, node: str) -> np.ndarray:
         """What ``node`` (a path of ``nodes``) returned at each tick, by name."""
@@ -77,7 +83,8 @@ class Trace:
             i = self.nodes.index(node)
         except ValueError:
             raise KeyError(f"no node {node!r}; the nodes are {self.nodes}") from None
-        return np.asarray(self.status_names, dtype=object)[self.statuses[:, i]]
+        status: np.ndarray = np.asarray(self.status_names, dtype=object)[self.statuses[:, i]]
+        return status
 
     def columns(self) -> dict[str, np.ndarray]:
         """The CSV trace's columns by name (docs/traces.md), as arrays."""
@@ -93,7 +100,7 @@ class Trace:
             "tx": tq[:, 0], "ty": tq[:, 1], "tz": tq[:, 2],
         }  # fmt: skip
 
-    def to_pandas(self):  # -> pandas.DataFrame
+    def to_pandas(self) -> pandas.DataFrame:
         """The trace as a pandas DataFrame: the CSV's columns, then one column per node's status."""
         import pandas as pd
 
@@ -102,7 +109,7 @@ class Trace:
             frame[node] = pd.Categorical.from_codes(self.statuses[:, i], self.status_names)
         return frame
 
-    def to_arrow(self):  # -> pyarrow.Table
+    def to_arrow(self) -> pyarrow.Table:
         """The trace as a pyarrow Table (needs pyarrow): the CSV's columns, then the node statuses."""
         import pyarrow as pa
 
@@ -178,9 +185,9 @@ def run(
         runtime=runtime,
         max_time=max_time,
         root=root,
-        trace=path(trace),
+        trace=maybe_path(trace),
         precision=precision,
-        plot=path(plot),
+        plot=maybe_path(plot),
     )
     s = out["summary"]
     return RunResult(

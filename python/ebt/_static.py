@@ -5,7 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from . import _native
-from ._args import PathLike, path
+from ._args import PathLike, maybe_path, path
 
 
 def enumerate(
@@ -28,7 +28,7 @@ def enumerate(
     """
     return _native.enumerate(
         path(skill),
-        world=path(world),
+        world=maybe_path(world),
         root=root,
         count=count,
         limit=limit,

@@ -3,13 +3,16 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Callable, Mapping, Sequence, Union
+from typing import TYPE_CHECKING, Any, Callable, Mapping, Sequence, Union
 
 import numpy as np
 
 from . import _native
-from ._args import PathLike, Value, path, sets, value_text
+from ._args import PathLike, Value, maybe_path, path, sets, value_text
 from ._native import Diagnostic
+
+if TYPE_CHECKING:
+    import pandas
 
 Range = Union[str, "tuple[Value, Value]"]
 Edges = Union[str, Sequence[Value]]
@@ -64,9 +67,10 @@ class TrialRecord:
     @property
     def succeeded(self) -> np.ndarray:
         """A boolean per trial."""
-        return self.outcome == self.outcome_names.index("success")
+        ok: np.ndarray = self.outcome == self.outcome_names.index("success")
+        return ok
 
-    def to_pandas(self):  # -> pandas.DataFrame
+    def to_pandas(self) -> pandas.DataFrame:
         """One row per trial: index, cell, each key's value, seed, outcome, sim_time."""
         import pandas as pd
 
@@ -97,7 +101,7 @@ class SweepResult:
     warnings: list[Diagnostic]
     document: dict[str, Any] = field(repr=False)
 
-    def to_pandas(self):  # -> pandas.DataFrame
+    def to_pandas(self) -> pandas.DataFrame:
         """One row per bin: each key's from and to, trials, successes, rate, low, high, timeouts, at_rest."""
         import pandas as pd
 

@@ -11,7 +11,7 @@ shift || true
 [ "${1:-}" = "--" ] && shift
 [ -x "$EBT_BIN" ] || { echo "python/tests/run.sh: no ebt binary at $EBT_BIN (cargo build --locked)" >&2; exit 1; }
 venv=target/python-venv
-if ! "$venv/bin/python" -c "import maturin, numpy, pandas, pyarrow, pytest, nbclient, ipykernel, matplotlib, tqdm" 2> /dev/null; then
+if ! "$venv/bin/python" -c "import maturin, numpy, pandas, pyarrow, pytest, nbclient, ipykernel, matplotlib, tqdm, mypy" 2> /dev/null; then
     python3 -m venv "$venv"
     "$venv/bin/pip" install -q -r python/tests/requirements.txt
 fi
