@@ -119,3 +119,24 @@ def test_ctrl_c_stops_a_sweep_within_a_second_and_leaves_no_thread():
     while tasks() > before and time.monotonic() < deadline:
         time.sleep(0.01)
     assert tasks() == before, "a sweep thread is still running"
+
+
+def test_the_gil_is_released_while_the_trials_run():
+    ticks = []
+    done = threading.Event()
+
+    def count():
+        while not done.is_set():
+            ticks.append(time.monotonic())
+            time.sleep(0.01)
+
+    t = threading.Thread(target=count)
+    t.start()
+    started = time.monotonic()
+    ebt.sweep("skills/insert_b.skill", "worlds/piston.yaml", **{**SMALL, "trials": 2})
+    took = time.monotonic() - started
+    done.set()
+    t.join()
+    during = [x for x in ticks if started <= x <= started + took]
+    # A thread that holds the GIL would starve the counter; released, it ticks every 10 ms.
+    assert len(during) >= 0.5 * took / 0.01, (len(during), took)
