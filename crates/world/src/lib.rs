@@ -12,7 +12,7 @@
 //! | numbers from the command line | [`key_unit`] ([`KeyUnit`]: a key's dimension, the unit the file writes it in), [`bare_number_warnings`], [`bare_number_warning`], [`refuses_a_set`] |
 //! | the scene | [`World`], [`Object`], [`Pose`], [`Edge`], [`PropValue`], [`Body`], [`BodyKind`], [`Shape`], [`Joint`], [`JointKind`] |
 //! | the robot | [`Robot`] (the motion generator's limits and rates) |
-//! | what happens | [`ScriptEvent`], [`ScriptKind`] (the free runtime's disturbances), [`State`] (sensed values, poses) |
+//! | what happens | [`ScriptEvent`], [`ScriptKind`] (disturbances and sensed values, under every runtime), [`State`] (sensed values, poses) |
 //! | judging a run | [`Goal`], [`Verdict`], [`Monitor`], [`allen_holds`], [`aabb`] |
 //! | seeds | [`random`]: SplitMix64 draws that depend on a seed and a name only |
 

@@ -68,7 +68,7 @@ const REST_SPIN: f64 = 1e-4;
 pub enum RuntimeKind {
     /// Contact physics (rapier3d-f64): the MG drives a body that holds the workpiece.
     Rapier,
-    /// The motion generator in free space; disturbances and sensed values from the world's script.
+    /// The motion generator in free space, without contacts (the world's script acts under both runtimes).
     Free,
 }
 

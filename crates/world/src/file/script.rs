@@ -3,7 +3,7 @@
 use super::*;
 
 impl Validator<'_> {
-    /// The `script:` section: the free runtime's disturbances and sensed values.
+    /// The `script:` section: disturbances and sensed values, applied under every runtime.
     pub(super) fn script(
         &mut self,
         raw: &WorldFile,

@@ -1,8 +1,8 @@
-//! What the world file scripts over time, for the contact-free runtime.
+//! What the world file scripts over time: disturbances and sensed values, under every runtime.
 
 use nalgebra::Vector3;
 
-/// Something the world file scripts over time, for the contact-free runtime.
+/// Something the world file scripts over time, applied under every runtime.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ScriptEvent {
     /// When it starts (s).

@@ -23,7 +23,7 @@ pub struct World {
     /// Where the file writes its `robot:` block (its start without one), for a
     /// runtime's refusal of the robot's keys; none for a world built in code.
     pub robot_span: Option<ebt_lang::Span>,
-    /// The free runtime's script.
+    /// The script: disturbances and sensed values over time, applied under every runtime.
     pub script: Vec<ScriptEvent>,
     /// Named values for the physics (`misalignment`, ...).
     pub(crate) values: Vec<(String, f64)>,
