@@ -217,3 +217,89 @@ fn plots_measure_from_the_goal_or_say_they_do_not() {
     assert_eq!(r.code, 2, "{}", r.stderr);
     assert!(r.stderr.contains("cannot write the plot"), "{}", r.stderr);
 }
+
+/// The free-space world with `script` appended, and a skill that waits 0.5 s once
+/// the gripper's sensed `ForceNorm` is above 10 N (skipped, exit 1, when it is not):
+/// the directory holding `w.yaml` and `felt.skill`.
+fn scripted(script: &str) -> std::path::PathBuf {
+    let dir = crate::cli::tempdir();
+    let free = std::fs::read_to_string(crate::binary::root().join("worlds/free_space.yaml"));
+    let world = format!("{}\nscript:\n{script}", free.unwrap());
+    std::fs::write(dir.join("w.yaml"), world).unwrap();
+    std::fs::write(
+        dir.join("felt.skill"),
+        "skill felt { params { g: Gripper } pre { property(> g[ForceNorm] 10 N) } children { Wait(0.5 s) } }\n",
+    )
+    .unwrap();
+    dir
+}
+
+/// `ebt run felt.skill` in `dir` under `runtime`, tracing into `trace`: its exit
+/// code and its JSON report.
+fn run_felt(dir: &std::path::Path, runtime: &str, trace: &str) -> (i32, serde_json::Value) {
+    let args = ["run", "felt.skill", "--world", "w.yaml", "--format", "json"];
+    let r = crate::binary::ebt_in(
+        dir,
+        &[&args[..], &["--runtime", runtime, "--trace", trace]].concat(),
+    );
+    assert_ne!(r.code, 2, "{runtime}: {}", r.stderr);
+    (r.code, serde_json::from_str(&r.stdout).unwrap())
+}
+
+#[test]
+fn a_scripted_force_moves_the_end_effector_under_either_runtime() {
+    // docs/world.md: the script's wrench acts on the end effector in both runtimes.
+    let pushed = scripted(
+        "  - { at: 0 s, force: [0, 30, 0] }\n  - { at: 0 s, object: gripper, property: ForceNorm, value: 15 N }\n",
+    );
+    let still = scripted("  - { at: 0 s, object: gripper, property: ForceNorm, value: 15 N }\n");
+    for runtime in ["rapier", "free"] {
+        let (_, moved) = run_felt(&pushed, runtime, "t.csv");
+        let (_, held) = run_felt(&still, runtime, "t.csv");
+        let y = |doc: &serde_json::Value| doc["final_position"][1].as_f64().unwrap();
+        // 30 N against k = 1000 N/m and b = 1000 N s/m for 0.5 s: about 12 mm.
+        assert!((y(&moved) - 0.0118).abs() < 5e-4, "{runtime}: {moved}");
+        assert!(y(&held).abs() < 1e-9, "{runtime}: {held}");
+    }
+}
+
+#[test]
+fn a_scripted_sensed_value_fires_a_condition_under_either_runtime() {
+    let felt = scripted("  - { at: 0 s, object: gripper, property: ForceNorm, value: 15 N }\n");
+    let unfelt = scripted("  - { at: 0 s, object: gripper, property: ForceNorm, value: 5 N }\n");
+    for runtime in ["rapier", "free"] {
+        let (code, doc) = run_felt(&felt, runtime, "t.csv");
+        assert_eq!(
+            (code, &doc["outcome"]),
+            (0, &"success".into()),
+            "{runtime}: {doc}"
+        );
+        let (code, doc) = run_felt(&unfelt, runtime, "t.csv");
+        assert_eq!(code, 1, "{runtime}: {doc}");
+    }
+}
+
+#[test]
+fn the_traces_force_norm_is_what_the_tree_sensed() {
+    // The script pushes with 30 N and sets the sensed ForceNorm to 15 N: the condition
+    // reads 15 N, and so does the trace's `force_norm`; `fx..fz` keep the measured force.
+    let dir = scripted(
+        "  - { at: 0 s, force: [0, 30, 0] }\n  - { at: 0 s, object: gripper, property: ForceNorm, value: 15 N }\n",
+    );
+    for runtime in ["rapier", "free"] {
+        run_felt(&dir, runtime, "t.csv");
+        run_felt(&dir, runtime, "t.jsonl");
+        let csv = std::fs::read_to_string(dir.join("t.csv")).unwrap();
+        let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+        let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+        let jsonl = std::fs::read_to_string(dir.join("t.jsonl")).unwrap();
+        for (row, line) in csv.lines().skip(2).zip(jsonl.lines().skip(1)) {
+            let cells: Vec<&str> = row.split(',').collect();
+            let value = |name: &str| cells[col(name)].parse::<f64>().unwrap();
+            assert_eq!(value("force_norm"), 15.0, "{runtime}: {row}");
+            assert!((value("fy") - 30.0).abs() < 1e-6, "{runtime}: {row}");
+            let json: serde_json::Value = serde_json::from_str(line).unwrap();
+            assert_eq!(json["force_norm"], 15.0, "{runtime}: {line}");
+        }
+    }
+}

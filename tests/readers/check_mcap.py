@@ -70,7 +70,7 @@ def main(mcap_path, csv_path, jsonl_path):
         for name, got in [("x", p.x), ("y", p.y), ("z", p.z), ("qw", q.w), ("qx", q.x), ("qy", q.y), ("qz", q.z)]:
             close(got, float(row[name]), f"/ee/pose {name} at t={t}")
         w = by_topic["/ee/wrench"][i][1]
-        for name, got in [("fx", w.force.x), ("fy", w.force.y), ("fz", w.force.z), ("tx", w.torque.x), ("ty", w.torque.y), ("tz", w.torque.z)]:
+        for name, got in [("fx", w.force.x), ("fy", w.force.y), ("fz", w.force.z), ("tx", w.torque.x), ("ty", w.torque.y), ("tz", w.torque.z), ("force_norm", w.force_norm)]:
             close(got, float(row[name]), f"/ee/wrench {name} at t={t}")
         v = by_topic["/ee/twist"][i][1]
         for name, got in [("vx", v.linear.x), ("vy", v.linear.y), ("vz", v.linear.z)]:

@@ -21,11 +21,13 @@ use crate::trace::status_name;
 /// The frame every pose is given in.
 const WORLD: &str = "world";
 
-/// `/ee/wrench`: the sensed force (N) and torque (N m) on the end effector, world frame.
+/// `/ee/wrench`: the sensed force (N) and torque (N m) on the end effector, world
+/// frame, and the `ForceNorm` the tree sensed (the CSV's `force_norm`).
 #[derive(foxglove::Encode)]
 struct Wrench {
     force: Xyz,
     torque: Xyz,
+    force_norm: f64,
 }
 
 /// `/ee/twist`: the end effector's linear (m/s) and angular (rad/s) velocity.
@@ -180,6 +182,7 @@ impl McapTrace {
             &Wrench {
                 force: xyz(r.force),
                 torque: xyz(r.torque),
+                force_norm: r.force_norm(),
             },
             ns,
         );

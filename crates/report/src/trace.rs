@@ -164,7 +164,7 @@ impl<W: Write> Trace<W> {
             r.force.x,
             r.force.y,
             r.force.z,
-            r.force.norm(),
+            r.force_norm(),
         ];
         let q = r.ee.q.quaternion();
         let extra = [q.w, q.i, q.j, q.k, r.torque.x, r.torque.y, r.torque.z];

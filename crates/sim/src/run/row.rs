@@ -4,6 +4,7 @@ use nalgebra::Vector3;
 
 use crate::runtime::Runtime;
 use ebt_exec::Executor;
+use ebt_lang::sensed::Sensed;
 use ebt_motion::{Config, EeState};
 use ebt_world::{State, World};
 
@@ -30,4 +31,16 @@ pub struct Row<'a> {
     pub state: &'a State,
     /// The runtime, for the true poses of the bodies ([`Runtime::pose_of`]).
     pub runtime: &'a dyn Runtime,
+}
+
+impl Row<'_> {
+    /// The end effector's `ForceNorm` as the tree sensed it in this tick: the
+    /// measured force's norm, unless the world's script sets it. What the trace's
+    /// `force_norm` writes, so that it shows what a condition compared.
+    pub fn force_norm(&self) -> f64 {
+        match self.world.ee {
+            Some(ee) => self.state.sensed(self.world, ee, Sensed::ForceNorm),
+            None => self.force.norm(),
+        }
+    }
 }
