@@ -22,7 +22,8 @@ class Trace:
 
     ``position``, ``velocity``, ``force`` and ``torque`` are ``(ticks, 3)``,
     ``orientation`` is ``(ticks, 4)`` (w, x, y, z), ``statuses`` is
-    ``(ticks, len(nodes))`` with codes into ``status_names``. The arrays are
+    ``(ticks, len(nodes))`` with codes into ``status_names``; ``force_norm`` is
+    what the tree sensed, which a world's script may set. The arrays are
     read-only views of what the run recorded.
     """
 
@@ -32,6 +33,9 @@ class Trace:
     velocity: np.ndarray
     force: np.ndarray
     torque: np.ndarray
+    force_norm: np.ndarray
+    """The end effector's ``ForceNorm`` as the tree sensed it (N): the measured
+    force's norm, unless the world's script sets it (the CSV's ``force_norm``)."""
     active_codes: np.ndarray
     active_names: list[str]
     nodes: list[str]
@@ -55,6 +59,7 @@ class Trace:
             velocity=f64("velocity", 3),
             force=f64("force", 3),
             torque=f64("torque", 3),
+            force_norm=f64("force_norm", 1),
             active_codes=np.frombuffer(columns["active"], dtype="<u4"),
             active_names=list(columns["active_names"]),
             nodes=nodes,
@@ -64,12 +69,6 @@ class Trace:
 
     def __len__(self) -> int:
         return len(self.t)
-
-    @property
-    def force_norm(self) -> np.ndarray:
-        """The sensed force's norm at each tick (N): the CSV's ``force_norm``."""
-        norm: np.ndarray = np.linalg.norm(self.force, axis=1)
-        return norm
 
     @property
     def active(self) -> np.ndarray:

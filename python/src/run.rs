@@ -92,6 +92,7 @@ fn columns<'py>(py: Python<'py>, s: &Samples) -> PyResult<Bound<'py, PyDict>> {
         ("velocity", &s.velocity),
         ("force", &s.force),
         ("torque", &s.torque),
+        ("force_norm", &s.force_norm),
     ] {
         d.set_item(name, PyBytes::new(py, &f64_bytes(values)))?;
     }

@@ -25,6 +25,9 @@ pub(crate) struct Samples {
     pub(crate) force: Vec<f64>,
     /// Sensed torque, x y z per tick (N m).
     pub(crate) torque: Vec<f64>,
+    /// The end effector's `ForceNorm` as the tree sensed it (N): the measured
+    /// force's norm, unless the world's script sets it (the CSV's `force_norm`).
+    pub(crate) force_norm: Vec<f64>,
     /// The active contributions of each tick, as an index into `active_names`.
     pub(crate) active: Vec<u32>,
     /// Every distinct `active` value, in order of first appearance.
@@ -61,6 +64,7 @@ impl Samples {
         self.velocity.extend(r.ee.v.iter());
         self.force.extend(r.force.iter());
         self.torque.extend(r.torque.iter());
+        self.force_norm.push(r.force_norm());
         let next = self.active_names.len() as u32;
         let code = *self.active_index.entry(r.active.to_owned()).or_insert(next);
         if code == next {

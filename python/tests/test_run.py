@@ -53,9 +53,8 @@ def test_the_trace_arrays_are_the_csv_trace(tmp_path, cli):
     for name in ("t", "x", "y", "z", "vx", "vy", "vz", "fx", "fy", "fz", "force_norm",
                  "qw", "qx", "qy", "qz", "tx", "ty", "tz"):  # fmt: skip
         written = np.array([float(row[name]) for row in rows])
-        # The CSV is written in decimal: equal to the array within its last digit.
-        digits = max(len(row[name].split(".")[-1]) if "." in row[name] else 0 for row in rows)
-        np.testing.assert_allclose(written, cols[name], rtol=0, atol=0.5 * 10.0**-digits + 1e-15)
+        # The CSV keeps every bit (the shortest decimal that reads back as the same double).
+        np.testing.assert_array_equal(written, cols[name], err_msg=name)
     assert [row["active"] for row in rows] == list(cols["active"])
 
 
@@ -105,3 +104,28 @@ def test_ctrl_c_stops_a_run_within_a_second_and_leaves_no_thread():
     timer.join()
     assert stopped < 1.5, f"the run stopped {stopped - 0.5:.2f} s after Ctrl-C"
     assert tasks() == before
+
+
+@pytest.mark.parametrize("runtime", ["rapier", "free"])
+def test_force_norm_is_what_the_tree_sensed(tmp_path, cli, runtime):
+    # The script pushes with 30 N and sets the sensed ForceNorm to 15 N: the trace's
+    # force_norm is what the condition read, `force` the measured wrench (as the CSV).
+    from conftest import ROOT
+
+    world = (ROOT / "worlds/free_space.yaml").read_text() + (
+        "\nscript:\n  - { at: 0 s, force: [0, 30, 0] }\n"
+        "  - { at: 0 s, object: gripper, property: ForceNorm, value: 15 N }\n"
+    )
+    (tmp_path / "w.yaml").write_text(world)
+    skill = "skill felt { params { g: Gripper } pre { property(> g[ForceNorm] 10 N) } children { Wait(0.5 s) } }\n"
+    (tmp_path / "felt.skill").write_text(skill)
+    r = ebt.run(tmp_path / "felt.skill", tmp_path / "w.yaml", runtime=runtime)
+    assert r.succeeded, r.explanation
+    assert np.all(r.trace.force_norm[1:] == 15.0)
+    np.testing.assert_allclose(r.trace.force[1:, 1], 30.0, atol=1e-6)
+    code, _, err = cli("run", str(tmp_path / "felt.skill"), "--world", str(tmp_path / "w.yaml"),
+                       "--runtime", runtime, "--trace", str(tmp_path / "t.csv"))  # fmt: skip
+    assert code == 0, err
+    with open(tmp_path / "t.csv") as f:
+        written = [float(row["force_norm"]) for row in csv.DictReader(f)]
+    assert written == list(r.trace.force_norm)
