@@ -4,6 +4,7 @@
 
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc::{self, RecvTimeoutError};
 use std::time::Duration;
 
 use pyo3::prelude::*;
@@ -13,7 +14,8 @@ use crate::error::EbtError;
 /// The stack the work runs on: reserved, not committed.
 const STACK: usize = 512 << 20;
 
-/// How often the waiting interpreter thread looks for a signal (Ctrl-C).
+/// How often the waiting interpreter thread looks for a signal (Ctrl-C); the
+/// result itself is taken the moment it is sent.
 const POLL: Duration = Duration::from_millis(20);
 
 /// A flag the work reads to stop early: set when Python is interrupted.
@@ -41,26 +43,37 @@ pub(crate) fn on_worker<T: Send + 'static>(
 ) -> PyResult<T> {
     let stop = StopFlag::default();
     let flag = stop.clone();
+    let (sender, mut receiver) = mpsc::channel();
     let handle = std::thread::Builder::new()
         .name("ebt".into())
         .stack_size(STACK)
-        .spawn(move || work(flag))
+        .spawn(move || {
+            // The waiting thread may have gone (a signal): nobody to tell, then.
+            let _ = sender.send(work(flag));
+        })
         .map_err(|e| EbtError::new_err(format!("cannot start a thread: {e}")))?;
     let mut interrupted = None;
-    while !handle.is_finished() {
-        py.detach(|| std::thread::sleep(POLL));
+    let value = loop {
+        // The receiver goes into the GIL-free closure and back: it is not `Sync`.
+        let (got, back) = py.detach(move || (receiver.recv_timeout(POLL), receiver));
+        receiver = back;
+        match got {
+            Ok(value) => break Some(value),
+            Err(RecvTimeoutError::Disconnected) => break None,
+            Err(RecvTimeoutError::Timeout) => {}
+        }
         if interrupted.is_none()
             && let Err(e) = py.check_signals()
         {
             stop.set();
             interrupted = Some(e);
         }
-    }
+    };
     let joined = py.detach(|| handle.join());
-    match (interrupted, joined) {
-        (Some(e), _) => Err(e),
-        (None, Ok(value)) => Ok(value),
-        (None, Err(_)) => Err(EbtError::new_err(
+    match (interrupted, value, joined) {
+        (Some(e), _, _) => Err(e),
+        (None, Some(value), Ok(())) => Ok(value),
+        _ => Err(EbtError::new_err(
             "ebt stopped unexpectedly (a defect: please report it)",
         )),
     }
