@@ -91,7 +91,11 @@ fn the_python_package_is_over_the_library() {
 
 #[test]
 fn no_source_file_is_over_600_lines() {
-    let mut stack = vec![root().join("crates"), root().join("src"), root().join("python/src")];
+    let mut stack = vec![
+        root().join("crates"),
+        root().join("src"),
+        root().join("python/src"),
+    ];
     while let Some(d) = stack.pop() {
         for e in std::fs::read_dir(&d).unwrap() {
             let p = e.unwrap().path();
