@@ -58,6 +58,7 @@ pub(crate) fn run<'py>(
         world,
         skill: root,
         sets: set,
+        warn_bare_numbers: false,
         seed,
         runtime: kind,
         max_time,

@@ -135,8 +135,8 @@ pub(crate) fn sweep<'py>(
                 .ok_or_else(|| PyValueError::new_err("jobs= is a number of threads, at least 1"))?,
         ),
     };
-    let (axes, warnings) =
-        ebt_api::axes(&vary, &bins, &world, &set, max_file_bytes).map_err(|e| from_api(py, e))?;
+    let (axes, warnings) = ebt_api::axes(&vary, &bins, &world, &set, max_file_bytes, false)
+        .map_err(|e| from_api(py, e))?;
     let request = ebt_api::SweepRequest {
         file: skill,
         world,

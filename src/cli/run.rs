@@ -59,6 +59,7 @@ pub(crate) fn run(a: &RunArgs, limit: u64) -> Outcome {
         world: a.world.clone(),
         skill: a.skill.clone(),
         sets: a.sets.clone(),
+        warn_bare_numbers: true,
         seed: a.seed,
         runtime: a.runtime,
         max_time: a.max_time,

@@ -164,7 +164,7 @@ fn slurm_shard(
 }
 
 pub(crate) fn run(a: &SweepArgs, limit: u64) -> Outcome {
-    let (axes, warnings) = ebt_api::axes(&a.vary, &a.bins, &a.world, &a.sets, limit)?;
+    let (axes, warnings) = ebt_api::axes(&a.vary, &a.bins, &a.world, &a.sets, limit, true)?;
     super::output::print_diagnostics(&warnings.sources, &warnings.diags);
     let shard = shard(a)?;
     let bar = Bar(std::sync::OnceLock::new());

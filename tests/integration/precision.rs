@@ -50,6 +50,7 @@ fn traced(trace: &Path) -> Vec<Vec<f64>> {
         world: root().join("worlds/piston.yaml"),
         skill: None,
         sets: vec!["misalignment=0.5mm".into()],
+        warn_bare_numbers: true,
         seed: 1,
         runtime: ebt_sim::RuntimeKind::Rapier,
         max_time: Some(1.5),

@@ -86,7 +86,7 @@ pub fn enumerate(request: &EnumerateRequest) -> Result<Enumeration, Error> {
     let limit = request.max_file_bytes;
     let (mut checked, root) = checked_root(&request.file, &request.skill, limit)?;
     let world = match &request.world {
-        Some(w) => Some(load_world(w, &[], 0, limit, &mut checked)?),
+        Some(w) => Some(load_world(w, &[], 0, limit, false, &mut checked)?),
         None => None,
     };
     if let Some(w) = &world

@@ -43,12 +43,16 @@ pub(crate) fn checked_root(
     }
 }
 
-/// Loads a world file into the checked file's sources, so that its diagnostics render too.
+/// Loads a world file into the checked file's sources, so that its diagnostics render
+/// too; `warn_bare` adds the warnings of bare `--set` numbers ([`RunRequest`]'s).
+///
+/// [`RunRequest`]: crate::RunRequest
 pub(crate) fn load_world(
     path: &Path,
     sets: &[String],
     seed: u64,
     limit: u64,
+    warn_bare: bool,
     checked: &mut Checked,
 ) -> Result<ebt_world::World, Error> {
     let world = ebt_world::load(path, sets, seed, limit, &mut checked.sources).map_err(|d| {
@@ -64,11 +68,13 @@ pub(crate) fn load_world(
         checked.diags = d;
         Error::diagnosed(checked, Some(summary))
     })?;
-    let file = ebt_lang::FileId(checked.sources.len() as u32 - 1);
-    let text = checked.sources.get(file).text.clone();
-    checked
-        .diags
-        .extend(ebt_world::bare_number_warnings(&text, sets));
+    if warn_bare {
+        let file = ebt_lang::FileId(checked.sources.len() as u32 - 1);
+        let text = checked.sources.get(file).text.clone();
+        checked
+            .diags
+            .extend(ebt_world::bare_number_warnings(&text, sets));
+    }
     Ok(world)
 }
 

@@ -19,6 +19,10 @@ pub struct RunRequest {
     pub skill: Option<String>,
     /// World overrides, `KEY=VALUE` as `--set` takes them.
     pub sets: Vec<String>,
+    /// Warn of a bare number in `sets` for a key the world writes in another unit
+    /// (a person typed `misalignment=2` and may have meant mm). A program that
+    /// passes SI on purpose (the Python bindings) turns it off.
+    pub warn_bare_numbers: bool,
     /// Seed of the world's random values.
     pub seed: u64,
     /// What moves the end effector.
@@ -103,6 +107,7 @@ pub fn run_observed(
         &request.sets,
         request.seed,
         limit,
+        request.warn_bare_numbers,
         &mut checked,
     )?;
     let runtime = runtime(request.runtime, &world, &mut checked)?;

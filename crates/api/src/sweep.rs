@@ -118,6 +118,7 @@ pub fn sweep(request: &SweepRequest, progress: &dyn SweepProgress) -> Result<Swe
         &request.sets,
         request.seed,
         limit,
+        false,
         &mut checked,
     )?;
     // A world no runtime can build is refused at its line, not by every trial.

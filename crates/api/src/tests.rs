@@ -78,6 +78,7 @@ fn a_plot_that_is_not_svg_is_refused_before_the_run() {
             world: repo("worlds/piston.yaml"),
             skill: None,
             sets: Vec::new(),
+            warn_bare_numbers: true,
             seed: 0,
             runtime: ebt_sim::RuntimeKind::Free,
             max_time: Some(0.1),

@@ -189,19 +189,24 @@ fn bare_warning(r: &Range) -> Option<ebt_lang::Diagnostic> {
 /// The sweep's axes, in `--vary` order. One `--vary` takes a plain `--bins EDGES`
 /// (or `--bins KEY=EDGES`); several take one `--bins KEY=EDGES` per key. Each
 /// number is checked against the world's `world` key. With the axes come the
-/// warnings of bare numbers, the `--set`s' first.
+/// warnings of bare numbers, the `--set`s' first, if `warn_bare` (a person typed
+/// them; see [`RunRequest::warn_bare_numbers`](crate::RunRequest)).
 pub fn axes(
     vary: &[String],
     bins: &[String],
     world: &Path,
     sets: &[String],
     limit: u64,
+    warn_bare: bool,
 ) -> Result<(Vec<Axis>, Diagnostics), Error> {
     let ranges = vary
         .iter()
         .map(|v| range(v, world, limit))
         .collect::<Result<Vec<_>, _>>()?;
     let axes = checked_axes(&ranges, bins)?;
+    if !warn_bare {
+        return Ok((axes, Diagnostics::default()));
+    }
     let mut warnings = set_warnings(world, sets, limit);
     warnings
         .diags
