@@ -13,13 +13,14 @@ and ``set={"misalignment": "1.5mm"}`` say the same thing.
 from ._native import Diagnostic, EbtError, InputError, __version__
 from ._check import check
 from ._run import RunResult, Trace, run
-from ._static import enumerate, tree
+from ._static import Enumeration, enumerate, tree
 from ._sweep import Bin, SweepResult, TrialRecord, sweep
 
 __all__ = [
     "Bin",
     "Diagnostic",
     "EbtError",
+    "Enumeration",
     "InputError",
     "RunResult",
     "SweepResult",

@@ -2,21 +2,18 @@
 
 from __future__ import annotations
 
-import os
-
 from . import _native
 from ._args import PathLike, maybe_path, path
 from ._native import Diagnostic
 
 
 def _is_path(skill: PathLike) -> bool:
-    """A PathLike is a path; text is a path when it is one line that names a file
-    or ends in ``.skill``, and skill source otherwise."""
+    """A PathLike is a path; text is skill source when it has a line break or a
+    brace (every skill has one), and a path otherwise, so that a mistyped path
+    is said to be missing rather than parsed as a skill."""
     if not isinstance(skill, str):
         return True
-    if "\n" in skill:
-        return False
-    return os.path.isfile(skill) or skill.endswith(".skill")
+    return "\n" not in skill and "{" not in skill
 
 
 def check(
@@ -28,7 +25,8 @@ def check(
 ) -> list[Diagnostic]:
     """Checks a skill (``ebt check``) and grounds it in ``world`` if given.
 
-    ``skill`` is a path, or the text of a skill (then ``name`` is the file name
+    ``skill`` is a path, or the text of a skill (text with a line break or a
+    ``{``; then ``name`` is the file name
     diagnostics show, ``<source>`` by default, and ``use`` reads files relative
     to the current folder). ``root`` is ``--skill``: the root skill, when the
     file has several candidates.

@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from . import _native
-from ._args import PathLike, Value, maybe_path, path, sets
+from ._args import PathLike, Value, maybe_path, path, seed as checked_seed, sets
 from ._native import Diagnostic
 
 if TYPE_CHECKING:
@@ -180,7 +180,7 @@ def run(
         path(skill),
         path(world),
         set=sets(set),
-        seed=seed,
+        seed=checked_seed(seed),
         runtime=runtime,
         max_time=max_time,
         root=root,

@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING, Any, Callable, Mapping, Sequence, Union
 import numpy as np
 
 from . import _native
-from ._args import PathLike, Value, maybe_path, path, sets, value_text
+from ._args import PathLike, Value, maybe_path, path, seed as checked_seed, sets, value_text
 from ._native import Diagnostic
 
 if TYPE_CHECKING:
@@ -148,22 +148,22 @@ def _bins(bins: Mapping[str, Edges] | Edges | None) -> list[str]:
     return [_edges(bins)]
 
 
-def _progress(progress: Callable[[int, int], Any] | str | None) -> Callable[[int, int], Any] | None:
-    """``progress="tqdm"`` as a tqdm bar; a callable as it is."""
-    if progress != "tqdm":
-        return progress  # type: ignore[return-value]
-    from tqdm.auto import tqdm
+class _Bar:
+    """``progress="tqdm"``: a tqdm bar told each trial, redrawn at tqdm's own pace."""
 
-    bar = tqdm(unit="trial")
+    def __init__(self) -> None:
+        from tqdm.auto import tqdm
 
-    def tick(done: int, total: int) -> None:
-        bar.total = total
-        bar.n = done
-        bar.refresh()
-        if done >= total:
-            bar.close()
+        self.bar = tqdm(unit="trial")
 
-    return tick
+    def __call__(self, done: int, total: int) -> None:
+        if self.bar.total != total:
+            self.bar.total = total
+            self.bar.refresh()
+        self.bar.update(done - self.bar.n)
+
+    def close(self) -> None:
+        self.bar.close()
 
 
 def sweep(
@@ -194,21 +194,29 @@ def sweep(
     as ``ebt sweep`` does unless ``--no-early-end``. The input's warnings are in
     the result's ``warnings``.
     """
-    out = _native.sweep(
-        path(skill),
-        path(world),
-        vary=_vary(vary),
-        bins=_bins(bins),
-        trials=trials,
-        seed=seed,
-        jobs=jobs,
-        set=sets(set),
-        runtime=runtime,
-        max_time=max_time,
-        root=root,
-        early_end=early_end,
-        progress=_progress(progress),
-    )
+    bar = _Bar() if progress == "tqdm" else None
+    tell = bar if bar is not None else progress
+    if isinstance(tell, str):
+        raise ValueError(f"progress={tell!r}: give a callable(done, total) or \"tqdm\"")
+    try:
+        out = _native.sweep(
+            path(skill),
+            path(world),
+            vary=_vary(vary),
+            bins=_bins(bins),
+            trials=trials,
+            seed=checked_seed(seed),
+            jobs=jobs,
+            set=sets(set),
+            runtime=runtime,
+            max_time=max_time,
+            root=root,
+            early_end=early_end,
+            progress=tell,
+        )
+    finally:
+        if bar is not None:
+            bar.close()
     keys = list(out["keys"])
     t = out["trials"]
     n = t["count"]

@@ -41,11 +41,18 @@ pub(crate) fn run<'py>(
     max_time: Option<f64>,
     root: Option<String>,
     trace: Option<PathBuf>,
-    precision: Option<u8>,
+    precision: Option<u32>,
     plot: Option<PathBuf>,
     max_file_bytes: u64,
 ) -> PyResult<Bound<'py, PyDict>> {
     let kind = self::runtime(runtime)?;
+    if let Some(p) = precision
+        && p > 17
+    {
+        return Err(PyValueError::new_err(format!(
+            "precision={p}: a trace keeps 0 to 17 decimals (None: every bit)"
+        )));
+    }
     if let Some(t) = max_time
         && !(t.is_finite() && t >= 0.0)
     {
@@ -63,7 +70,8 @@ pub(crate) fn run<'py>(
         runtime: kind,
         max_time,
         trace,
-        precision,
+        // At most 17: checked above.
+        precision: precision.and_then(|p| u8::try_from(p).ok()),
         plot,
         max_file_bytes,
     };

@@ -47,7 +47,9 @@ struct Listener {
     rows: Mutex<Vec<TrialRow>>,
     progress: Option<Py<PyAny>>,
     total: AtomicU64,
-    done: AtomicU64,
+    /// Trials done: the callback is told under this lock, so that it hears the
+    /// counts in order though trials finish on several threads.
+    done: Mutex<u64>,
     /// The callback's exception, if it raised: the sweep stops and raises it.
     failed: Mutex<Option<PyErr>>,
 }
@@ -70,12 +72,15 @@ impl Listener {
 impl ebt_api::SweepProgress for Listener {
     fn start(&self, total: u64) {
         self.total.store(total, Ordering::Relaxed);
-        self.tell(0);
+        let done = self.done.lock().unwrap_or_else(PoisonError::into_inner);
+        self.tell(*done);
     }
 
     fn advance(&self, trials: u64) {
-        let done = self.done.fetch_add(trials, Ordering::Relaxed) + trials;
-        self.tell(done);
+        // Held while the callback runs (it takes the GIL, never this lock's holder's).
+        let mut done = self.done.lock().unwrap_or_else(PoisonError::into_inner);
+        *done += trials;
+        self.tell(*done);
     }
 
     fn trial(&self, trial: &Trial<'_>) {
@@ -161,7 +166,7 @@ pub(crate) fn sweep<'py>(
             rows: Mutex::new(Vec::new()),
             progress,
             total: AtomicU64::new(0),
-            done: AtomicU64::new(0),
+            done: Mutex::new(0),
             failed: Mutex::new(None),
         };
         (ebt_api::sweep(&request, &listener), listener)

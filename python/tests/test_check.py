@@ -90,3 +90,10 @@ def test_deep_nesting_is_a_diagnostic_not_a_crash():
 def test_path_or_source_needs_one():
     with pytest.raises(TypeError):
         ebt._native.check()
+
+
+def test_a_mistyped_path_is_a_missing_file_not_skill_text():
+    with pytest.raises(ebt.InputError) as e:
+        ebt.check("skills/typo")
+    d = e.value.diagnostics[0]
+    assert d.code == "ebt::unreadable" and "skills/typo" in d.message

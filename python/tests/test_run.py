@@ -129,3 +129,21 @@ def test_force_norm_is_what_the_tree_sensed(tmp_path, cli, runtime):
     with open(tmp_path / "t.csv") as f:
         written = [float(row["force_norm"]) for row in csv.DictReader(f)]
     assert written == list(r.trace.force_norm)
+
+
+def test_python_numbers_are_si_without_a_warning_and_numpy_scalars_work():
+    r = ebt.run(*PISTON, set={"misalignment": 0.0015}, seed=2, max_time=1)
+    assert r.warnings == []
+    s = ebt.run(*PISTON, set={"misalignment": np.float32(0.0015)}, seed=np.int64(2), max_time=1)
+    assert s.trace.t.shape == r.trace.t.shape
+    with pytest.raises(TypeError):
+        ebt.run(*PISTON, set={"misalignment": True})
+
+
+def test_out_of_range_arguments_are_value_errors():
+    with pytest.raises(ValueError, match="seed"):
+        ebt.run(*PISTON, seed=-1)
+    with pytest.raises(ValueError, match="precision"):
+        ebt.run(*PISTON, precision=18, trace="/tmp/never.csv", max_time=1)
+    with pytest.raises(ValueError, match="max_time"):
+        ebt.run(*PISTON, max_time=float("nan"))

@@ -13,15 +13,16 @@ import ebt
 def test_enumerate_is_the_cli_document(cli_json, skill):
     code, doc = cli_json("enumerate", skill, "--explain")
     got = ebt.enumerate(skill, explain=True)
-    warnings = got.pop("warnings")
-    assert json.loads(json.dumps(got)) == doc
-    assert all(isinstance(w, ebt.Diagnostic) for w in warnings)
+    assert json.loads(json.dumps(got.document)) == doc
+    assert got.count == doc["count"] and len(got.combinations) == len(doc["combinations"])
+    assert all(isinstance(w, ebt.Diagnostic) for w in got.warnings)
 
 
 def test_enumerate_counts(cli_json):
     _, doc = cli_json("enumerate", "skills/insert_c.skill", "--count")
     got = ebt.enumerate("skills/insert_c.skill", count=True)
-    assert got["count"] == doc["count"] and got["combinations"] == []
+    assert got.count == doc["count"] and got.combinations == []
+    assert got.safety == doc["safety"]
 
 
 @pytest.mark.parametrize("format", ["ascii", "dot", "btcpp"])

@@ -140,3 +140,13 @@ def test_the_gil_is_released_while_the_trials_run():
     during = [x for x in ticks if started <= x <= started + took]
     # A thread that holds the GIL would starve the counter; released, it ticks every 10 ms.
     assert len(during) >= 0.5 * took / 0.01, (len(during), took)
+
+
+def test_python_numbers_vary_without_a_warning_and_tqdm_draws():
+    pytest.importorskip("tqdm", reason="tqdm is optional: .ci/run installs it")
+    s = ebt.sweep("skills/insert_b.skill", "worlds/piston.yaml", vary={"misalignment": (0, 0.003)},
+                  bins=[0, 0.001, 0.003], trials=1, seed=7, max_time=2, progress="tqdm")  # fmt: skip
+    assert s.warnings == []
+    assert [b.trials for b in s.bins] == [1, 1]
+    with pytest.raises(ValueError, match="progress"):
+        ebt.sweep("skills/insert_b.skill", "worlds/piston.yaml", progress="bar", **SMALL)
