@@ -444,3 +444,39 @@ fn scale_out_lists_each_check_with_the_error_it_gives() {
         assert!(said.contains(&want), "{tag}: want\n{want}\nin\n{said}");
     }
 }
+
+#[test]
+fn the_paths_the_files_were_given_by_do_not_make_another_sweep() {
+    // Same contents by other paths: relative from the repository, `./`-prefixed,
+    // absolute from another working directory (a cluster task's).
+    let dir = tempdir();
+    let rel = |skill: &str, world: &str, shard: &str, out: &Path| {
+        let mut args = base();
+        args[1] = skill.into();
+        args[3] = world.into();
+        args.extend(["--shard", shard, "-o", out.to_str().unwrap()].map(String::from));
+        args
+    };
+    let a = dir.join("a.json");
+    let r = run(
+        &root(),
+        &rel("skills/insert.skill", "worlds/block.yaml", "0/2", &a),
+    );
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let b = dir.join("b.json");
+    let r = run(
+        &root(),
+        &rel("./skills/insert.skill", "./worlds/block.yaml", "1/2", &b),
+    );
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    part(&dir, "c.json", "1/2", &[]);
+    for other in ["b.json", "c.json"] {
+        let r = merge(&dir, &["a.json", other]);
+        assert_eq!(r.code, 0, "a.json and {other}: {}", r.stderr);
+    }
+    // A checkpoint resumes by another path to the same files.
+    let mut args = base();
+    args.extend(["--shard", "0/2", "--resume", a.to_str().unwrap()].map(String::from));
+    let r = run(&dir, &args);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+}

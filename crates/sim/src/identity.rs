@@ -1,6 +1,8 @@
 //! A sweep's identity: everything that can change an outcome. Two partial results
 //! merge, and a checkpoint resumes, only if every field is alike; the first that
-//! differs is named with both values.
+//! differs is named with both values. The files count by their contents alone:
+//! the paths they were given by (relative, absolute, from another working
+//! directory) are not compared.
 
 use crate::sweep_result::{ShardInfo, SweepResult};
 
@@ -35,13 +37,11 @@ fn described(r: &SweepResult) -> Option<Vec<(&'static str, String)>> {
     Some(vec![
         ("ebt", id.ebt.clone()),
         ("a shard count of", s.count.to_string()),
-        ("skill file", quoted(&r.file)),
         ("root skill", quoted(&id.skill)),
         (
             "skill files (the entry file and every file it uses) of content hash",
             s.file_hash.clone(),
         ),
-        ("world file", quoted(&r.world)),
         ("a world file of content hash", s.world_hash.clone()),
         ("--set", sets),
         ("--vary", r.keys.join(", ")),
