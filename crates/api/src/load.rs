@@ -181,3 +181,14 @@ pub(crate) fn scene_diagnostic(
     }
     d
 }
+
+/// Refuses a time limit the run loop could never reach (NaN, infinity: a trial
+/// would run until its tree ends) or has passed before it starts (negative).
+pub(crate) fn refuse_max_time(max_time: Option<f64>) -> Result<(), Error> {
+    match max_time {
+        Some(t) if !t.is_finite() || t < 0.0 => Err(Error::refused(format!(
+            "max_time {t}: a time limit is a finite number of seconds, 0 or more"
+        ))),
+        _ => Ok(()),
+    }
+}

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use ebt_sim::RuntimeKind;
 
 use crate::error::{Diagnostics, Error};
-use crate::load::{build_exec, checked_root, load_world, runtime};
+use crate::load::{build_exec, checked_root, load_world, refuse_max_time, runtime};
 use crate::trace::Outputs;
 
 /// What to run.
@@ -91,15 +91,8 @@ pub fn run_observed(
     request: &RunRequest,
     observer: &mut dyn RunObserver,
 ) -> Result<RunReport, Error> {
-    // Refused before the run: a plot is SVG, whatever else the file name says.
-    if let Some(path) = &request.plot
-        && path.extension().and_then(|e| e.to_str()) != Some("svg")
-    {
-        return Err(Error::refused(format!(
-            "--plot {}: a plot is written as `.svg`",
-            path.display()
-        )));
-    }
+    refuse_outputs(request)?;
+    refuse_max_time(request.max_time)?;
     let limit = request.max_file_bytes;
     let (mut checked, root) = checked_root(&request.file, &request.skill, limit)?;
     let world = load_world(
@@ -115,6 +108,32 @@ pub fn run_observed(
     observer.warnings(&warnings);
     let report = simulate(request, &mut exec, &world, runtime, observer)?;
     Ok(RunReport { report, warnings })
+}
+
+/// Refuses, before the run, outputs it could not write as asked: a plot is SVG,
+/// whatever else the file name says; `precision` is a text trace's.
+fn refuse_outputs(request: &RunRequest) -> Result<(), Error> {
+    if let Some(path) = &request.plot
+        && path.extension().and_then(|e| e.to_str()) != Some("svg")
+    {
+        return Err(Error::refused(format!(
+            "--plot {}: a plot is written as `.svg`",
+            path.display()
+        )));
+    }
+    let text_trace = request
+        .trace
+        .as_deref()
+        .and_then(ebt_report::TraceFormat::from_path)
+        .is_some();
+    if let Some(n) = request.precision
+        && !text_trace
+    {
+        return Err(Error::refused(format!(
+            "--precision {n} sets the decimals of a `.csv` or `.jsonl` --trace, and this run writes none"
+        )));
+    }
+    Ok(())
 }
 
 /// Runs the built tree in its runtime, with the request's outputs.
