@@ -29,7 +29,7 @@ use error::{Error, Outcome, exit_code};
 #[derive(Parser, Debug)]
 #[command(
     name = "ebt",
-    version,
+    version = ebt_api::VERSION,
     about = "Extended Behavior Trees driving an impedance motion generator",
     after_help = "Exit codes: 0 success (warnings allowed); 1 the task ran and did not succeed \
                   (`run`), or `fmt --check` found files to change; 2 invalid input or usage \

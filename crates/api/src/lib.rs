@@ -49,3 +49,8 @@ pub use run::{RunObserver, RunReport, RunRequest, run, run_observed};
 pub use sweep::{SweepProgress, SweepReport, SweepRequest, sweep};
 pub use tree::{TreeFormat, TreeRequest, tree};
 pub use vary::axes;
+
+/// This build: the package version and the git commit it was built from
+/// (`0.1.0 (abc123def456)`, `-dirty` if the work tree differed), or the version
+/// alone when built without git. A sweep's identity records it.
+pub const VERSION: &str = env!("EBT_BUILD");

@@ -110,6 +110,7 @@ pub fn sweep(request: &SweepRequest, progress: &dyn SweepProgress) -> Result<Swe
     let axes = &request.axes;
     let cells = ebt_sim::cell_count(axes);
     refuse_selection(request, cells)?;
+    crate::load::refuse_max_time(request.max_time)?;
     let limit = request.max_file_bytes;
     let (mut checked, root) = checked_root(&request.file, &request.skill, limit)?;
     // Load once to report a broken world with positions; trials re-parse the same text.
@@ -160,7 +161,9 @@ pub fn sweep(request: &SweepRequest, progress: &dyn SweepProgress) -> Result<Swe
     }
     let out = request.out.as_ref().or(request.resume.as_ref());
     let started = std::time::Instant::now();
-    let done = results.run_trials(&plan, jobs, resume, out, progress)?;
+    let done = results
+        .run_trials(&plan, jobs, resume, out, progress)
+        .map_err(|why| trial_refusal(why, &world, axes, &mut checked))?;
     let wall_seconds = started.elapsed().as_secs_f64();
     let result = results.result(&done);
     if let Some(path) = out {
@@ -178,6 +181,29 @@ pub fn sweep(request: &SweepRequest, progress: &dyn SweepProgress) -> Result<Swe
         units,
         written: out.cloned(),
     })
+}
+
+/// Why a trial could not run, at its place: a drawn value the world refuses (in a
+/// bin after the first, which the template checked) framed in the world file as
+/// `--vary`'s, a scene the runtime cannot build at its object's line.
+fn trial_refusal(
+    why: ebt_sim::SweepError,
+    world: &ebt_world::World,
+    axes: &[Axis],
+    checked: &mut ebt_lang::Checked,
+) -> Error {
+    let d = match why {
+        ebt_sim::SweepError::Stopped => return Error::Stopped,
+        ebt_sim::SweepError::Threads(e) => {
+            return Error::refused(format!("the sweep's threads could not start: {e}"));
+        }
+        ebt_sim::SweepError::World(d) => d,
+        ebt_sim::SweepError::Scene(e) => crate::load::scene_diagnostic(world, &e),
+    };
+    checked.diags.retain(ebt_lang::Diagnostic::is_error);
+    checked.diags.push(d);
+    name_vary(&mut checked.diags, axes);
+    Error::diagnosed(checked, Some("a trial could not run".into()))
 }
 
 /// Refuses a selection of trials that runs none: no trials, a bin that does not
@@ -208,14 +234,25 @@ fn refuse_selection(request: &SweepRequest, cells: usize) -> Result<(), Error> {
 /// The varied keys are applied as `--set`s; their refusals say they are `--vary`'s.
 fn name_vary(diags: &mut [ebt_lang::Diagnostic], axes: &[Axis]) {
     for axis in axes {
-        let as_set = format!("cannot apply `--set {}={}`", axis.key, axis.edges[0]);
-        for x in diags
-            .iter_mut()
-            .filter(|x| x.code == ebt_lang::Code::BadSet)
-        {
-            x.message = x
-                .message
-                .replacen(&as_set, &format!("--vary {}", axis.key), 1);
+        let as_set = format!("cannot apply `--set {}=", axis.key);
+        // Any code: the world names the `--set` it could not apply in the message.
+        for x in diags.iter_mut() {
+            let Some(at) = x.message.find(&as_set) else {
+                continue;
+            };
+            let rest = &x.message[at + as_set.len()..];
+            let Some(end) = rest.find('`') else {
+                continue;
+            };
+            // The first edge is the template's; a later bin's drawn value is named.
+            let value = &rest[..end];
+            let named = if value == axis.edges[0].to_string() {
+                format!("--vary {}", axis.key)
+            } else {
+                format!("--vary {} drew {value}", axis.key)
+            };
+            let whole = at..at + as_set.len() + end + 1;
+            x.message.replace_range(whole, &named);
         }
     }
 }
@@ -246,7 +283,7 @@ impl<'a> Results<'a> {
             file_hash: ebt_sim::content_hash(skills),
             world_hash: ebt_sim::content_hash([world_text]),
             identity: SweepIdentity {
-                ebt: env!("CARGO_PKG_VERSION").to_owned(),
+                ebt: crate::VERSION.to_owned(),
                 skill,
                 sets: r.sets.clone(),
                 bins: r.axes.iter().map(|a| a.edges.clone()).collect(),
@@ -312,7 +349,7 @@ impl<'a> Results<'a> {
         resume: Option<Progress>,
         out: Option<&PathBuf>,
         progress: &dyn SweepProgress,
-    ) -> Result<Progress, Error> {
+    ) -> Result<Progress, ebt_sim::SweepError> {
         let save = |p: &Progress| {
             if let Some(path) = out {
                 let _ = write_atomically(path, &self.result(p));
@@ -323,13 +360,7 @@ impl<'a> Results<'a> {
                 save: &save,
                 every: std::time::Duration::from_secs(1),
             });
-        let done =
-            ebt_sim::sweep(plan, jobs, resume, &Told(progress), checkpoints).map_err(|why| {
-                match why {
-                    ebt_sim::SweepError::Stopped => Error::Stopped,
-                    why => Error::refused(format!("a trial could not run: {why}")),
-                }
-            })?;
+        let done = ebt_sim::sweep(plan, jobs, resume, &Told(progress), checkpoints)?;
         progress.finish();
         Ok(done)
     }
