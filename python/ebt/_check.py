@@ -22,6 +22,7 @@ def check(
     *,
     root: str | None = None,
     name: str | None = None,
+    runtime: str = "rapier",
 ) -> list[Diagnostic]:
     """Checks a skill (``ebt check``) and grounds it in ``world`` if given.
 
@@ -29,12 +30,13 @@ def check(
     ``{``; then ``name`` is the file name
     diagnostics show, ``<source>`` by default, and ``use`` reads files relative
     to the current folder). ``root`` is ``--skill``: the root skill, when the
-    file has several candidates.
+    file has several candidates. ``runtime`` is the runtime whose scene the world
+    must build (``"rapier"``, or ``"free"``), as ``run`` would refuse it.
 
     Returns the warnings. Raises :class:`InputError` when there is an error:
     its message is the rustc-style text ``ebt check`` prints, and its
     ``diagnostics`` say where (file, line, column), what and the fix.
     """
     if isinstance(skill, str) and not _is_path(skill):
-        return _native.check(source=skill, name=name, world=maybe_path(world), skill=root)
-    return _native.check(path(skill), world=maybe_path(world), skill=root)
+        return _native.check(source=skill, name=name, world=maybe_path(world), skill=root, runtime=runtime)
+    return _native.check(path(skill), world=maybe_path(world), skill=root, runtime=runtime)

@@ -33,6 +33,7 @@ def check(
     name: Optional[str] = None,
     world: Optional[str] = None,
     skill: Optional[str] = None,
+    runtime: str = "rapier",
     max_file_bytes: int = ...,
 ) -> list[Diagnostic]: ...
 def run(

@@ -13,7 +13,8 @@ use crate::worker::on_worker;
 /// grounds it in `world` if given. Returns the warnings; raises `InputError`
 /// (rustc-style text, `.diagnostics`) if there is an error.
 #[pyfunction]
-#[pyo3(signature = (path=None, source=None, *, name=None, world=None, skill=None, max_file_bytes=ebt_lang::MAX_FILE_BYTES))]
+#[pyo3(signature = (path=None, source=None, *, name=None, world=None, skill=None, runtime="rapier", max_file_bytes=ebt_lang::MAX_FILE_BYTES))]
+#[allow(clippy::too_many_arguments)] // the keyword arguments of `ebt check`'s flags
 pub(crate) fn check(
     py: Python<'_>,
     path: Option<PathBuf>,
@@ -21,12 +22,14 @@ pub(crate) fn check(
     name: Option<PathBuf>,
     world: Option<PathBuf>,
     skill: Option<String>,
+    runtime: &str,
     max_file_bytes: u64,
 ) -> PyResult<Vec<Diagnostic>> {
     let request = ebt_api::CheckRequest {
         files: path.clone().into_iter().collect(),
         skill,
         world,
+        runtime: crate::run::runtime(runtime)?,
         max_file_bytes,
     };
     let file = match (path, source) {

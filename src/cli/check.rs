@@ -17,6 +17,9 @@ pub(crate) struct CheckArgs {
     /// Also ground every object parameter in this world file.
     #[arg(long, value_name = "WORLD")]
     world: Option<PathBuf>,
+    /// With --world: the runtime whose scene the world must build, as `run --runtime` would.
+    #[arg(long, value_enum, default_value_t = ebt_sim::RuntimeKind::Rapier)]
+    runtime: ebt_sim::RuntimeKind,
     /// How results are printed on stdout: for people, or one JSON document.
     #[arg(long, value_enum, default_value_t = OutputFormat::Human)]
     pub(crate) format: OutputFormat,
@@ -27,6 +30,7 @@ pub(crate) fn run(a: &CheckArgs, limit: u64) -> Outcome {
         files: a.files.clone(),
         skill: a.skill.clone(),
         world: a.world.clone(),
+        runtime: a.runtime,
         max_file_bytes: limit,
     });
     let all_valid = files.iter().all(|f| f.checked.is_valid());

@@ -190,6 +190,27 @@ fn check_world_refuses_a_start_inside_a_body_at_the_held_part() {
         "`peg` starts inside `block`",
         false,
     );
+    // The contact-free runtime has no bodies to start inside: `check --runtime free`
+    // accepts what `run --runtime free` runs.
+    let w = world.as_str();
+    let check = ebt(&[
+        "check",
+        "skills/insert.skill",
+        "--world",
+        w,
+        "--runtime",
+        "free",
+    ]);
+    assert_eq!(check.code, 0, "{}", check.stderr);
+    let run = ebt(&[
+        "run",
+        "skills/insert.skill",
+        "--world",
+        w,
+        "--runtime",
+        "free",
+    ]);
+    assert_ne!(run.code, 2, "{}", run.stderr);
 }
 
 #[test]

@@ -15,6 +15,9 @@ pub struct CheckRequest {
     pub skill: Option<String>,
     /// A world to ground every object parameter in.
     pub world: Option<PathBuf>,
+    /// The runtime whose scene the world must build (what `run --runtime` would
+    /// refuse, refused here at its line).
+    pub runtime: ebt_sim::RuntimeKind,
     /// The largest input file read, in bytes.
     pub max_file_bytes: u64,
 }
@@ -40,26 +43,31 @@ pub fn check(request: &CheckRequest) -> Vec<CheckedFile> {
     request
         .files
         .iter()
-        .map(|file| {
-            let mut checked = ebt_lang::check_path(file, &opts);
-            let refused_world = match &request.world {
-                Some(w) if checked.is_valid() => {
-                    ground(&mut checked, w, request.max_file_bytes).then(|| w.clone())
-                }
-                _ => None,
-            };
-            CheckedFile {
-                name: file.display().to_string(),
-                checked,
-                refused_world,
-            }
-        })
+        .map(|file| grounded(file, ebt_lang::check_path(file, &opts), request))
         .collect()
+}
+
+/// The check of `file`, grounded in the request's world if it is valid.
+pub(crate) fn grounded(
+    file: &std::path::Path,
+    mut checked: Checked,
+    request: &CheckRequest,
+) -> CheckedFile {
+    let refused_world = match &request.world {
+        Some(w) if checked.is_valid() => ground(&mut checked, w, request).then(|| w.clone()),
+        _ => None,
+    };
+    CheckedFile {
+        name: file.display().to_string(),
+        checked,
+        refused_world,
+    }
 }
 
 /// Grounds a valid file's program in the world at `path`, its diagnostics added
 /// to the file's; true when the world itself was refused.
-pub(crate) fn ground(checked: &mut Checked, path: &std::path::Path, limit: u64) -> bool {
+fn ground(checked: &mut Checked, path: &std::path::Path, request: &CheckRequest) -> bool {
+    let limit = request.max_file_bytes;
     match ebt_world::load(path, &[], 0, limit, &mut checked.sources) {
         Ok(world) => {
             // The world decides what the checker could only suspect.
@@ -69,9 +77,9 @@ pub(crate) fn ground(checked: &mut Checked, path: &std::path::Path, limit: u64) 
             checked
                 .diags
                 .extend(ebt_exec::ground_check(&checked.program, &world));
-            // The default runtime's scene, built and never stepped: what `run` refuses
-            // only once it builds it (a start inside a body) is refused here too.
-            match ebt_sim::RuntimeKind::Rapier.build(&world) {
+            // The runtime's scene, built and never stepped: what `run` refuses only
+            // once it builds it (a start inside a body) is refused here too.
+            match request.runtime.build(&world) {
                 Ok(_) => false,
                 Err(why) => {
                     checked.diags.push(scene_diagnostic(&world, &why));

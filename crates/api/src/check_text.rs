@@ -2,7 +2,7 @@
 
 use std::path::Path;
 
-use crate::check::{CheckRequest, CheckedFile, ground};
+use crate::check::{CheckRequest, CheckedFile, grounded};
 
 /// Checks `text` as if it were the file `name` (the files it `use`s are read
 /// relative to `name`'s folder), and grounds it in the request's world as
@@ -12,16 +12,5 @@ pub fn check_text(name: &Path, text: &[u8], request: &CheckRequest) -> CheckedFi
         skill: request.skill.clone(),
         max_file_bytes: request.max_file_bytes,
     };
-    let mut checked = ebt_lang::check_edited(name, text, &opts);
-    let refused_world = match &request.world {
-        Some(w) if checked.is_valid() => {
-            ground(&mut checked, w, request.max_file_bytes).then(|| w.clone())
-        }
-        _ => None,
-    };
-    CheckedFile {
-        name: name.display().to_string(),
-        checked,
-        refused_world,
-    }
+    grounded(name, ebt_lang::check_edited(name, text, &opts), request)
 }

@@ -63,10 +63,11 @@ const REST_SPEED: f64 = 1e-5;
 const REST_SPIN: f64 = 1e-4;
 
 /// The runtimes a run may choose: one name per runtime, for the command line and sweeps.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 #[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 pub enum RuntimeKind {
     /// Contact physics (rapier3d-f64): the MG drives a body that holds the workpiece.
+    #[default]
     Rapier,
     /// The motion generator in free space, without contacts (the world's script acts under both runtimes).
     Free,
