@@ -8,6 +8,7 @@ mod decl;
 mod motion_ctrl;
 pub(crate) mod program;
 mod report;
+mod timeout;
 
 use crate::Code;
 use std::collections::{HashMap, HashSet};
@@ -201,6 +202,7 @@ impl Graph<'_> {
         if clean {
             motion_ctrl::two_motion_ctrls(program, &finished, &reached, diags);
         }
+        timeout::timeouts_never_firing(program, diags);
     }
 
     /// Warns of each skill of the entry file that the root never reaches.
