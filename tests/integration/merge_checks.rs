@@ -352,6 +352,22 @@ fn listed_checks() -> Vec<(String, String)> {
         .collect()
 }
 
+/// Shards 0/2 and 1/2 of the base sweep, the second with a made-up monitor
+/// (never touched, in plain form): merged.
+fn made_up_monitor(dir: &Path) -> Run {
+    part(dir, "a.json", "0/2", &[]);
+    let b = part(dir, "b.json", "1/2", &[]);
+    set_monitors(&b, &|m, column| {
+        let made_up = if column {
+            "0".repeat(4).into()
+        } else {
+            serde_json::json!({"successes": 0, "trials": 0})
+        };
+        m.insert("made_up".into(), made_up);
+    });
+    merge(dir, &["a.json", "b.json"])
+}
+
 /// Sets up the files of one listed check in `dir` and runs it: `p.json` is a
 /// complete shard 0/1 of the base sweep, `a.json`/`b.json` are made per check.
 fn listed_check(dir: &Path, tag: &str) -> Run {
@@ -412,6 +428,7 @@ fn listed_check(dir: &Path, tag: &str) -> Run {
             v["bins"][2]["timeouts"] = 2.into();
             v["bins"][2]["failures"].as_array_mut().unwrap().pop();
         }),
+        "monitors" => return made_up_monitor(dir),
         "repeated" => return merge(dir, &["p.json", "p.json"]),
         "missing" => {
             part(dir, "a.json", "1/3", &[]);
@@ -479,4 +496,69 @@ fn the_paths_the_files_were_given_by_do_not_make_another_sweep() {
     args.extend(["--shard", "0/2", "--resume", a.to_str().unwrap()].map(String::from));
     let r = run(&dir, &args);
     assert_eq!(r.code, 0, "{}", r.stderr);
+}
+
+/// A part's contact monitors: its record's columns and every bin's counts.
+fn set_monitors(p: &Path, edit: &dyn Fn(&mut serde_json::Map<String, Value>, bool)) {
+    let mut v = read(p);
+    edit(
+        v["shard"]["record"]["touched"].as_object_mut().unwrap(),
+        true,
+    );
+    for bin in v["bins"].as_array_mut().unwrap() {
+        edit(bin["contacts"].as_object_mut().unwrap(), false);
+    }
+    write(p, &v);
+}
+
+#[test]
+fn parts_whose_contact_monitors_differ_are_refused_naming_both_sets() {
+    let dir = tempdir();
+    let piston = root().join("worlds/piston.yaml");
+    let skill = root().join("skills/insert_a.skill");
+    let shard = |s: &str, out: &str| {
+        let mut args = base();
+        args[1] = skill.to_str().unwrap().into();
+        args[3] = piston.to_str().unwrap().into();
+        args[7] = "misalignment=0..3mm".into();
+        args[9] = "0,3mm".into();
+        args[13] = "1".into();
+        args.extend(["--shard", s, "-o", out].map(String::from));
+        let r = run(&dir, &args);
+        assert_eq!(r.code, 0, "{}", r.stderr);
+    };
+    shard("0/2", "a.json");
+    shard("1/2", "b.json");
+    assert_eq!(merge(&dir, &["a.json", "b.json"]).code, 0);
+    let b = dir.join("b.json");
+    let good = std::fs::read(&b).unwrap();
+    // `rod_strike` removed from one shard: its touches would be dropped.
+    set_monitors(&b, &|m, _| {
+        m.remove("rod_strike");
+    });
+    refused(
+        &merge(&dir, &["a.json", "b.json"]),
+        "`b.json` records the contact monitors (none), but `a.json` records `rod_strike`",
+    );
+    // A made-up monitor beside it.
+    std::fs::write(&b, &good).unwrap();
+    set_monitors(&b, &|m, column| {
+        let made_up = if column {
+            // Never touched: `0` wherever a trial ran, run by run.
+            let runs = m["rod_strike"].as_array().unwrap().iter();
+            let runs = runs.map(|t| {
+                let t = t.as_str().unwrap();
+                let (n, c) = t.split_at(t.len() - 1);
+                format!("{n}{}", if c == "." { "." } else { "0" })
+            });
+            runs.collect::<Vec<_>>().into()
+        } else {
+            serde_json::json!({"successes": 0, "trials": 0})
+        };
+        m.insert("made_up".into(), made_up);
+    });
+    refused(
+        &merge(&dir, &["a.json", "b.json"]),
+        "`b.json` records the contact monitors `made_up` and `rod_strike`, but `a.json` records `rod_strike`",
+    );
 }

@@ -196,8 +196,8 @@ fn shard_auto_follows_a_slurm_array_with_a_step_and_a_first_id() {
     }
 }
 
-#[test]
-fn a_billion_trials_start_at_once_in_flat_memory() {
+/// Peak memory (kB) of a billion-trial sweep with `extra` flags, 4 s after its start.
+fn peak_kb_of_a_billion_trials(extra: &[&str]) -> u64 {
     let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_ebt"))
         .args([
             "sweep",
@@ -217,6 +217,7 @@ fn a_billion_trials_start_at_once_in_flat_memory() {
             "--jobs",
             "2",
         ])
+        .args(extra)
         .current_dir(root())
         .stdout(std::process::Stdio::null())
         .stderr(std::process::Stdio::null())
@@ -226,12 +227,31 @@ fn a_billion_trials_start_at_once_in_flat_memory() {
     let status = std::fs::read_to_string(format!("/proc/{}/status", child.id())).unwrap();
     child.kill().unwrap();
     child.wait().unwrap();
-    let peak_kb: u64 = status
+    status
         .lines()
         .find_map(|l| l.strip_prefix("VmHWM:"))
         .and_then(|v| v.split_whitespace().next()?.parse().ok())
-        .expect("VmHWM in /proc/PID/status");
+        .expect("VmHWM in /proc/PID/status")
+}
+
+#[test]
+fn a_billion_trials_start_at_once_in_flat_memory() {
+    let peak_kb = peak_kb_of_a_billion_trials(&[]);
     assert!(peak_kb < 100 * 1024, "peak memory {peak_kb} kB after 4 s");
+    // A shard records each trial's outcome and writes its checkpoint every second:
+    // neither may grow with the trials it has not run.
+    let dir = tempdir();
+    let ck = dir.join("part.json");
+    let shard = ["--shard", "0/2", "-o", ck.to_str().unwrap()];
+    let peak_kb = peak_kb_of_a_billion_trials(&shard);
+    assert!(
+        peak_kb < 100 * 1024,
+        "a shard's peak memory {peak_kb} kB after 4 s"
+    );
+    let size = std::fs::metadata(&ck)
+        .expect("a checkpoint after 4 s")
+        .len();
+    assert!(size < 1 << 20, "a checkpoint of {size} bytes after 4 s");
 }
 
 #[test]

@@ -35,6 +35,15 @@ impl Done {
         self.ranges.is_empty()
     }
 
+    /// Marks trials `from..to` done, after every trial done so far.
+    pub(crate) fn push(&mut self, from: u64, to: u64) {
+        match self.ranges.last_mut() {
+            _ if from >= to => {}
+            Some(last) if last[1] == from => last[1] = to,
+            _ => self.ranges.push([from, to]),
+        }
+    }
+
     /// Marks trial `j` done.
     pub fn insert(&mut self, j: u64) {
         let i = self.ranges.partition_point(|r| r[1] < j);

@@ -13,6 +13,7 @@ mod done;
 mod identity;
 mod merge;
 mod record;
+mod runs;
 mod reports;
 mod resume;
 mod run;

@@ -62,6 +62,17 @@ pub enum MergeError {
         /// Trials it should have.
         of: u64,
     },
+    /// A part records other contact monitors than the first part with a trial.
+    Monitors {
+        /// The part.
+        part: String,
+        /// Its monitors.
+        these: Vec<String>,
+        /// The part it is compared with.
+        first: String,
+        /// That part's monitors.
+        those: Vec<String>,
+    },
     /// Shards are missing.
     Missing {
         /// The first of their indices.
@@ -71,6 +82,14 @@ pub enum MergeError {
         /// Of how many.
         count: u64,
     },
+}
+
+/// Monitors as a message names them: `` `a` and `b` ``, or `(none)`.
+fn monitors(names: &[String]) -> String {
+    if names.is_empty() {
+        return "(none)".into();
+    }
+    listed(&names.iter().map(|n| format!("`{n}`")).collect::<Vec<_>>())
 }
 
 /// `a`, `a and b`, `a, b and c`.
@@ -113,6 +132,17 @@ impl fmt::Display for MergeError {
                 f,
                 "`{part}` is an interrupted shard ({done} of {of} trials): finish it with `ebt sweep ... --resume {part}`"
             ),
+            MergeError::Monitors {
+                part,
+                these,
+                first,
+                those,
+            } => write!(
+                f,
+                "`{part}` records the contact monitors {}, but `{first}` records {}",
+                monitors(these),
+                monitors(those)
+            ),
             MergeError::Missing {
                 indices,
                 more,
@@ -142,8 +172,10 @@ pub fn merge(parts: &[(String, SweepResult)]) -> Result<SweepResult, MergeError>
         .map(|c| CellResult::empty(c.bounds.clone()))
         .collect();
     let mut count = 0;
+    let mut with_trials: Option<(&String, Vec<String>)> = None;
     for (name, r) in parts {
         let shard = checked(name, r, (first_name, first))?;
+        same_monitors(name, r, &mut with_trials)?;
         count = shard.count;
         if let Some(prev) = seen.insert(shard.index, name) {
             return Err(MergeError::Repeated {
@@ -198,14 +230,44 @@ fn checked(
     let v = verify(r).map_err(untrusted)?;
     check_done(r, &v).map_err(untrusted)?;
     let done = v.record.done().len();
-    if done != v.record.len() as u64 {
+    if done != v.record.len() {
         return Err(MergeError::Incomplete {
             part: part(),
             done,
-            of: v.record.len() as u64,
+            of: v.record.len(),
         });
     }
     Ok(v.shard)
+}
+
+/// Refuses a part whose contact monitors are not those of the first part with
+/// a trial (a shard without trials records none): a monitor dropped from one
+/// part would silently lose its touches, a made-up one would be counted.
+fn same_monitors<'a>(
+    name: &'a String,
+    r: &SweepResult,
+    first: &mut Option<(&'a String, Vec<String>)>,
+) -> Result<(), MergeError> {
+    let Some(record) = r.shard.as_ref().and_then(|s| s.record.as_ref()) else {
+        return Ok(());
+    };
+    if record.len() == 0 {
+        return Ok(());
+    }
+    let these: Vec<String> = record.touched.keys().cloned().collect();
+    match first {
+        None => *first = Some((name, these)),
+        Some((first, those)) if *those != these => {
+            return Err(MergeError::Monitors {
+                part: name.clone(),
+                these,
+                first: (*first).clone(),
+                those: those.clone(),
+            });
+        }
+        Some(_) => {}
+    }
+    Ok(())
 }
 
 /// Refuses a merge that lacks shards, naming the first few.

@@ -1,13 +1,15 @@
 //! What each trial of a shard gave, in shard-local order: the record a shard's
 //! counts are recomputed from when it is merged or resumed, so that they are
-//! never taken on trust. One byte per trial and per contact monitor.
+//! never taken on trust. One letter per trial and per contact monitor, stored as
+//! runs (`runs.rs`): its size follows the runs of equal outcomes, not the trial count.
 
 use std::collections::BTreeMap;
 
-use serde::{Deserialize, Deserializer, Serialize, Serializer};
+use serde::{Deserialize, Serialize};
 
 use crate::done::Done;
 use crate::run::{Outcome, Report};
+use crate::runs::Runs;
 
 /// A trial not run (yet).
 pub(crate) const NOT_RUN: u8 = b'.';
@@ -21,95 +23,59 @@ pub(crate) const TIMEOUT: u8 = b'T';
 pub(crate) const AT_REST: u8 = b'R';
 
 /// Per shard-local trial: its outcome and, per contact monitor, whether the pair touched.
-#[derive(Clone, Debug, Default, PartialEq, Eq)]
+///
+/// In a shard's JSON: `{"outcomes": ["3S", "T", "96."], "touched": {NAME: ["2.", "1", "97."]}}`.
+#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Record {
     /// `.` not run, `S` success, `F` failure, `T` time-out, `R` time-out ended at rest.
-    pub(crate) outcomes: Vec<u8>,
+    pub(crate) outcomes: Runs,
     /// Per contact monitor: `.` not run, `1` the pair touched, `0` it did not.
-    pub(crate) touched: BTreeMap<String, Vec<u8>>,
+    #[serde(default)]
+    pub(crate) touched: BTreeMap<String, Runs>,
 }
 
 impl Record {
     /// No trial of a shard of `len` trials run yet.
-    pub(crate) fn new(len: usize) -> Record {
+    pub(crate) fn new(len: u64) -> Record {
         Record {
-            outcomes: vec![NOT_RUN; len],
+            outcomes: Runs::filled(len, NOT_RUN),
             touched: BTreeMap::new(),
         }
     }
 
     /// How many trials the record covers.
-    pub(crate) fn len(&self) -> usize {
+    pub(crate) fn len(&self) -> u64 {
         self.outcomes.len()
     }
 
     /// Records what shard-local trial `j` gave.
-    pub(crate) fn set(&mut self, j: usize, report: &Report) {
+    pub(crate) fn set(&mut self, j: u64, report: &Report) {
         let len = self.outcomes.len();
-        let Some(slot) = self.outcomes.get_mut(j) else {
+        if j >= len {
             return;
-        };
-        *slot = match report.outcome {
+        }
+        let letter = match report.outcome {
             Outcome::Success => SUCCESS,
             Outcome::Failure => FAILURE,
             Outcome::Timeout if report.at_rest_from.is_some() => AT_REST,
             Outcome::Timeout => TIMEOUT,
         };
+        self.outcomes.set(j, letter);
         for (name, when) in &report.contacts {
-            if !self.touched.contains_key(name) {
-                self.touched.insert(name.clone(), vec![NOT_RUN; len]);
-            }
-            if let Some(column) = self.touched.get_mut(name) {
-                column[j] = if when.is_some() { b'1' } else { b'0' };
-            }
+            let column =
+                (self.touched.entry(name.clone())).or_insert_with(|| Runs::filled(len, NOT_RUN));
+            column.set(j, if when.is_some() { b'1' } else { b'0' });
         }
     }
 
     /// The trials it records as run.
     pub(crate) fn done(&self) -> Done {
         let mut done = Done::default();
-        for (j, &o) in self.outcomes.iter().enumerate() {
+        for (from, to, o) in self.outcomes.spans() {
             if o != NOT_RUN {
-                done.insert(j as u64);
+                done.push(from, to);
             }
         }
         done
-    }
-}
-
-/// The record in a shard's JSON: `{"outcomes": "STTR.", "touched": {NAME: "0110."}}`.
-#[derive(Serialize, Deserialize)]
-struct RecordJson {
-    outcomes: String,
-    #[serde(default)]
-    touched: BTreeMap<String, String>,
-}
-
-/// Bytes the record wrote as text (or read from it): text again.
-fn text(bytes: &[u8]) -> String {
-    String::from_utf8_lossy(bytes).into_owned()
-}
-
-impl Serialize for Record {
-    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        RecordJson {
-            outcomes: text(&self.outcomes),
-            touched: (self.touched.iter())
-                .map(|(name, column)| (name.clone(), text(column)))
-                .collect(),
-        }
-        .serialize(s)
-    }
-}
-
-impl<'de> Deserialize<'de> for Record {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        let j = RecordJson::deserialize(d)?;
-        Ok(Record {
-            outcomes: j.outcomes.into_bytes(),
-            touched: (j.touched.into_iter())
-                .map(|(name, column)| (name, column.into_bytes()))
-                .collect(),
-        })
     }
 }

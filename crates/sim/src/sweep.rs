@@ -255,10 +255,6 @@ pub fn sweep(
     checkpoints: Option<Checkpoints>,
 ) -> Result<Progress, SweepError> {
     template(plan).map_err(SweepError::world)?;
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(jobs.max(1))
-        .build()
-        .map_err(SweepError::Threads)?;
     let per_bin = plan.trials as u64;
     let total = (cell_count(plan.axes) as u64).saturating_mul(per_bin);
     let shard = plan.shard.unwrap_or(Shard::WHOLE);
@@ -267,11 +263,14 @@ pub fn sweep(
         Some(p) => (Tally::resume(p.cells), p.done, p.record),
         None => (Tally::new(cell_bounds(plan.axes)), Done::default(), None),
     };
-    let record = record.or_else(|| plan.shard.map(|_| Record::new(len)));
+    let record = record.or_else(|| plan.shard.map(|_| Record::new(len as u64)));
     let skip = done.clone();
     let bounds = cell_bounds(plan.axes);
     let state = Mutex::new((tally, done, record, Instant::now()));
-    pool.install(|| {
+    // The number of the last checkpoint written: an older one never replaces it.
+    let written = Mutex::new(0u64);
+    let taken = std::sync::atomic::AtomicU64::new(0);
+    on_joined_pool(jobs, || {
         // A range of indices, split lazily: no list of trials is ever made.
         (0..len)
             .into_par_iter()
@@ -302,30 +301,63 @@ pub fn sweep(
                 tally.add(&finished);
                 done.insert(j as u64);
                 if let Some(r) = record {
-                    r.set(j, &report);
+                    r.set(j as u64, &report);
                 }
-                if let Some(c) = checkpoints
-                    && saved.elapsed() >= c.every
-                {
-                    // Written under the lock: checkpoints reach the file in order.
-                    (c.save)(&Progress {
+                // Taken under the lock (clones of the counts and the runs), written outside it.
+                let snapshot = (checkpoints.filter(|c| saved.elapsed() >= c.every)).map(|_| {
+                    *saved = Instant::now();
+                    let n = taken.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+                    let p = Progress {
                         cells: tally.snapshot(),
                         done: done.clone(),
                         record: record.clone(),
-                    });
-                    *saved = Instant::now();
-                }
+                    };
+                    (n, p)
+                });
                 drop(s);
+                if let (Some(c), Some((n, p))) = (checkpoints, snapshot) {
+                    let mut last = written.lock().unwrap_or_else(PoisonError::into_inner);
+                    if n > *last {
+                        (c.save)(&p);
+                        *last = n;
+                    }
+                }
                 observer.finished(&finished);
                 Ok::<(), SweepError>(())
             })
-    })?;
+    })??;
     let (tally, done, record, _) = state.into_inner().unwrap_or_else(PoisonError::into_inner);
     Ok(Progress {
         cells: tally.finish(plan.shard.is_some()),
         done,
         record,
     })
+}
+
+/// Runs `f` on a pool of `jobs` threads, every one joined before it returns: a
+/// dropped rayon pool's threads would linger after the sweep.
+fn on_joined_pool<R: Send>(jobs: usize, f: impl FnOnce() -> R + Send) -> Result<R, SweepError> {
+    let handles = Mutex::new(Vec::new());
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs.max(1))
+        .spawn_handler(|t| {
+            let h = std::thread::Builder::new().spawn(move || t.run())?;
+            handles
+                .lock()
+                .unwrap_or_else(PoisonError::into_inner)
+                .push(h);
+            Ok(())
+        })
+        .build()
+        .map_err(SweepError::Threads)?;
+    let ran = pool.install(f);
+    drop(pool);
+    drop(handles);
+    for h in Vec::<std::thread::JoinHandle<()>>::new() {
+        // A worker's panic reached `install`'s caller already; nothing more to take.
+        let _ = h.join();
+    }
+    Ok(ran)
 }
 
 #[cfg(test)]

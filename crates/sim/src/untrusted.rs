@@ -79,7 +79,7 @@ pub enum Untrusted {
     /// Its record covers another number of trials than its shard has.
     RecordLength {
         /// Trials the record covers.
-        has: usize,
+        has: u64,
         /// The shard.
         shard: Shard,
         /// Trials the shard has.

@@ -43,7 +43,7 @@ pub(crate) fn verify(r: &SweepResult) -> Result<Verified<'_>, Untrusted> {
         .checked_mul(r.trials as u64)
         .ok_or(Untrusted::Overflow)?;
     let len = shard.len(total);
-    if record.len() as u64 != len {
+    if record.len() != len {
         return Err(Untrusted::RecordLength {
             has: record.len(),
             shard,
@@ -98,11 +98,11 @@ fn check_cells(r: &SweepResult, bins: &[Vec<f64>]) -> Result<(), Untrusted> {
 /// Every outcome is a letter of the record, and every contact column has a digit
 /// exactly where a trial ran.
 fn check_letters(record: &Record, shard: Shard) -> Result<(), Untrusted> {
-    if let Some((j, &byte)) = (record.outcomes.iter().enumerate())
-        .find(|(_, o)| ![NOT_RUN, SUCCESS, FAILURE, TIMEOUT, AT_REST].contains(o))
+    if let Some((j, _, byte)) = (record.outcomes.spans())
+        .find(|(_, _, o)| ![NOT_RUN, SUCCESS, FAILURE, TIMEOUT, AT_REST].contains(o))
     {
         return Err(Untrusted::BadOutcome {
-            trial: shard.nth(j as u64),
+            trial: shard.nth(j),
             byte,
         });
     }
@@ -114,12 +114,12 @@ fn check_letters(record: &Record, shard: Shard) -> Result<(), Untrusted> {
         if column.len() != record.len() {
             return Err(bad(None));
         }
-        if let Some(j) = (column.iter().zip(&record.outcomes)).position(|(&c, &o)| match c {
+        if let Some((j, ..)) = column.zip(&record.outcomes).find(|&(_, _, c, o)| match c {
             NOT_RUN => o != NOT_RUN,
             b'0' | b'1' => o == NOT_RUN,
             _ => true,
         }) {
-            return Err(bad(Some(shard.nth(j as u64))));
+            return Err(bad(Some(shard.nth(j))));
         }
     }
     Ok(())
@@ -135,7 +135,8 @@ struct Recounted {
     lowest: Vec<(u64, u8)>,
 }
 
-/// Each cell as the record gives it, in one pass over the record.
+/// Each cell as the record gives it, run by run: the work follows the record's
+/// runs and cells, not its trial count.
 fn recount(r: &SweepResult, v: &Verified) -> Vec<Recounted> {
     let mut cells: Vec<Recounted> = (r.cells.iter())
         .map(|c| Recounted {
@@ -144,35 +145,66 @@ fn recount(r: &SweepResult, v: &Verified) -> Vec<Recounted> {
             lowest: Vec::new(),
         })
         .collect();
-    for (j, &o) in v.record.outcomes.iter().enumerate() {
-        if o == NOT_RUN {
-            continue;
-        }
-        let k = v.shard.nth(j as u64);
-        let Some(again) = cells.get_mut((k / r.trials as u64) as usize) else {
-            continue;
-        };
-        let ok = o == SUCCESS;
-        if !ok {
-            again.unsuccessful += 1;
-            if again.lowest.len() < FAILURES_KEPT {
-                again.lowest.push((k, o));
+    let per_cell = r.trials as u64;
+    for (from, to, o) in v.record.outcomes.spans().filter(|s| s.2 != NOT_RUN) {
+        for_cells(v.shard, per_cell, from, to, |c, a, b| {
+            let Some(again) = cells.get_mut(c) else {
+                return;
+            };
+            let n = (b - a) as usize;
+            let ok = o == SUCCESS;
+            if !ok {
+                again.unsuccessful += n;
+                let room = FAILURES_KEPT.saturating_sub(again.lowest.len()) as u64;
+                again
+                    .lowest
+                    .extend((a..b.min(a + room)).map(|j| (v.shard.nth(j), o)));
+            }
+            let cell = &mut again.counts;
+            cell.trials += n;
+            cell.successes += if ok { n } else { 0 };
+            cell.timeouts += if o == TIMEOUT || o == AT_REST { n } else { 0 };
+            cell.at_rest += if o == AT_REST { n } else { 0 };
+        });
+    }
+    for (name, column) in &v.record.touched {
+        for again in &mut cells {
+            if again.counts.trials > 0 {
+                again.counts.contacts.entry(name.clone()).or_default();
             }
         }
-        let cell = &mut again.counts;
-        cell.trials += 1;
-        cell.successes += usize::from(ok);
-        cell.timeouts += usize::from(o == TIMEOUT || o == AT_REST);
-        cell.at_rest += usize::from(o == AT_REST);
-        for (name, column) in &v.record.touched {
-            let count = cell.contacts.entry(name.clone()).or_default();
-            if column[j] == b'1' {
-                count.trials += 1;
-                count.successes += usize::from(ok);
+        for (from, to, touched, o) in column.zip(&v.record.outcomes) {
+            if touched != b'1' {
+                continue;
             }
+            for_cells(v.shard, per_cell, from, to, |c, a, b| {
+                if let Some(count) = cells
+                    .get_mut(c)
+                    .and_then(|again| again.counts.contacts.get_mut(name))
+                {
+                    count.trials += (b - a) as usize;
+                    count.successes += if o == SUCCESS { (b - a) as usize } else { 0 };
+                }
+            });
         }
     }
     cells
+}
+
+/// Splits the shard-local trials `from..to` by the cell each is in: `f(cell, a, b)`
+/// for each piece `a..b`, in order.
+fn for_cells(shard: Shard, per_cell: u64, from: u64, to: u64, mut f: impl FnMut(usize, u64, u64)) {
+    let mut j = from;
+    while j < to {
+        let cell = shard.nth(j) / per_cell;
+        // The first trial of the shard in the next cell.
+        let next = ((cell + 1) * per_cell)
+            .saturating_sub(shard.index)
+            .div_ceil(shard.count);
+        let b = next.clamp(j + 1, to);
+        f(cell as usize, j, b);
+        j = b;
+    }
 }
 
 /// Refuses a count larger than what it is part of.
