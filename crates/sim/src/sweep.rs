@@ -352,8 +352,7 @@ fn on_joined_pool<R: Send>(jobs: usize, f: impl FnOnce() -> R + Send) -> Result<
         .map_err(SweepError::Threads)?;
     let ran = pool.install(f);
     drop(pool);
-    drop(handles);
-    for h in Vec::<std::thread::JoinHandle<()>>::new() {
+    for h in handles.into_inner().unwrap_or_else(PoisonError::into_inner) {
         // A worker's panic reached `install`'s caller already; nothing more to take.
         let _ = h.join();
     }
