@@ -1,6 +1,6 @@
-//! Work off the interpreter's thread: on a thread with a big stack (deep trees
-//! are ticked and analysed recursively, as the binary does on its 512 MiB
-//! thread), the GIL released so other Python threads run, and Ctrl-C heard.
+//! Work off the interpreter's thread: on the library's big-stack thread (deep
+//! trees are ticked and analysed recursively, as in the binary), the GIL
+//! released so other Python threads run, and Ctrl-C heard.
 
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -10,9 +10,6 @@ use std::time::Duration;
 use pyo3::prelude::*;
 
 use crate::error::EbtError;
-
-/// The stack the work runs on: reserved, not committed.
-const STACK: usize = 512 << 20;
 
 /// How often the waiting interpreter thread looks for a signal (Ctrl-C); the
 /// result itself is taken the moment it is sent.
@@ -44,9 +41,7 @@ pub(crate) fn on_worker<T: Send + 'static>(
     let stop = StopFlag::default();
     let flag = stop.clone();
     let (sender, mut receiver) = mpsc::channel();
-    let handle = std::thread::Builder::new()
-        .name("ebt".into())
-        .stack_size(STACK)
+    let handle = ebt_api::big_stack()
         .spawn(move || {
             // The waiting thread may have gone (a signal): nobody to tell, then.
             let _ = sender.send(work(flag));

@@ -161,10 +161,10 @@ fn seconds(text: &str) -> Result<f64, String> {
     Ok(t)
 }
 
-/// Runs a command on a thread with a 512 MiB stack (reserved, not committed): deep
+/// Runs a command on the library's big-stack thread ([`ebt_api::big_stack`]): deep
 /// trees are ticked and analysed recursively, and must not overflow the main stack.
 fn on_big_stack(f: impl FnOnce() -> Outcome + Send + 'static) -> Outcome {
-    match std::thread::Builder::new().stack_size(512 << 20).spawn(f) {
+    match ebt_api::big_stack().spawn(f) {
         Ok(h) => h
             .join()
             .unwrap_or_else(|_| Err(Error::invalid("the command stopped unexpectedly"))),

@@ -15,6 +15,7 @@
 //! | `ebt curve` | [`curve()`] | [`CurveRequest`] → the SVG written |
 //! | `ebt map` | [`map()`] | [`MapRequest`] → the SVG written |
 //! | a sweep's varied keys | [`axes`] | `--vary`, `--bins` → the [`ebt_sim::Axis`]es, checked against each key's dimension, and the warnings of bare numbers |
+//! | the thread to run on | [`big_stack`] ([`STACK_BYTES`]) | deep trees recurse |
 //! | refusals | [`Error`], [`Diagnostics`] | |
 
 mod check;
@@ -28,6 +29,7 @@ mod load;
 mod map;
 mod merge;
 mod run;
+mod stack;
 mod sweep;
 mod sweep_file;
 #[cfg(test)]
@@ -46,6 +48,7 @@ pub use format::{FmtFile, FmtOutcome, FmtRequest, ReadFailure, fmt};
 pub use map::{MapRequest, map};
 pub use merge::{MergeRequest, merge};
 pub use run::{RunObserver, RunReport, RunRequest, run, run_observed};
+pub use stack::{STACK_BYTES, big_stack};
 pub use sweep::{SweepProgress, SweepReport, SweepRequest, sweep};
 pub use tree::{TreeFormat, TreeRequest, tree};
 pub use vary::axes;
