@@ -53,27 +53,10 @@ pub(crate) fn check(
         .iter()
         .map(|d| Diagnostic::new(&file.checked.sources, d))
         .collect();
-    if file.checked.is_valid() {
+    let Some(why) = file.refusal() else {
         return Ok(diags);
-    }
-    let mut text: String = diags.iter().map(Diagnostic::rendered_text).collect();
-    let what = match &file.refused_world {
-        Some(w) => format!("the world {} (given for {})", w.display(), file.name),
-        None => file.name.clone(),
     };
-    text.push_str(&format!(
-        "error: {what} is not valid: {}, {}",
-        plural(file.checked.errors(), "error"),
-        plural(file.checked.warnings(), "warning")
-    ));
+    let mut text: String = diags.iter().map(Diagnostic::rendered_text).collect();
+    text.push_str(&format!("error: {why}"));
     Err(input_error(py, text, diags))
-}
-
-/// `1 error`, `2 errors`.
-fn plural(n: usize, what: &str) -> String {
-    if n == 1 {
-        format!("1 {what}")
-    } else {
-        format!("{n} {what}s")
-    }
 }

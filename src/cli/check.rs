@@ -63,15 +63,7 @@ fn print_file(f: &ebt_api::CheckedFile) {
             "{name}: ok ({}, {what}{warn})",
             plural(checked.program.skills.len(), "skill")
         );
-    } else {
-        let what = match &f.refused_world {
-            Some(w) => format!("the world {} (given for {name})", w.display()),
-            None => name.clone(),
-        };
-        eprintln!(
-            "error: {what} is not valid: {}, {}",
-            plural(checked.errors(), "error"),
-            plural(checked.warnings(), "warning")
-        );
+    } else if let Some(why) = f.refusal() {
+        eprintln!("error: {why}");
     }
 }

@@ -33,6 +33,26 @@ pub struct CheckedFile {
     pub refused_world: Option<PathBuf>,
 }
 
+impl CheckedFile {
+    /// Why the file is refused, as `ebt check` ends its account (after `error: `):
+    /// `x.skill is not valid: 2 errors, 0 warnings`; none for a valid file.
+    pub fn refusal(&self) -> Option<String> {
+        if self.checked.is_valid() {
+            return None;
+        }
+        let what = match &self.refused_world {
+            Some(w) => format!("the world {} (given for {})", w.display(), self.name),
+            None => self.name.clone(),
+        };
+        let count = |n: usize, word: &str| format!("{n} {word}{}", if n == 1 { "" } else { "s" });
+        Some(format!(
+            "{what} is not valid: {}, {}",
+            count(self.checked.errors(), "error"),
+            count(self.checked.warnings(), "warning")
+        ))
+    }
+}
+
 /// Checks each file of the request, and grounds each valid one in the world if
 /// there is one; a file's errors are in its [`CheckedFile`], not an error.
 pub fn check(request: &CheckRequest) -> Vec<CheckedFile> {
