@@ -65,11 +65,7 @@ impl Samples {
         self.force.extend(r.force.iter());
         self.torque.extend(r.torque.iter());
         self.force_norm.push(r.force_norm());
-        let next = self.active_names.len() as u32;
-        let code = *self.active_index.entry(r.active.to_owned()).or_insert(next);
-        if code == next {
-            self.active_names.push(r.active.to_owned());
-        }
+        let code = self.active_code(r.active);
         self.active.push(code);
         let tree = r.tree.tree();
         if self.nodes.is_empty() {
@@ -77,6 +73,18 @@ impl Samples {
         }
         self.statuses
             .extend(tree.ids().map(|id| status_code(r.tree.last_status(id))));
+    }
+
+    /// The code of `active`, a new one the first time it is seen: a tick with the
+    /// contributions of the one before allocates nothing.
+    fn active_code(&mut self, active: &str) -> u32 {
+        if let Some(&code) = self.active_index.get(active) {
+            return code;
+        }
+        let code = self.active_names.len() as u32;
+        self.active_index.insert(active.to_owned(), code);
+        self.active_names.push(active.to_owned());
+        code
     }
 }
 
