@@ -9,6 +9,14 @@ cd "$(dirname "$0")/.."
 cargo build --release --locked
 ebt() { target/release/ebt "$@"; }
 
+# The operating point's Fig. 8 timeline (docs/operating-point.md): one run per experiment at its
+# bin's centre, C with the big end widened to 74 mm so that its rod strikes the deck (3.1 mm margin).
+ebt run skills/insert_a.skill --world worlds/piston.yaml --set misalignment=0.5mm --seed 1 --trace docs/data/timeline_a.csv --precision 6 || true
+ebt run skills/insert_b.skill --world worlds/piston.yaml --set misalignment=1.5mm --seed 1 --trace docs/data/timeline_b.csv --precision 6 || true
+ebt run skills/insert_c.skill --world worlds/piston.yaml --set misalignment=3.5mm --set big_end.size.x=74mm --seed 1 --trace docs/data/timeline_c.csv --precision 6 || true
+# The files the point lives in: tests/integration/timeline.rs fails when one changes without this.
+sha256sum worlds/piston.yaml skills/insertion.skill skills/insert_a.skill skills/insert_b.skill skills/insert_c.skill > docs/data/operating_point.sha256
+
 # Table II: the default piston world (the gripper starts 5 cm off the believed axis).
 ebt sweep skills/insert_a.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 20 --seed 1 --format json > docs/data/table2_a.json
 ebt sweep skills/insert_b.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 20 --seed 1 --format json > docs/data/table2_b.json

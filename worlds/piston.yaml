@@ -1,6 +1,8 @@
 # The paper's use case: a piston held in the gripper, its rod swinging on the
 # wrist pin, inserted into a tight cylinder bore of a motor block.
-# docs/reproduction.md justifies every dimension, mass and stiffness.
+# docs/reproduction.md justifies every dimension, mass and stiffness;
+# docs/operating-point.md gives every parameter's source (the paper, the
+# iiwa's limits, or an assumption) and the Fig. 8 timeline that fixed it.
 #
 # Frames: the world origin is on the table top, z up; poses relative to the
 # parent. The deck (the block's top face) is at z = 0.36 m. The robot believes
@@ -11,17 +13,18 @@ robot:
   ee: gripper
   mass: 2 kg                 # apparent mass m
   inertia: 0.5               # kg m^2
-  v_max: 0.6 m/s             # b = m a_max / (2 v_max) = 166.7 N s/m: Push's 80 N descends at 0.48 m/s
+  v_max: 0.05 m/s            # b = m a_max / (2 v_max) = 2000 N s/m: Push's 80 N descends at 40 mm/s (Fig. 8c's second push)
   a_max: 100 m/s^2           # F_max = m a_max / 2 = 100 N, above Push's 80 N plus Shake's 10 N
   omega_max: 1.5
   alpha_max: 1000            # b_rot = I alpha_max / (2 omega_max) = 166.7 N m s/rad
-  stiffness: [lateral_stiffness, lateral_stiffness, 1000]   # N/m; k_lat sets Shake's search radius (about 4.5 mm)
-  angular_stiffness: [2000, 2000, 2000]   # N m/rad: a wrist that keeps the piston upright
+  stiffness: [lateral_stiffness, lateral_stiffness, 1000]   # N/m; b / k_lat = 2 s paces the alignment
+  angular_stiffness: [300, 300, 300]   # N m/rad: the iiwa's largest Cartesian rotational stiffness
   tick_rate: 20 Hz
   controller_rate: 1000 Hz
   settle_speed: 2 mm/s
-  max_time: 40 s             # the success criterion's time limit
-  tolerance: 1 mm
+  max_time: 60 s             # the success criterion's time limit (Fig. 8c alone takes 22.5 s)
+  tolerance: 0.5 mm
+  substeps: 4
 
 values:
   start_offset: 5 cm         # the gripper starts this far off the believed axis (Fig. 8a: aligning first)
@@ -47,7 +50,7 @@ objects:
     type: MotorBlock
     position: [0.5, 0, 0.30]             # on its crankcase, deck at z = 0.36
     size: [0.24, 0.24, 0.12]
-    body: { kind: fixed, shape: bore, radius: 40.1 mm, height: 120 mm, chamfer: 0.55 mm, friction: 0.3 }
+    body: { kind: fixed, shape: bore, radius: 40.1 mm, height: 120 mm, chamfer: 0.55 mm, friction: 0.3, surface: round }
     error: { distance: misalignment, direction: misalignment_direction }
 
   crankcase:                 # the walls the block stands on; the rod swings between them
@@ -57,31 +60,32 @@ objects:
     size: [0.24, 0.24, 0.24]
     body: { kind: fixed, shape: bore, radius: 100 mm, height: 240 mm, friction: 0.3 }
 
-  hole:                      # the target: the gripper's pose with the piston seated, top flush with the deck
-    id: 3
+  hole:                      # the target: the piston's underside 2 mm into the bore, 2 mm below
+    id: 3                    # where it stands on the deck (Fig. 8b's stall "at around 2 mm")
     type: Cylinder
     parent: block
-    position: [0, 0, 0.06]
-    size: [0.04, 0.04, 0.01]             # Push's x-y window: +-15 mm for the 1 cm tool point
+    position: [0, 0, 0.118]              # deck + 58 mm: the crown 60 mm above the underside
+    size: [0.016, 0.016, 0.01]           # Push's x-y window: +-2.5 mm for the 1 cm tool point
 
-  seat:                      # Done: the tool point within +-20 mm of the target, a window
-    id: -1                   # Push's 0.48 m/s crosses in 83 ms, more than a 50 ms tick
-    type: Region
+  seat:                      # Done: the tool point from 19.5 mm below the target to 1 mm above
+    id: -1                   # it (a 1 cm tool point inside by the 0.5 mm tolerance), as the goal's
+    type: Region             # depth; the stall, 2 mm above, is refused
     parent: hole
-    size: [0.03, 0.03, 0.05]
+    position: [0, 0, -0.00925]
+    size: [0.03, 0.03, 0.0315]
 
-  approach_zone:             # Shake: from 1 cm below the piston's rim contact to 4 cm above it
+  approach_zone:             # Shake: the tool point less than 4 cm above the target (and 5 mm below)
     id: -1
     type: Region
     parent: hole
-    position: [0, 0, 0.075]
-    size: [0.2, 0.2, 0.05]
+    position: [0, 0, 0.0175]
+    size: [0.2, 0.2, 0.056]
 
-  far_zone:                  # CheckCollision: 8 cm and more above the rim contact
+  far_zone:                  # CheckCollision: the tool point more than 8 cm above the target
     id: -1
     type: Region
     parent: hole
-    position: [0, 0, 0.54]
+    position: [0, 0, 0.4745]
     size: [0.6, 0.6, 0.8]
 
   clear_zone:                # Withdrawal (skills/withdrawal.skill): 9 to 13 cm above the target

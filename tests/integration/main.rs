@@ -38,6 +38,7 @@ mod skill_gen;
 mod skill_setting;
 mod structural_lint;
 mod sweep;
+mod timeline;
 mod units;
 mod world;
 mod world_refusals;

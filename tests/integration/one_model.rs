@@ -113,6 +113,38 @@ fn a_five_centimetre_step_is_the_closed_form() {
 }
 
 #[test]
+fn a_step_at_the_piston_worlds_damping_is_the_closed_form() {
+    // worlds/piston.yaml's v_max: b = 2 * 100 / (2 * 0.05) = 2000 N s/m, so m / b is
+    // one controller step (b dt / m = 1): the implicit damping must still follow eq. 1.
+    let skill = "skill step : Step {
+    params { goal: Frame }
+    processor: Parallel
+    children { ConfigMotion(x_g: goal), MotionCtrl }
+}
+";
+    for runtime in RUNTIMES {
+        let rows = free_space(skill, runtime, &["robot.v_max=0.05"], "4");
+        let last = rows.last().unwrap();
+        // Slow pole k / b = 0.5 /s: after 4 s the step is 1 - e^-2 = 86 % done.
+        assert!(
+            last.x[0] - START[0] > 0.8 * 0.05,
+            "{runtime}: {:.4} m",
+            last.x[0]
+        );
+        for r in &rows {
+            let want = step_response(M, 2000.0, 1000.0, 0.05, r.t);
+            let err = (r.x[0] - START[0] - want).abs();
+            assert!(
+                err < 0.005 * 0.05,
+                "{runtime} at t = {}: x = {:.6} m, the closed form {want:.6} m",
+                r.t,
+                r.x[0]
+            );
+        }
+    }
+}
+
+#[test]
 fn a_constant_force_descends_at_c_f_over_b() {
     let skill = "skill descend {
     processor: Parallel

@@ -29,7 +29,10 @@ fn data(name: &str) -> serde_json::Value {
 
 #[test]
 fn the_docs_show_the_scripts_commands() {
-    let doc = std::fs::read_to_string(root().join("docs/reproduction.md")).unwrap();
+    // The operating point's timeline runs are shown where it is discussed.
+    let doc = ["docs/reproduction.md", "docs/operating-point.md"]
+        .map(|d| std::fs::read_to_string(root().join(d)).unwrap())
+        .join("\n");
     let lines = script();
     assert!(lines.len() >= 15, "{} commands", lines.len());
     for (cmd, out) in &lines {
@@ -39,17 +42,27 @@ fn the_docs_show_the_scripts_commands() {
         }
         assert!(
             doc.contains(&line),
-            "docs/reproduction.md does not show\n{line}"
+            "neither docs/reproduction.md nor docs/operating-point.md shows\n{line}"
         );
     }
     // And every file of docs/data/ and docs/plots/ is written by the script.
-    let written: Vec<String> = lines
+    let mut written: Vec<String> = lines
         .iter()
         .flat_map(|(cmd, out)| {
-            let plot = cmd.iter().filter(|a| a.starts_with("docs/plots/")).cloned();
+            let plot = cmd
+                .iter()
+                .filter(|a| a.starts_with("docs/plots/") || a.starts_with("docs/data/"))
+                .cloned();
             out.clone().into_iter().chain(plot).collect::<Vec<_>>()
         })
         .collect();
+    // And what other commands of the script write (the operating point's digests).
+    let text = std::fs::read_to_string(root().join("docs/regenerate.sh")).unwrap();
+    written.extend(
+        (text.lines())
+            .filter(|l| !l.starts_with("ebt ") && !l.starts_with('#'))
+            .filter_map(|l| l.split_once(" > ").map(|(_, o)| o.trim().to_string())),
+    );
     for dir in ["docs/data", "docs/plots"] {
         for e in std::fs::read_dir(root().join(dir)).unwrap() {
             let name = format!("{dir}/{}", e.unwrap().file_name().to_string_lossy());
