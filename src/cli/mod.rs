@@ -8,6 +8,7 @@
 mod output;
 
 mod check;
+mod compare;
 mod curve;
 mod enumerate;
 mod error;
@@ -62,6 +63,8 @@ enum Command {
     Tree(tree::TreeArgs),
     /// Put the shards of a sweep (`sweep --shard I/N`) back together: the whole sweep's result.
     Merge(merge::MergeArgs),
+    /// Compare two sweeps of the same trials (another skill or setting) bin by bin: each rate's Wilson interval, the paired difference's interval, McNemar's and Fisher's exact tests.
+    Compare(compare::CompareArgs),
     /// Draw the success rates of sweeps (`ebt sweep --format json` outputs) as curves in an SVG.
     Curve(curve::CurveArgs),
     /// Draw a sweep over two keys (`ebt sweep --vary A=.. --vary B=..`) as a heat map of the success rate in an SVG.
@@ -76,6 +79,7 @@ impl Command {
             Command::Run(a) => a.format,
             Command::Enumerate(a) => a.format,
             Command::Sweep(a) => a.format,
+            Command::Compare(a) => a.format,
             Command::Tree(_)
             | Command::Fmt(_)
             | Command::Lsp(_)
@@ -115,6 +119,7 @@ pub(crate) fn main(args: impl IntoIterator<Item = impl Into<OsString> + Clone>) 
         Command::Fmt(a) => fmt::run(&a, limit),
         Command::Lsp(a) => lsp::run(&a),
         Command::Tree(a) => tree::run(&a, limit),
+        Command::Compare(a) => compare::run(&a, limit),
         Command::Curve(a) => curve::run(&a, limit),
         Command::Map(a) => map::run(&a, limit),
         Command::Merge(a) => merge::run(&a, limit),

@@ -6,6 +6,7 @@ mod binary;
 mod btcpp;
 mod build_version;
 mod cli;
+mod compare;
 mod corpus;
 mod diagnostics;
 mod docs;

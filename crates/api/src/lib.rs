@@ -12,6 +12,7 @@
 //! | `ebt tree` | [`tree()`] | [`TreeRequest`] → the drawing |
 //! | `ebt fmt` | [`fmt()`] | [`FmtRequest`] → a [`FmtFile`] per file |
 //! | `ebt merge` | [`merge()`] | [`MergeRequest`] → the merged `SweepResult` |
+//! | `ebt compare` | [`compare()`] | [`CompareRequest`] → [`Comparison`]: per bin, each pair's [`PairedCell`] and the pooled one |
 //! | `ebt curve` | [`curve()`] | [`CurveRequest`] → the SVG written |
 //! | `ebt map` | [`map()`] | [`MapRequest`] → the SVG written |
 //! | a sweep's varied keys | [`axes`] | `--vary`, `--bins` → the [`ebt_sim::Axis`]es, checked against each key's dimension, and the warnings of bare numbers |
@@ -21,6 +22,7 @@
 mod check;
 mod check_text;
 mod checkpoint;
+mod compare;
 mod curve;
 mod enumerate;
 mod error;
@@ -41,6 +43,9 @@ mod vary;
 
 pub use check::{CheckRequest, CheckedFile, check, check_report};
 pub use check_text::check_text;
+pub use compare::{
+    BinComparison, CompareRequest, Comparison, Difference, FilePair, PairedCell, Rate, compare,
+};
 pub use curve::{CurveRequest, curve};
 pub use enumerate::{EnumerateRequest, Enumeration, SUMMARY_BUDGET, Safety, enumerate};
 pub use error::{Diagnostics, Error};

@@ -33,20 +33,6 @@ pub struct CurveBin {
     pub contacts: Vec<(String, f64)>,
 }
 
-/// The 95 % Wilson score interval of `successes` in `trials`, as rates from 0 to 1
-/// (0 to 1 when there is no trial): unlike the normal approximation, it stays in
-/// [0, 1] and does not shrink to a point at 0 % or 100 %.
-pub fn wilson(successes: usize, trials: usize) -> (f64, f64) {
-    if trials == 0 {
-        return (0.0, 1.0);
-    }
-    let (k, n, z) = (successes as f64, trials as f64, 1.959_964);
-    let p = k / n;
-    let centre = (p + z * z / (2.0 * n)) / (1.0 + z * z / n);
-    let half = z / (1.0 + z * z / n) * (p * (1.0 - p) / n + z * z / (4.0 * n * n)).sqrt();
-    ((centre - half).max(0.0), (centre + half).min(1.0))
-}
-
 /// The chart the curves are drawn on: the varied value (in its unit) against the rate (%).
 type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 

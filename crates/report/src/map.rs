@@ -9,8 +9,8 @@ use plotters::prelude::*;
 use plotters::style::colors::colormaps::ViridisRGB;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
-use crate::curve::wilson;
 use crate::plot::PlotError;
+use crate::stats::wilson;
 
 /// A grid to draw: the keys on x and y, each one's bin edges, and the cells.
 pub struct Map {
