@@ -12,6 +12,7 @@ mod compare;
 mod curve;
 mod enumerate;
 mod error;
+mod failures;
 mod fmt;
 mod lsp;
 mod map;
@@ -65,6 +66,8 @@ enum Command {
     Merge(merge::MergeArgs),
     /// Compare two sweeps of the same trials (another skill or setting) bin by bin: each rate's Wilson interval, the paired difference's interval, McNemar's and Fisher's exact tests.
     Compare(compare::CompareArgs),
+    /// Replay a sweep's failed trials and group them by how they ended: what was in force in the last 2 s, still or moving, contacts, the goal's reading; a replay command per group.
+    Failures(failures::FailuresArgs),
     /// Draw the success rates of sweeps (`ebt sweep --format json` outputs) as curves in an SVG.
     Curve(curve::CurveArgs),
     /// Draw a sweep over two keys (`ebt sweep --vary A=.. --vary B=..`) as a heat map of the success rate in an SVG.
@@ -80,6 +83,7 @@ impl Command {
             Command::Enumerate(a) => a.format,
             Command::Sweep(a) => a.format,
             Command::Compare(a) => a.format,
+            Command::Failures(a) => a.format,
             Command::Tree(_)
             | Command::Fmt(_)
             | Command::Lsp(_)
@@ -120,6 +124,7 @@ pub(crate) fn main(args: impl IntoIterator<Item = impl Into<OsString> + Clone>) 
         Command::Lsp(a) => lsp::run(&a),
         Command::Tree(a) => tree::run(&a, limit),
         Command::Compare(a) => compare::run(&a, limit),
+        Command::Failures(a) => failures::run(&a, limit),
         Command::Curve(a) => curve::run(&a, limit),
         Command::Map(a) => map::run(&a, limit),
         Command::Merge(a) => merge::run(&a, limit),

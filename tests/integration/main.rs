@@ -13,6 +13,7 @@ mod docs;
 mod drawings;
 mod enumerate;
 mod explain;
+mod failures;
 mod fig6;
 mod files_and_pipes;
 mod fmt;

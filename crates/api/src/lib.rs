@@ -13,6 +13,7 @@
 //! | `ebt fmt` | [`fmt()`] | [`FmtRequest`] → a [`FmtFile`] per file |
 //! | `ebt merge` | [`merge()`] | [`MergeRequest`] → the merged `SweepResult` |
 //! | `ebt compare` | [`compare()`] | [`CompareRequest`] → [`Comparison`]: per bin, each pair's [`PairedCell`] and the pooled one |
+//! | `ebt failures` | [`failures()`] | [`FailuresRequest`] → [`Failures`]: a sweep's failed trials replayed, by how they ended |
 //! | `ebt curve` | [`curve()`] | [`CurveRequest`] → the SVG written |
 //! | `ebt map` | [`map()`] | [`MapRequest`] → the SVG written |
 //! | a sweep's varied keys | [`axes`] | `--vary`, `--bins` → the [`ebt_sim::Axis`]es, checked against each key's dimension, and the warnings of bare numbers |
@@ -26,6 +27,7 @@ mod compare;
 mod curve;
 mod enumerate;
 mod error;
+mod failures;
 mod format;
 mod load;
 mod map;
@@ -49,6 +51,7 @@ pub use compare::{
 pub use curve::{CurveRequest, curve};
 pub use enumerate::{EnumerateRequest, Enumeration, SUMMARY_BUDGET, Safety, enumerate};
 pub use error::{Diagnostics, Error};
+pub use failures::{FailureBin, FailureClass, Failures, FailuresRequest, failures};
 pub use format::{FmtFile, FmtOutcome, FmtRequest, ReadFailure, fmt};
 pub use map::{MapRequest, map};
 pub use merge::{MergeRequest, merge};
