@@ -2,8 +2,10 @@
 //! pin friction against its analytic decay, the paper's Table II cell for cell as
 //! docs/data/ publishes it, and the swing sweep from physics.
 //!
-//! Geometry: the deck is at z = 0.36 m; seated, the gripper (the crown's centre)
-//! is flush with the deck; the piston is 60 mm tall; radial clearance 0.1 mm. The
+//! Geometry: the deck is at z = 0.36 m; the target (the gripper, the crown's centre,
+//! with the piston's underside 2 mm into the bore) is 58 mm above it; the piston is
+//! 60 mm tall; radial clearance 0.1 mm. The motion generator's damping is
+//! b = m a_max / (2 v_max) = 2 x 100 / (2 x 0.05) = 2000 N s/m (docs/operating-point.md). The
 //! single runs start the gripper above the believed axis (`start_offset=0`), so
 //! that no arm motion swings the rod unless a test asks for it.
 
@@ -54,16 +56,17 @@ fn a_caught_piston_is_seated_inside_the_bore() {
 #[test]
 fn beyond_the_catch_range_the_piston_stands_on_the_deck() {
     // 3 mm off: the crown's rim misses the chamfer (0.55 mm + 0.3 mm edge + 0.1 mm
-    // clearance), so the piston's underside stands on the deck, 60 mm above its seat.
+    // clearance), so the piston's underside stands on the deck, 2 mm above the target
+    // (Push covers the 160 mm to the deck in 4 s at 80 N / b = 40 mm/s).
     let (code, doc) = run(
         "skills/insert_a.skill",
         &["misalignment=3mm", "swing=0"],
         "1",
-        "3",
+        "8",
     );
     assert_eq!(code, 1, "{doc}");
     assert_eq!(doc["outcome"], "timeout");
-    assert!((goal(&doc, "depth") - 0.060).abs() < 0.000_2, "{doc}");
+    assert!((goal(&doc, "depth") - 0.002).abs() < 0.000_2, "{doc}");
     // Standing there, the deck carries Push's 80 N.
     let f = doc["max_force"].as_f64().unwrap();
     assert!(f > 75.0 && f < 100.0, "max force {f}");
@@ -89,10 +92,14 @@ fn a_swinging_rod_strikes_the_deck_and_the_retreat_recovers() {
     // turned on how far the retreat left the piston from the axis, and flipped with
     // the contact model.
     let sets = ["misalignment=0.5mm", "swing=0.3"];
-    let (b, doc_b) = run("skills/insert_b.skill", &sets, "5", "15");
+    let (b, doc_b) = run("skills/insert_b.skill", &sets, "5", "20");
     let (c, doc_c) = run("skills/insert_c.skill", &sets, "5", "20");
     let strike = |d: &serde_json::Value| d["contacts"]["rod_strike"].as_f64();
-    assert!(strike(&doc_b).is_some_and(|t| t < 0.3), "{doc_b}");
+    // The big end hangs 52 mm above the deck: Push at 40 mm/s brings it there in 1.3 s.
+    assert!(
+        strike(&doc_b).is_some_and(|t| (1.2..2.0).contains(&t)),
+        "{doc_b}"
+    );
     assert_eq!(
         strike(&doc_b),
         strike(&doc_c),
@@ -227,13 +234,19 @@ fn table_two_row(x: &str, full: bool) {
     } else {
         vec!["--only-bin", &bin_text]
     };
+    let file: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(crate::binary::root().join(format!("docs/data/table2_{x}.json")))
+            .unwrap(),
+    )
+    .unwrap();
+    let (trials, seed) = (file["trials"].to_string(), file["seed"].to_string());
     let bins = sweep_with(
         &skill,
         &only,
         "misalignment=0..5mm",
         "0,1mm,2mm,5mm",
-        "20",
-        "1",
+        &trials,
+        &seed,
     );
     if full {
         assert_eq!(bins, published, "{x}: run docs/regenerate.sh");
@@ -321,12 +334,19 @@ fn the_retreat_recovers_from_rod_strikes() {
         "7",
     );
     let strikes = |b: &serde_json::Value| b["contacts"]["rod_strike"]["trials"].as_u64().unwrap();
+    let recovered =
+        |b: &serde_json::Value| b["contacts"]["rod_strike"]["successes"].as_u64().unwrap();
     // A rod hanging almost still clears the 12 mm between the big end and the bore.
     assert_eq!(strikes(&b[0]), 0, "{:?}", b[0]);
     assert!(rate(&b[0]) >= 0.9 && rate(&c[0]) >= 0.9);
-    // A wide swing strikes in most trials; B fails on them, C recovers.
-    assert!(strikes(&b[2]) >= 6, "{:?}", b[2]);
-    assert!(rate(&b[2]) <= 0.5, "{:?}", b[2]);
+    // A wide swing, decayed to 0.42 of itself by the time Push brings the big end to
+    // the deck (1.3 s against the pin's 1.5 s), strikes in several trials: the same
+    // trials in B and C, since they are the same physics until the retreat. B fails
+    // on some of them; C recovers from every one.
+    assert!(strikes(&b[2]) >= 3, "{:?}", b[2]);
+    assert_eq!(strikes(&b[2]), strikes(&c[2]));
+    assert!(recovered(&b[2]) < strikes(&b[2]), "{:?}", b[2]);
+    assert_eq!(recovered(&c[2]), strikes(&c[2]), "{:?}", c[2]);
     assert!(rate(&c[2]) >= 0.9, "{:?}", c[2]);
 }
 
@@ -340,7 +360,7 @@ fn traced(skill: &str, runtime: &str, sets: &[&str], max_time: &str) -> Vec<[f64
 }
 
 /// Row B's mechanism: Shake's 10 N circle at 2 Hz moves the gripper on a circle
-/// of radius F / |k - m w^2 + i b w| (k 1000 N/m, m 2 kg, b 166.7 N s/m).
+/// of radius F / |k - m w^2 + i b w| (k 1000 N/m, m 2 kg, b 2000 N s/m): 0.40 mm.
 #[test]
 fn shakes_search_radius_is_the_lateral_impedance_response() {
     let rows = traced(
@@ -352,17 +372,18 @@ fn shakes_search_radius_is_the_lateral_impedance_response() {
 ",
         "free",
         &[],
-        "6",
+        "14",
     );
     let (k, m, b, w) = (
         1000.0f64,
         2.0f64,
-        2.0 * 100.0 / (2.0 * 0.6),
+        2.0 * 100.0 / (2.0 * 0.05),
         std::f64::consts::TAU * 2.0,
     );
     let expected = 10.0 / (k - m * w * w).hypot(b * w);
-    // After the transient (time constants under 0.2 s), the believed target at (0.5, 0).
-    for r in rows.iter().filter(|r| r[0] > 3.0) {
+    // After the transient (its slow pole k / b = 0.5 /s: e^-5 by 10 s), about the
+    // believed target at (0.5, 0).
+    for r in rows.iter().filter(|r| r[0] > 10.0) {
         let radius = (r[1] - 0.5).hypot(r[2]);
         assert!(
             (radius / expected - 1.0).abs() < 0.01,
@@ -381,12 +402,12 @@ pub(crate) const SHAKE_ON_THE_DECK: &str = "skill deck : Deck {
 
 /// The radius of Shake's steady circle on the deck with Coulomb friction,
 /// mu N = 0.05 x 80 N, opposing the velocity: the positive root of
-/// (k - m w^2)^2 r^2 + (b w r + mu N)^2 = A^2 (k 1000 N/m, m 2 kg, b 166.7 N s/m).
+/// (k - m w^2)^2 r^2 + (b w r + mu N)^2 = A^2 (k 1000 N/m, m 2 kg, b 2000 N s/m).
 pub(crate) fn coulomb_ring_radius() -> f64 {
     let (k, m, b, w) = (
         1000.0f64,
         2.0f64,
-        2.0 * 100.0 / (2.0 * 0.6),
+        2.0 * 100.0 / (2.0 * 0.05),
         std::f64::consts::TAU * 2.0,
     );
     let (a, friction) = (10.0f64, 0.05 * 80.0);
@@ -398,25 +419,26 @@ pub(crate) fn coulomb_ring_radius() -> f64 {
     (-qb + (qb * qb - 4.0 * qa * qc).sqrt()) / (2.0 * qa)
 }
 
-/// Shake on the deck: the piston pressed down with 80 N, 8 mm from the bore (its
-/// rod hangs in the bore, clear of the wall), Shake's 10 N turning at 2 Hz. In
-/// steady circular motion Coulomb friction, mu N = 0.05 x 80 N, opposes the
-/// velocity: (k - m w^2)^2 r^2 + (b w r + mu N)^2 = A^2, r = 2.78 mm. Before the
-/// contact runtime limited parry's reuse of contact points (up to 1 mm of drift;
-/// `crates/sim/src/runtime/fresh_contacts.rs`) this circle wandered between
-/// 0.55 and 2.98 mm about its centre.
+/// Shake on the deck of the round bore (the world's `surface`): the piston pressed down
+/// with 80 N, 8 mm from the bore (its rod hangs in the bore, clear of the wall), Shake's
+/// 10 N turning at 2 Hz, the wrist stiff enough to keep it upright (the closed form's
+/// premise). In steady circular motion Coulomb friction, mu N = 0.05 x 80 N, opposes
+/// the velocity: (k - m w^2)^2 r^2 + (b w r + mu N)^2 = A^2, r = 0.24 mm. The wedges
+/// are not held to it: their faceted contact with parry's cylinder gives 0.224 to
+/// 0.252 mm at 32 segments and 0.167 to 0.264 mm at 256, beyond the 5 % here (at the
+/// earlier point's b = 166.7 N s/m the ring was 2.78 mm, and the wedges met it).
 #[test]
 fn shake_on_the_deck_circles_at_the_radius_friction_leaves() {
     let rows = traced(
         SHAKE_ON_THE_DECK,
         "rapier",
-        &["misalignment=8mm", "swing=0"],
-        "7",
+        &["misalignment=8mm", "swing=0", crate::round_bore::UPRIGHT],
+        "16",
     );
     let expected = coulomb_ring_radius();
-    // On the deck by 1 s; the circle from 3 s, about its own centre (0.1 mm from the
-    // set point).
-    let circle: Vec<&[f64; 5]> = rows.iter().filter(|r| r[0] > 3.0).collect();
+    // On the deck by 4 s; the circle from 12 s (the slow pole's e^-4 after it), about
+    // its own centre.
+    let circle: Vec<&[f64; 5]> = rows.iter().filter(|r| r[0] > 12.0).collect();
     let n = circle.len() as f64;
     let centre = [1, 2].map(|i| circle.iter().map(|r| r[i]).sum::<f64>() / n);
     for r in circle {
@@ -447,8 +469,8 @@ fn a_still_rod_is_payload_the_robot_carries() {
         "2",
     );
     for r in &rows {
-        // No vertical stiffness: an uncompensated 4.4 N would sink it at 4.4 / 166.7 m/s,
-        // 5 cm in 2 s.
+        // No vertical stiffness: an uncompensated 4.4 N would sink it at 4.4 / 2000 m/s,
+        // 4.4 mm in 2 s, which the 1 um bound would see.
         assert!((r[3] - 0.58).abs() < 1e-6, "z {} at {} s", r[3], r[0]);
         assert!(r[4] < 0.01, "sensed {} N at {} s", r[4], r[0]);
     }

@@ -209,8 +209,8 @@ fn the_tables_quote_their_data() {
     }
     assert_eq!(
         tables.len(),
-        4,
-        "tables with data (Table II, still, sum, zones)"
+        5,
+        "tables with data (Table II's three seeds, still, sum)"
     );
 }
 

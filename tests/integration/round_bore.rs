@@ -38,17 +38,22 @@ fn push(misalignment: &str, direction: &str) -> serde_json::Value {
     let d = format!("misalignment_direction={direction}");
     ebt_json(&run_args(
         "skills/insert_a.skill",
-        "5",
-        &round(&[&m, &d]),
+        "8",
+        &round(&[&m, &d, UPRIGHT]),
         true,
     ))
     .1
 }
 
+/// A wrist stiff enough that the piston stays upright (the closed forms' premise).
+pub(crate) const UPRIGHT: &str = "robot.angular_stiffness=[2000, 2000, 2000]";
+
 /// A straight Push catches the bore when the piston's rounded rim lands inside the
 /// chamfer's top edge: its core's radius `r - e` (39.7 mm) plus the offset within
 /// `R + c` (40.1 + 0.55 mm), so below 0.95 mm in every direction, and stands on the
-/// deck beyond it. (The wedges catch from 0.90 to 0.95 mm toward a wedge's corner
+/// deck beyond it. "Straight": the wrist stiff enough (2000 N m/rad) that the piston
+/// does not tip; at the iiwa's 300 N m/rad it tips into the bore from further off
+/// (docs/operating-point.md). (The wedges catch from 0.90 to 0.95 mm toward a wedge's corner
 /// and from 0.95 to 0.96 mm toward a chord's middle: a straight landing does not
 /// tell the two apart.)
 #[test]
@@ -58,37 +63,9 @@ fn a_straight_push_catches_the_bore_within_the_chamfers_reach() {
         assert_eq!(inside["outcome"], "success", "{direction}: {inside}");
         let outside = push("1.05mm", direction);
         assert_eq!(outside["outcome"], "timeout", "{direction}: {outside}");
-        // Standing on the deck: the crown 60 mm above its seat depth.
+        // Standing on the deck: the crown 2 mm above the target, whose underside is 2 mm in.
         let depth = outside["goal"]["depth"].as_f64().unwrap();
-        assert!((depth - 0.060).abs() < 2e-4, "{direction}: depth {depth}");
-    }
-}
-
-/// Shake on the deck over the round bore, as over the wedges
-/// (piston::shake_on_the_deck_circles_at_the_radius_friction_leaves): in steady
-/// circular motion Coulomb friction, mu N = 0.05 x 80 N, opposes the velocity, so
-/// (k - m w^2)^2 r^2 + (b w r + mu N)^2 = A^2 and r = 2.78 mm.
-#[test]
-fn shake_on_the_round_deck_circles_at_the_radius_friction_leaves() {
-    let rows = crate::one_model::traced(
-        crate::piston::SHAKE_ON_THE_DECK,
-        "worlds/piston.yaml",
-        "rapier",
-        &round(&["misalignment=8mm"]),
-        "7",
-    );
-    let expected = crate::piston::coulomb_ring_radius();
-    let circle: Vec<_> = rows.iter().filter(|r| r.t > 3.0).collect();
-    let n = circle.len() as f64;
-    let centre = [0, 1].map(|i| circle.iter().map(|r| r.x[i]).sum::<f64>() / n);
-    for r in circle {
-        let radius = (r.x[0] - centre[0]).hypot(r.x[1] - centre[1]);
-        assert!(
-            (radius / expected - 1.0).abs() < 0.05,
-            "at {} s: radius {radius:.5} m, closed form {expected:.5} m",
-            r.t
-        );
-        assert!((r.x[2] - 0.42).abs() < 1e-4, "at {} s: z {}", r.t, r.x[2]);
+        assert!((depth - 0.002).abs() < 2e-4, "{direction}: depth {depth}");
     }
 }
 
