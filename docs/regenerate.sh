@@ -6,8 +6,9 @@
 # sweep below with its seed and checks the counts equal the file's.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cargo build --release --locked
-ebt() { target/release/ebt "$@"; }
+[ -n "${EBT:-}" ] || cargo build --release --locked
+# EBT=PATH runs another build (a copy, so that rebuilding meanwhile changes nothing).
+ebt() { "${EBT:-target/release/ebt}" "$@"; }
 
 # The operating point's Fig. 8 timeline (docs/operating-point.md): one run per experiment at its
 # bin's centre, C with the big end widened to 74 mm so that its rod strikes the deck (3.1 mm margin).
@@ -17,10 +18,21 @@ ebt run skills/insert_c.skill --world worlds/piston.yaml --set misalignment=3.5m
 # The files the point lives in: tests/integration/timeline.rs fails when one changes without this.
 sha256sum worlds/piston.yaml skills/insertion.skill skills/insert_a.skill skills/insert_b.skill skills/insert_c.skill > docs/data/operating_point.sha256
 
-# Table II: the default piston world (the gripper starts 5 cm off the believed axis).
-ebt sweep skills/insert_a.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 20 --seed 1 --format json > docs/data/table2_a.json
-ebt sweep skills/insert_b.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 20 --seed 1 --format json > docs/data/table2_b.json
-ebt sweep skills/insert_c.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 20 --seed 1 --format json > docs/data/table2_c.json
+# Table II: the default piston world (the gripper starts 5 cm off the believed axis), 100 trials a
+# cell from each of three seeds; A, B and C share each trial's seed (paired).
+ebt sweep skills/insert_a.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 100 --seed 1 --format json > docs/data/table2_a.json
+ebt sweep skills/insert_b.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 100 --seed 1 --format json > docs/data/table2_b.json
+ebt sweep skills/insert_c.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 100 --seed 1 --format json > docs/data/table2_c.json
+ebt sweep skills/insert_a.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 100 --seed 2 --format json > docs/data/table2_a_s2.json
+ebt sweep skills/insert_b.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 100 --seed 2 --format json > docs/data/table2_b_s2.json
+ebt sweep skills/insert_c.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 100 --seed 2 --format json > docs/data/table2_c_s2.json
+ebt sweep skills/insert_a.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 100 --seed 3 --format json > docs/data/table2_a_s3.json
+ebt sweep skills/insert_b.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 100 --seed 3 --format json > docs/data/table2_b_s3.json
+ebt sweep skills/insert_c.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 100 --seed 3 --format json > docs/data/table2_c_s3.json
+# The rows compared trial by trial (ebt compare): B against A, C against B, each seed and pooled.
+ebt compare docs/data/table2_a.json docs/data/table2_b.json docs/data/table2_a_s2.json docs/data/table2_b_s2.json docs/data/table2_a_s3.json docs/data/table2_b_s3.json --format json > docs/data/table2_ab.json
+ebt compare docs/data/table2_b.json docs/data/table2_c.json docs/data/table2_b_s2.json docs/data/table2_c_s2.json docs/data/table2_b_s3.json docs/data/table2_c_s3.json --format json > docs/data/table2_bc.json
+ebt curve docs/data/table2_a.json docs/data/table2_b.json docs/data/table2_c.json --title "Table II, seed 1: success over misalignment (mm), 100 trials a bin, 95 % Wilson bands" -o docs/plots/table2.svg
 
 # Experiment C with the paper's CheckCollision read literally (the offset alone).
 ebt sweep skills/insert_c_literal.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 20 --seed 1 --format json > docs/data/table2_c_literal.json
@@ -28,10 +40,6 @@ ebt sweep skills/insert_c_literal.skill --world worlds/piston.yaml --vary misali
 # Eq. 5 read literally: the constant components of alive contributions sum (robot.constants=sum).
 ebt sweep skills/insert_c.skill --world worlds/piston.yaml --set robot.constants=sum --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 20 --seed 1 --format json > docs/data/table2_sum_c.json
 ebt sweep skills/insert_c_literal.skill --world worlds/piston.yaml --set robot.constants=sum --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 20 --seed 1 --format json > docs/data/table2_sum_c_literal.json
-
-# The paper's zones read literally: Shake within 4 cm of the target, CheckCollision beyond 8 cm.
-ebt sweep skills/insert_b.skill --world worlds/piston.yaml --set approach_zone.position.z=0.015 --set far_zone.position.z=0.48 --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 20 --seed 1 --format json > docs/data/table2_zones_b.json
-ebt sweep skills/insert_c.skill --world worlds/piston.yaml --set approach_zone.position.z=0.015 --set far_zone.position.z=0.48 --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 20 --seed 1 --format json > docs/data/table2_zones_c.json
 
 # Table II with the gripper starting above the believed axis: no arm motion to swing the rod.
 ebt sweep skills/insert_a.skill --world worlds/piston.yaml --set start_offset=0 --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 20 --seed 1 --format json > docs/data/table2_still_a.json
@@ -100,8 +108,14 @@ ebt map docs/data/map_push_b.json --title "Push force c_F.z (N) x misalignment: 
 ebt sweep skills/insert_c.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins misalignment=0,1mm,2mm,5mm --vary skill.push.c_F.z=-120N..-40N --bins skill.push.c_F.z=-120N,-100N,-80N,-60N,-40N --trials 10 --seed 1 --format json > docs/data/map_push_c.json
 ebt map docs/data/map_push_c.json --title "Push force c_F.z (N) x misalignment: experiment C, 10 trials per cell" -o docs/plots/map_push_c.svg
 
-# Fig. 8: single runs.
-ebt run skills/insert_a.skill --world worlds/piston.yaml --set misalignment=0.5mm --set start_offset=0 --seed 1 --plot docs/plots/insert_a.svg
-ebt run skills/insert_b.skill --world worlds/piston.yaml --set misalignment=3.5mm --seed 3 --plot docs/plots/insert_b.svg
-ebt run skills/insert_c.skill --world worlds/piston.yaml --set misalignment=1.5mm --seed 2 --plot docs/plots/insert_c.svg
-ebt run skills/insert_b.skill --world worlds/piston.yaml --set misalignment=1.5mm --seed 2 --max-time 10 --plot docs/plots/insert_b_rod.svg || true
+# Fig. 8: single runs, the timeline's (docs/operating-point.md); B on C's rod strike, without CheckCollision.
+ebt run skills/insert_a.skill --world worlds/piston.yaml --set misalignment=0.5mm --seed 1 --plot docs/plots/insert_a.svg
+ebt run skills/insert_b.skill --world worlds/piston.yaml --set misalignment=1.5mm --seed 1 --plot docs/plots/insert_b.svg
+ebt run skills/insert_c.skill --world worlds/piston.yaml --set misalignment=3.5mm --set big_end.size.x=74mm --seed 1 --plot docs/plots/insert_c.svg || true
+ebt run skills/insert_b.skill --world worlds/piston.yaml --set misalignment=3.5mm --set big_end.size.x=74mm --seed 1 --max-time 20 --plot docs/plots/insert_b_rod.svg || true
+
+# Table II's failed trials, each replayed to the time limit and classified by how it ended (ebt
+# failures), the three seeds pooled; a replay that does not fail as its sweep recorded stops the script.
+ebt failures docs/data/table2_a.json docs/data/table2_a_s2.json docs/data/table2_a_s3.json --format json > docs/data/failures_a.json
+ebt failures docs/data/table2_b.json docs/data/table2_b_s2.json docs/data/table2_b_s3.json --format json > docs/data/failures_b.json
+ebt failures docs/data/table2_c.json docs/data/table2_c_s2.json docs/data/table2_c_s3.json --format json > docs/data/failures_c.json
