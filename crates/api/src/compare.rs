@@ -151,7 +151,7 @@ impl PairedCell {
 /// Reads the pairs and compares them bin by bin.
 pub fn compare(request: &CompareRequest) -> Result<Comparison, Error> {
     let files = &request.files;
-    if files.len() < 2 || files.len() % 2 != 0 {
+    if files.len() < 2 || !files.len().is_multiple_of(2) {
         return Err(Error::refused(format!(
             "`ebt compare` takes sweep results in pairs, base then other (`a.json b.json`, \
              or `a_s1.json b_s1.json a_s2.json b_s2.json` for several seeds); {} given",

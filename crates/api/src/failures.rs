@@ -137,7 +137,7 @@ pub fn failures(request: &FailuresRequest) -> Result<Failures, Error> {
         .flat_map(|s| s.cells.iter().enumerate())
         .flat_map(|(c, cell)| cell.failures.iter().map(move |f| (c, f)))
         .collect();
-    let endings = replay_all(request, &sweep, &key, &jobs)?;
+    let endings = replay_all(request, sweep, &key, &jobs)?;
     let mut bins: Vec<FailureBin> = (0..sweep.cells.len())
         .map(|c| FailureBin {
             from: sweep.cells[c].bounds[0][0],
@@ -169,7 +169,7 @@ pub fn failures(request: &FailuresRequest) -> Result<Failures, Error> {
             count: members.len(),
             depth: median(&|e| e.depth),
             radial: median(&|e| e.radial),
-            replay: replay_line(request, &sweep, &key, first),
+            replay: replay_line(request, sweep, &key, first),
         });
     }
     for b in &mut bins {
@@ -206,7 +206,9 @@ fn replay_all(
             let i = next.fetch_add(1, Ordering::Relaxed);
             let Some((_, f)) = jobs.get(i) else { break };
             let r = replay(request, sweep, key, f);
-            results.lock().unwrap_or_else(|e| e.into_inner())[i] = Some(r);
+            results
+                .lock()
+                .unwrap_or_else(std::sync::PoisonError::into_inner)[i] = Some(r);
         }
     };
     std::thread::scope(|s| {
@@ -216,11 +218,10 @@ fn replay_all(
         }
     });
     work();
-    let results = results.into_inner().unwrap_or_else(|e| e.into_inner());
-    Ok(results
-        .into_iter()
-        .flatten()
-        .collect::<Result<Vec<_>, _>>()?)
+    let results = results
+        .into_inner()
+        .unwrap_or_else(std::sync::PoisonError::into_inner);
+    results.into_iter().flatten().collect()
 }
 
 /// One failure replayed: it must fail as the sweep recorded, or the sweep was run
