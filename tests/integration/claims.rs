@@ -36,18 +36,39 @@ fn claims(doc: &'static str, text: &str) -> Vec<Claim> {
             let Some(end) = after.find(" -->") else { break };
             let body = &after[..end];
             rest = &after[end + 4..];
-            let number: String = before
+            let words: Vec<&str> = body.split_whitespace().collect();
+            let names_data = (2..=3).contains(&words.len())
+                && root().join(format!("docs/data/{}.json", words[0])).exists();
+            if !names_data {
+                continue; // another kind of comment (a table's marker)
+            }
+            let digits: String = before
                 .chars()
                 .rev()
-                .take_while(|c| c.is_ascii_digit() || *c == '.' || *c == '-' || *c == '+')
+                .take_while(|c| c.is_ascii_digit() || *c == '.')
                 .collect::<Vec<_>>()
                 .into_iter()
                 .rev()
                 .collect();
-            let words: Vec<&str> = body.split_whitespace().collect();
-            if number.is_empty() || !(2..=3).contains(&words.len()) {
-                continue; // another kind of comment (a table's marker)
-            }
+            assert!(
+                !digits.is_empty(),
+                "{doc}:{}: <!-- {body} --> follows no number: write it right after the digits",
+                i + 1
+            );
+            // A sign only where a number starts: `3-12` is a range, `(-0.7` a sign.
+            let lead = &before[..before.len() - digits.len()];
+            let sign = match lead.chars().last() {
+                Some(s @ ('-' | '+')) => {
+                    let prior = lead[..lead.len() - 1].chars().last();
+                    if prior.is_none_or(|p| p.is_whitespace() || p == '(') {
+                        Some(s)
+                    } else {
+                        None
+                    }
+                }
+                _ => None,
+            };
+            let number = sign.map_or(digits.clone(), |s| format!("{s}{digits}"));
             let scale = match words.get(2) {
                 None => 1.0,
                 Some(&"%") => 100.0,

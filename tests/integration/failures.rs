@@ -80,3 +80,12 @@ fn a_replay_that_does_not_fail_as_recorded_is_refused() {
         r.stderr
     );
 }
+
+#[test]
+fn the_same_sweep_twice_is_refused() {
+    let dir = tempdir();
+    let a = sweep_a(&dir);
+    let r = ebt(&["failures", &a, &a, "--max-time", "12"]);
+    assert_eq!(r.code, 2, "{}", r.stdout);
+    assert!(r.stderr.contains("repeats seed 7"), "{}", r.stderr);
+}

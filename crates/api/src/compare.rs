@@ -170,6 +170,22 @@ pub fn compare(request: &CompareRequest) -> Result<Comparison, Error> {
         let (bf, of) = (&files[2 * i], &files[2 * i + 1]);
         same_trials(bf, base, of, other)?;
         same_bins(&files[0], first, bf, base)?;
+        let second = &sweeps[1];
+        if (&base.file, &base.world, &other.file, &other.world)
+            != (&first.file, &first.world, &second.file, &second.world)
+        {
+            return Err(Error::refused(format!(
+                "`{}` and `{}` do not compare what `{}` and `{}` do ({} against {} on {}): \
+                 every pair is the same base and other with another seed, base first",
+                bf.display(),
+                of.display(),
+                files[0].display(),
+                files[1].display(),
+                first.file,
+                second.file,
+                first.world
+            )));
+        }
         if !seeds.insert(base.seed) {
             return Err(Error::refused(format!(
                 "`{}` and `{}` repeat seed {}, which an earlier pair has: the same trials would \

@@ -88,7 +88,8 @@ pub struct FailureClass {
     pub class: String,
     /// How many.
     pub count: usize,
-    /// The referee's median reading: how far above the goal's seat depth (m) ...
+    /// The referee's median reading (the upper one of an even count): how far above the
+    /// goal's seat depth (m) ...
     pub depth: Option<f64>,
     /// ... and off its axis (m).
     pub radial: Option<f64>,
@@ -119,6 +120,22 @@ pub fn failures(request: &FailuresRequest) -> Result<Failures, Error> {
             return Err(Error::refused(format!(
                 "`{}` is a grid or a shard: classify the failures of a whole sweep over one key",
                 path.display()
+            )));
+        }
+        if let Some(c) = s.cells.iter().find(|c| c.failures_omitted > 0) {
+            return Err(Error::refused(format!(
+                "`{}` leaves {} failures of a bin out, which cannot be replayed: sweep at most {} \
+                 trials a bin",
+                path.display(),
+                c.failures_omitted,
+                ebt_sim::FAILURES_KEPT
+            )));
+        }
+        if sweeps.iter().filter(|o| o.seed == s.seed).count() > 1 {
+            return Err(Error::refused(format!(
+                "`{}` repeats seed {}: the same trials would count twice; pool sweeps of other seeds",
+                path.display(),
+                s.seed
             )));
         }
         if (&s.file, &s.world, &s.keys, edges(s))
@@ -199,13 +216,21 @@ fn replay_all(
         .or_else(|| std::thread::available_parallelism().ok())
         .map_or(1, NonZeroUsize::get);
     let next = AtomicUsize::new(0);
+    // The first refusal stops the others: with the wrong settings every replay would fail.
+    let refused = std::sync::atomic::AtomicBool::new(false);
     let results: Mutex<Vec<Option<Result<Ending, Error>>>> =
         Mutex::new((0..jobs.len()).map(|_| None).collect());
     let work = || {
         loop {
             let i = next.fetch_add(1, Ordering::Relaxed);
             let Some((_, f)) = jobs.get(i) else { break };
+            if refused.load(Ordering::Relaxed) {
+                break;
+            }
             let r = replay(request, sweep, key, f);
+            if r.is_err() {
+                refused.store(true, Ordering::Relaxed);
+            }
             results
                 .lock()
                 .unwrap_or_else(std::sync::PoisonError::into_inner)[i] = Some(r);
@@ -221,7 +246,12 @@ fn replay_all(
     let results = results
         .into_inner()
         .unwrap_or_else(std::sync::PoisonError::into_inner);
-    results.into_iter().flatten().collect()
+    // Replays left undone after a refusal are `None`; the refusal is among the rest.
+    let done: Result<Vec<Ending>, Error> = results.into_iter().flatten().collect();
+    match done {
+        Ok(e) if e.len() < jobs.len() => Err(Error::refused("a replay was refused")),
+        other => other,
+    }
 }
 
 /// One failure replayed: it must fail as the sweep recorded, or the sweep was run
@@ -253,7 +283,8 @@ fn replay(
     if report.outcome == Outcome::Success || report.outcome != f.outcome {
         return Err(Error::refused(format!(
             "the trial with seed {} ({key} = {:?}) gave {} on replay, where the sweep recorded \
-             {}: give `ebt failures` the sweep's --skill, --set, --max-time and --runtime",
+             {}: give `ebt failures` the sweep's --skill, --set, --max-time and --runtime (or the sweep \
+             ended it early at a rest it would have left)",
             f.seed,
             f.values[0],
             report.outcome.name(),

@@ -17,6 +17,16 @@ pub(crate) fn read_sweep(path: &Path, limit: u64) -> Result<SweepResult, Error> 
     if sweep.cells.is_empty() {
         return Err(bad("it has no bins".into()));
     }
+    if let Some(c) = sweep
+        .cells
+        .iter()
+        .find(|c| c.successes + c.timeouts > c.trials)
+    {
+        return Err(bad(format!(
+            "a bin counts {} successes and {} time-outs of {} trials",
+            c.successes, c.timeouts, c.trials
+        )));
+    }
     if let Some([from, to]) = sweep
         .cells
         .iter()
