@@ -221,19 +221,10 @@ fn published_table_two(x: &str) -> Vec<serde_json::Value> {
 }
 
 /// Row `x` of the paper's Table II from contact physics on the default world (the
-/// gripper starts 5 cm off the axis), as docs/data/table2_`x`.json publishes it: the
-/// whole row with `full`, else only its cheapest bin (the one with most successes,
-/// which end early), so that the default suite stays short.
-fn table_two_row(x: &str, full: bool) {
+/// gripper starts 5 cm off the axis), as docs/data/table2_`x`.json publishes it (seed
+/// 1, 100 trials a bin), whole.
+fn table_two_row(x: &str) {
     let published = published_table_two(x);
-    let skill = format!("skills/insert_{x}.skill");
-    let bin = crate::published::cheapest(&published);
-    let bin_text = bin.to_string();
-    let only: Vec<&str> = if full {
-        Vec::new()
-    } else {
-        vec!["--only-bin", &bin_text]
-    };
     let file: serde_json::Value = serde_json::from_str(
         &std::fs::read_to_string(crate::binary::root().join(format!("docs/data/table2_{x}.json")))
             .unwrap(),
@@ -241,54 +232,84 @@ fn table_two_row(x: &str, full: bool) {
     .unwrap();
     let (trials, seed) = (file["trials"].to_string(), file["seed"].to_string());
     let bins = sweep_with(
-        &skill,
-        &only,
+        &format!("skills/insert_{x}.skill"),
+        &[],
         "misalignment=0..5mm",
         "0,1mm,2mm,5mm",
         &trials,
         &seed,
     );
-    if full {
-        assert_eq!(bins, published, "{x}: run docs/regenerate.sh");
-    } else {
+    assert_eq!(bins, published, "{x}: run docs/regenerate.sh");
+}
+
+/// The reduced Table II: the first 20 trials of each bin of row `x`, seed 1, re-run
+/// and checked against the published 100. A trial's seed depends on its bin and index
+/// alone (`ebt_sim::trial_seed`), so a 20-trial sweep runs the published sweep's first
+/// 20 trials: its failures must be exactly the published failures among them.
+fn table_two_row_reduced(x: &str) {
+    let published = published_table_two(x);
+    let bins = sweep_with(
+        &format!("skills/insert_{x}.skill"),
+        &[],
+        "misalignment=0..5mm",
+        "0,1mm,2mm,5mm",
+        "20",
+        "1",
+    );
+    for (c, (mine, all)) in bins.iter().zip(&published).enumerate() {
+        let first: std::collections::BTreeSet<String> = (0..20)
+            .map(|t| ebt_world::random::splitmix(ebt_sim::trial_seed(1, c, t)).to_string())
+            .collect();
+        let seeds = |b: &serde_json::Value| -> std::collections::BTreeSet<String> {
+            b["failures"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|f| f["seed"].as_str().unwrap().to_string())
+                .collect()
+        };
+        let want: std::collections::BTreeSet<String> =
+            seeds(all).intersection(&first).cloned().collect();
+        assert_eq!(seeds(mine), want, "{x}, bin {c}: run docs/regenerate.sh");
         assert_eq!(
-            bins[bin], published[bin],
-            "{x}, bin {bin}: run docs/regenerate.sh"
+            mine["successes"].as_u64().unwrap(),
+            20 - want.len() as u64,
+            "{x}, bin {c}"
         );
     }
 }
 
 #[test]
-fn table_two_row_a_replays_its_cheapest_bin() {
-    table_two_row("a", false);
+fn table_two_row_a_first_20_trials_are_the_published_ones() {
+    table_two_row_reduced("a");
 }
 
 #[test]
-fn table_two_row_b_replays_its_cheapest_bin() {
-    table_two_row("b", false);
+fn table_two_row_b_first_20_trials_are_the_published_ones() {
+    table_two_row_reduced("b");
 }
 
 #[test]
-fn table_two_row_c_replays_its_cheapest_bin() {
-    table_two_row("c", false);
+fn table_two_row_c_first_20_trials_are_the_published_ones() {
+    table_two_row_reduced("c");
 }
 
 #[test]
-#[ignore = "long (about a minute): .ci/run runs it with --ignored"]
+#[ignore = "long (300 trials, a few minutes): .ci/run runs it with --ignored"]
 fn table_two_row_a_emerges_from_the_physics() {
-    table_two_row("a", true);
+    table_two_row("a");
 }
 
 #[test]
-#[ignore = "long (about a minute): .ci/run runs it with --ignored"]
+#[ignore = "long (300 trials, a few minutes): .ci/run runs it with --ignored"]
 fn table_two_row_b_emerges_from_the_physics() {
-    table_two_row("b", true);
+    table_two_row("b");
 }
 
 #[test]
-#[ignore = "long (about a minute): .ci/run runs it with --ignored"]
+#[ignore = "long (300 trials, a few minutes): .ci/run runs it with --ignored"]
 fn table_two_row_c_emerges_from_the_physics() {
-    table_two_row("c", true);
+    table_two_row("c");
 }
 
 /// Each branch added never lowers a bin's rate, in the published table. This reads

@@ -73,7 +73,7 @@ fn the_docs_show_the_scripts_commands() {
 
 /// The bin of a published sweep that is cheapest to re-run: the most successes
 /// (a success ends early), the lowest index among equals.
-pub(crate) fn cheapest(bins: &[serde_json::Value]) -> usize {
+fn cheapest(bins: &[serde_json::Value]) -> usize {
     let successes = |b: &serde_json::Value| b["successes"].as_u64().unwrap();
     (0..bins.len())
         .min_by_key(|&i| (std::cmp::Reverse(successes(&bins[i])), i))

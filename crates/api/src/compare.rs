@@ -168,33 +168,7 @@ pub fn compare(request: &CompareRequest) -> Result<Comparison, Error> {
     for (i, pair) in sweeps.chunks(2).enumerate() {
         let (base, other) = (&pair[0], &pair[1]);
         let (bf, of) = (&files[2 * i], &files[2 * i + 1]);
-        same_trials(bf, base, of, other)?;
-        same_bins(&files[0], first, bf, base)?;
-        let second = &sweeps[1];
-        if (&base.file, &base.world, &other.file, &other.world)
-            != (&first.file, &first.world, &second.file, &second.world)
-        {
-            return Err(Error::refused(format!(
-                "`{}` and `{}` do not compare what `{}` and `{}` do ({} against {} on {}): \
-                 every pair is the same base and other with another seed, base first",
-                bf.display(),
-                of.display(),
-                files[0].display(),
-                files[1].display(),
-                first.file,
-                second.file,
-                first.world
-            )));
-        }
-        if !seeds.insert(base.seed) {
-            return Err(Error::refused(format!(
-                "`{}` and `{}` repeat seed {}, which an earlier pair has: the same trials would \
-                 count twice; give each pair its own seed",
-                bf.display(),
-                of.display(),
-                base.seed
-            )));
-        }
+        pair_fits(files, &sweeps, i, &mut seeds)?;
         let table = (base.cells.iter().zip(&other.cells))
             .map(|(b, o)| pair_up(b, o))
             .collect::<Option<Vec<_>>>()
@@ -263,6 +237,46 @@ fn comparable(path: &Path, sweep: SweepResult) -> Result<SweepResult, Error> {
         ));
     }
     Ok(sweep)
+}
+
+/// Pair `i` (files `2i` and `2i + 1`) ran the same trials, compares what the first
+/// pair compares, and has a seed of its own (added to `seeds`).
+fn pair_fits(
+    files: &[PathBuf],
+    sweeps: &[SweepResult],
+    i: usize,
+    seeds: &mut BTreeSet<u64>,
+) -> Result<(), Error> {
+    let (first, second) = (&sweeps[0], &sweeps[1]);
+    let (base, other) = (&sweeps[2 * i], &sweeps[2 * i + 1]);
+    let (bf, of) = (&files[2 * i], &files[2 * i + 1]);
+    same_trials(bf, base, of, other)?;
+    same_bins(&files[0], first, bf, base)?;
+    if (&base.file, &base.world, &other.file, &other.world)
+        != (&first.file, &first.world, &second.file, &second.world)
+    {
+        return Err(Error::refused(format!(
+            "`{}` and `{}` do not compare what `{}` and `{}` do ({} against {} on {}): \
+             every pair is the same base and other with another seed, base first",
+            bf.display(),
+            of.display(),
+            files[0].display(),
+            files[1].display(),
+            first.file,
+            second.file,
+            first.world
+        )));
+    }
+    if !seeds.insert(base.seed) {
+        return Err(Error::refused(format!(
+            "`{}` and `{}` repeat seed {}, which an earlier pair has: the same trials would \
+             count twice; give each pair its own seed",
+            bf.display(),
+            of.display(),
+            base.seed
+        )));
+    }
+    Ok(())
 }
 
 /// Base and other ran the same trials: the same key, seed, trial count and bins.

@@ -114,41 +114,7 @@ pub fn failures(request: &FailuresRequest) -> Result<Failures, Error> {
             "`ebt failures` takes at least one sweep result",
         ));
     };
-    let edges = |s: &SweepResult| s.cells.iter().map(|c| c.bounds.clone()).collect::<Vec<_>>();
-    for (s, path) in sweeps.iter().zip(&request.sweeps) {
-        if s.keys.len() != 1 || s.shard.is_some() {
-            return Err(Error::refused(format!(
-                "`{}` is a grid or a shard: classify the failures of a whole sweep over one key",
-                path.display()
-            )));
-        }
-        if let Some(c) = s.cells.iter().find(|c| c.failures_omitted > 0) {
-            return Err(Error::refused(format!(
-                "`{}` leaves {} failures of a bin out, which cannot be replayed: sweep at most {} \
-                 trials a bin",
-                path.display(),
-                c.failures_omitted,
-                ebt_sim::FAILURES_KEPT
-            )));
-        }
-        if sweeps.iter().filter(|o| o.seed == s.seed).count() > 1 {
-            return Err(Error::refused(format!(
-                "`{}` repeats seed {}: the same trials would count twice; pool sweeps of other seeds",
-                path.display(),
-                s.seed
-            )));
-        }
-        if (&s.file, &s.world, &s.keys, edges(s))
-            != (&sweep.file, &sweep.world, &sweep.keys, edges(sweep))
-        {
-            return Err(Error::refused(format!(
-                "`{}` is not the sweep `{}` is with another seed: the same skill file, world, key \
-                 and bins pool",
-                path.display(),
-                request.sweeps[0].display()
-            )));
-        }
-    }
+    poolable(&sweeps, &request.sweeps)?;
     let key = sweep.keys[0].clone();
     let jobs: Vec<(usize, &FailureResult)> = (sweeps.iter())
         .flat_map(|s| s.cells.iter().enumerate())
@@ -202,6 +168,48 @@ pub fn failures(request: &FailuresRequest) -> Result<Failures, Error> {
         seeds: sweeps.iter().map(|s| s.seed).collect(),
         bins,
     })
+}
+
+/// The sweeps can be pooled: each a whole sweep over one key with every failure
+/// listed, all of one skill file, world, key and bins, each with its own seed.
+fn poolable(sweeps: &[SweepResult], paths: &[PathBuf]) -> Result<(), Error> {
+    let sweep = &sweeps[0];
+    let edges = |s: &SweepResult| s.cells.iter().map(|c| c.bounds.clone()).collect::<Vec<_>>();
+    for (s, path) in sweeps.iter().zip(paths) {
+        if s.keys.len() != 1 || s.shard.is_some() {
+            return Err(Error::refused(format!(
+                "`{}` is a grid or a shard: classify the failures of a whole sweep over one key",
+                path.display()
+            )));
+        }
+        if let Some(c) = s.cells.iter().find(|c| c.failures_omitted > 0) {
+            return Err(Error::refused(format!(
+                "`{}` leaves {} failures of a bin out, which cannot be replayed: sweep at most {} \
+                 trials a bin",
+                path.display(),
+                c.failures_omitted,
+                ebt_sim::FAILURES_KEPT
+            )));
+        }
+        if sweeps.iter().filter(|o| o.seed == s.seed).count() > 1 {
+            return Err(Error::refused(format!(
+                "`{}` repeats seed {}: the same trials would count twice; pool sweeps of other seeds",
+                path.display(),
+                s.seed
+            )));
+        }
+        if (&s.file, &s.world, &s.keys, edges(s))
+            != (&sweep.file, &sweep.world, &sweep.keys, edges(sweep))
+        {
+            return Err(Error::refused(format!(
+                "`{}` is not the sweep `{}` is with another seed: the same skill file, world, key \
+                 and bins pool",
+                path.display(),
+                paths[0].display()
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// Every failure replayed, on `request.jobs` threads, in the order given.
