@@ -29,13 +29,15 @@ struct Claim {
 fn claims(doc: &'static str, text: &str) -> Vec<Claim> {
     let mut out = Vec::new();
     for (i, line) in text.lines().enumerate() {
-        let mut rest = line;
-        while let Some(at) = rest.find("<!-- ") {
-            let before = &rest[..at];
-            let after = &rest[at + 5..];
+        let mut from = 0;
+        while let Some(at) = line[from..].find("<!-- ").map(|a| from + a) {
+            // What precedes the comment on its line, to the previous comment's end.
+            let before = &line[from..at];
+            let whole_before = &line[..at];
+            let after = &line[at + 5..];
             let Some(end) = after.find(" -->") else { break };
             let body = &after[..end];
-            rest = &after[end + 4..];
+            from = at + 5 + end + 4;
             let words: Vec<&str> = body.split_whitespace().collect();
             let names_data = (2..=3).contains(&words.len())
                 && root().join(format!("docs/data/{}.json", words[0])).exists();
@@ -56,7 +58,7 @@ fn claims(doc: &'static str, text: &str) -> Vec<Claim> {
                 i + 1
             );
             // A sign only where a number starts: `3-12` is a range, `(-0.7` a sign.
-            let lead = &before[..before.len() - digits.len()];
+            let lead = &whole_before[..whole_before.len() - digits.len()];
             let sign = match lead.chars().last() {
                 Some(s @ ('-' | '+')) => {
                     let prior = lead[..lead.len() - 1].chars().last();

@@ -270,7 +270,7 @@ fn a_killed_shard_resumes_from_its_checkpoint() {
         "--bins",
         "0,1mm,8mm",
         "--trials",
-        "150",
+        "750",
         "--max-time",
         "4",
         "--seed",
@@ -293,7 +293,8 @@ fn a_killed_shard_resumes_from_its_checkpoint() {
         .stdout(std::process::Stdio::null())
         .spawn()
         .unwrap();
-    // Killed once a checkpoint is on disk, long before the 300 trials are done.
+    // Killed once a checkpoint is on disk, long before the 1,500 trials are done (a
+    // checkpoint is taken each second; the whole sweep takes several).
     let start = std::time::Instant::now();
     while !ck.exists() && start.elapsed() < std::time::Duration::from_secs(20) {
         std::thread::sleep(std::time::Duration::from_millis(50));
@@ -309,7 +310,7 @@ fn a_killed_shard_resumes_from_its_checkpoint() {
         .iter()
         .map(|b| b["trials"].as_u64().unwrap())
         .sum();
-    assert!(counted > 0 && counted < 300, "killed mid-run: {done}");
+    assert!(counted > 0 && counted < 1500, "killed mid-run: {done}");
     let r = ebt(&["merge", ck.to_str().unwrap()]);
     assert_eq!(r.code, 2);
     assert!(r.stderr.contains("interrupted shard"), "{}", r.stderr);
