@@ -18,7 +18,7 @@ trap 'rm -rf "$out"' EXIT
 # Experiment C through a rod strike: Shake's excitation, CheckCollision's retreat,
 # skipped skills with false conditions, a dynamic rod.
 for ext in csv jsonl mcap; do
-    "$ebt" run skills/insert_c.skill --world worlds/piston.yaml --set misalignment=1.5mm \
-        --set swing=0.3 --seed 5 --trace "$out/run.$ext" > /dev/null
+    "$ebt" run skills/insert_c.skill --world worlds/piston.yaml --set misalignment=3mm \
+        --set big_end.size.x=74mm --seed 1 --trace "$out/run.$ext" > /dev/null
 done
 "$venv/bin/python" tests/readers/check_mcap.py "$out/run.mcap" "$out/run.csv" "$out/run.jsonl"
