@@ -87,28 +87,38 @@ fn step_response(m: f64, b: f64, k: f64, x_g: f64, t: f64) -> f64 {
     x_g * (1.0 + (r2 * (r1 * t).exp() - r1 * (r2 * t).exp()) / (r1 - r2))
 }
 
-#[test]
-fn a_five_centimetre_step_is_the_closed_form() {
-    // b = m a_max / (2 v_max) = 1000 N s/m; k = 1000 N/m; 50 N, below F_max = 100 N.
+/// A 5 cm step toward a goal frame, in both runtimes, with `sets`: its trace rows.
+fn step_rows(runtime: &str, sets: &[&str]) -> Vec<Row> {
     let skill = "skill step : Step {
     params { goal: Frame }
     processor: Parallel
     children { ConfigMotion(x_g: goal), MotionCtrl }
 }
 ";
+    free_space(skill, runtime, sets, "4")
+}
+
+/// Every row of a step within 0.5 % of the step of the closed form with damping `b`.
+fn assert_step_response(runtime: &str, rows: &[Row], b: f64) {
+    for r in rows {
+        let want = step_response(M, b, 1000.0, 0.05, r.t);
+        let err = (r.x[0] - START[0] - want).abs();
+        assert!(
+            err < 0.005 * 0.05,
+            "{runtime} at t = {}: x = {:.6} m, the closed form {want:.6} m",
+            r.t,
+            r.x[0]
+        );
+    }
+}
+
+#[test]
+fn a_five_centimetre_step_is_the_closed_form() {
+    // b = m a_max / (2 v_max) = 1000 N s/m; k = 1000 N/m; 50 N, below F_max = 100 N.
     for runtime in RUNTIMES {
-        let rows = free_space(skill, runtime, &[], "4");
+        let rows = step_rows(runtime, &[]);
         assert!(rows.len() >= 70, "{runtime}: {} rows", rows.len());
-        for r in &rows {
-            let want = step_response(M, 1000.0, 1000.0, 0.05, r.t);
-            let err = (r.x[0] - START[0] - want).abs();
-            assert!(
-                err < 0.005 * 0.05,
-                "{runtime} at t = {}: x = {:.6} m, the closed form {want:.6} m",
-                r.t,
-                r.x[0]
-            );
-        }
+        assert_step_response(runtime, &rows, 1000.0);
     }
 }
 
@@ -116,14 +126,8 @@ fn a_five_centimetre_step_is_the_closed_form() {
 fn a_step_at_the_piston_worlds_damping_is_the_closed_form() {
     // worlds/piston.yaml's v_max: b = 2 * 100 / (2 * 0.05) = 2000 N s/m, so m / b is
     // one controller step (b dt / m = 1): the implicit damping must still follow eq. 1.
-    let skill = "skill step : Step {
-    params { goal: Frame }
-    processor: Parallel
-    children { ConfigMotion(x_g: goal), MotionCtrl }
-}
-";
     for runtime in RUNTIMES {
-        let rows = free_space(skill, runtime, &["robot.v_max=0.05"], "4");
+        let rows = step_rows(runtime, &["robot.v_max=0.05"]);
         let last = rows.last().unwrap();
         // Slow pole k / b = 0.5 /s: after 4 s the step is 1 - e^-2 = 86 % done.
         assert!(
@@ -131,16 +135,7 @@ fn a_step_at_the_piston_worlds_damping_is_the_closed_form() {
             "{runtime}: {:.4} m",
             last.x[0]
         );
-        for r in &rows {
-            let want = step_response(M, 2000.0, 1000.0, 0.05, r.t);
-            let err = (r.x[0] - START[0] - want).abs();
-            assert!(
-                err < 0.005 * 0.05,
-                "{runtime} at t = {}: x = {:.6} m, the closed form {want:.6} m",
-                r.t,
-                r.x[0]
-            );
-        }
+        assert_step_response(runtime, &rows, 2000.0);
     }
 }
 
