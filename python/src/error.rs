@@ -46,6 +46,9 @@ pub(crate) fn from_api(py: Python<'_>, e: ebt_api::Error) -> PyErr {
             input_error(py, text, all)
         }
         ebt_api::Error::Refused { reason } => input_error(py, reason, Vec::new()),
-        e @ ebt_api::Error::Stopped => EbtError::new_err(e.to_string()),
+        // Python runs only simulate; a robot's error cannot arise here, and would read as any other.
+        e @ (ebt_api::Error::Stopped | ebt_api::Error::Robot(_)) => {
+            EbtError::new_err(e.to_string())
+        }
     }
 }

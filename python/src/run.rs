@@ -68,6 +68,7 @@ pub(crate) fn run<'py>(
         warn_bare_numbers: false,
         seed,
         runtime: kind,
+        robot: None,
         max_time,
         trace,
         // At most 17: checked above.

@@ -26,6 +26,8 @@ pub(crate) struct Error {
     reports: Vec<DiagnosticReport>,
     /// The command printed its own account already (`check --format json`).
     printed: bool,
+    /// The exit code: 2, or the robot bridge's (3, or 128 + the signal).
+    code: i32,
 }
 
 impl Error {
@@ -35,6 +37,15 @@ impl Error {
             human: String::new(),
             reports: Vec::new(),
             printed: false,
+            code: 2,
+        }
+    }
+
+    /// The robot could not be driven to the end (`docs/cli.md`): exit `code`.
+    pub(crate) fn robot(message: impl Into<String>, code: i32) -> Error {
+        Error {
+            code,
+            ..Error::invalid(message)
         }
     }
 
@@ -45,6 +56,7 @@ impl Error {
             human: String::new(),
             reports: Vec::new(),
             printed: true,
+            code: 2,
         }
     }
 }
@@ -65,8 +77,10 @@ impl From<ebt_api::Error> for Error {
                     .map(|d| DiagnosticReport::new(&diagnostics.sources, d))
                     .collect(),
                 printed: false,
+                code: 2,
             },
             e @ ebt_api::Error::Stopped => Error::invalid(e.to_string()),
+            e @ ebt_api::Error::Robot(_) => Error::robot(e.to_string(), 3),
             ebt_api::Error::Refused { reason } => Error::invalid(reason),
         }
     }
@@ -82,13 +96,14 @@ impl fmt::Display for Error {
 pub(crate) type Outcome = Result<Exit, Error>;
 
 /// Exit codes: 0 success, 1 the task ran and did not succeed, 2 invalid input or
-/// usage. With `json`, a refusal is one JSON document on stdout too.
+/// usage, 3 the robot could not be reached or went silent, 128 + n a signal stopped a robot. With `json`, a refusal is one JSON document on stdout too.
 pub(crate) fn exit_code(outcome: Outcome, json: bool) -> i32 {
     match outcome {
         Ok(Exit::Success) => 0,
         Ok(Exit::Failed) => 1,
-        Err(e) if e.printed => 2,
+        Err(e) if e.printed => e.code,
         Err(e) if json => {
+            let code = e.code;
             print_json(
                 &RefusalReport {
                     valid: false,
@@ -97,14 +112,14 @@ pub(crate) fn exit_code(outcome: Outcome, json: bool) -> i32 {
                 },
                 false,
             );
-            2
+            code
         }
         Err(e) => {
             eprint!("{}", e.human);
             if let Some(m) = e.message {
                 eprintln!("error: {m}");
             }
-            2
+            e.code
         }
     }
 }

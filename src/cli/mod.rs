@@ -17,6 +17,7 @@ mod fmt;
 mod lsp;
 mod map;
 mod merge;
+mod robot;
 mod run;
 mod sweep;
 mod sweep_table;

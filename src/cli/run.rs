@@ -5,8 +5,31 @@ use std::path::PathBuf;
 use ebt_sim::{Outcome as RunOutcome, RunSummary, RuntimeKind};
 
 use super::OutputFormat;
-use super::error::{Exit, Outcome};
+use super::error::{Error, Exit, Outcome};
 use super::output::{print_diagnostics, print_json};
+use super::robot::{RobotArgs, Signals, signal_name};
+
+/// What moves the end effector: a simulation, or a robot over ROS 2.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum RuntimeArg {
+    /// Contact physics (rapier3d-f64): the MG drives a body that holds the workpiece.
+    Rapier,
+    /// The motion generator in free space, without contacts.
+    Free,
+    /// A robot's Cartesian compliance controller over ROS 2 (docs/ros2.md).
+    Ros2,
+}
+
+impl RuntimeArg {
+    /// The simulation it names; none for a robot.
+    fn simulated(self) -> Option<RuntimeKind> {
+        match self {
+            RuntimeArg::Rapier => Some(RuntimeKind::Rapier),
+            RuntimeArg::Free => Some(RuntimeKind::Free),
+            RuntimeArg::Ros2 => None,
+        }
+    }
+}
 
 #[derive(clap::Args, Debug)]
 pub(crate) struct RunArgs {
@@ -27,9 +50,9 @@ pub(crate) struct RunArgs {
     /// direction, swing), under either runtime; the runtimes draw nothing of their own.
     #[arg(long, value_name = "N", default_value_t = 0)]
     seed: u64,
-    /// What moves the end effector.
-    #[arg(long, value_enum, default_value_t = RuntimeKind::Rapier)]
-    runtime: RuntimeKind,
+    /// What moves the end effector: contact physics, free space, or a robot over ROS 2.
+    #[arg(long, value_enum, default_value_t = RuntimeArg::Rapier)]
+    runtime: RuntimeArg,
     /// Simulated time before the run times out: a bare number is seconds (`40`), or
     /// give a unit (`40s`, `500ms`) (default: the world's `robot.max_time`).
     #[arg(long, value_name = "SECONDS", allow_hyphen_values = true, value_parser = super::seconds)]
@@ -49,11 +72,17 @@ pub(crate) struct RunArgs {
     /// How results are printed on stdout: for people, or one JSON document.
     #[arg(long, value_enum, default_value_t = OutputFormat::Human)]
     pub(crate) format: OutputFormat,
+    #[command(flatten)]
+    robot: RobotArgs,
 }
 
 pub(crate) fn run(a: &RunArgs, limit: u64) -> Outcome {
-    // The warnings go to stderr before the run starts, as the checker found them.
-    let print_warnings = &mut |w: &ebt_api::Diagnostics| print_diagnostics(&w.sources, &w.diags);
+    let simulated = a.runtime.simulated();
+    if let (Some(_), Some(flag)) = (simulated, a.robot.given()) {
+        return Err(Error::invalid(format!(
+            "{flag} sets how ebt reaches a robot: it applies to `--runtime ros2` only"
+        )));
+    }
     let request = ebt_api::RunRequest {
         file: a.file.clone(),
         world: a.world.clone(),
@@ -61,18 +90,31 @@ pub(crate) fn run(a: &RunArgs, limit: u64) -> Outcome {
         sets: a.sets.clone(),
         warn_bare_numbers: true,
         seed: a.seed,
-        runtime: a.runtime,
+        runtime: simulated.unwrap_or_default(),
+        robot: simulated.is_none().then(|| a.robot.options()),
         max_time: a.max_time,
         trace: a.trace.clone(),
         precision: a.precision,
         plot: a.plot.clone(),
         max_file_bytes: limit,
     };
-    let run = ebt_api::run(&request, print_warnings)?;
+    let run = match simulated {
+        Some(_) => {
+            // The warnings go to stderr before the run starts, as the checker found them.
+            let print_warnings =
+                &mut |w: &ebt_api::Diagnostics| print_diagnostics(&w.sources, &w.diags);
+            ebt_api::run(&request, print_warnings)?
+        }
+        None => on_robot(&request)?,
+    };
     let report = &run.report;
+    let name = simulated.map_or("ros2", RuntimeKind::name);
     match a.format {
-        OutputFormat::Human => print_human(report),
-        OutputFormat::Json => print_json(&RunSummary::new(report, a.runtime, a.seed), false),
+        OutputFormat::Human => print_human(report, run.timing.as_ref()),
+        OutputFormat::Json => match &run.timing {
+            Some(t) => print_json(&ebt_api::RobotRun::new(report, a.seed, t), false),
+            None => print_json(&RunSummary::named(report, name, a.seed), false),
+        },
     }
     Ok(match report.outcome {
         RunOutcome::Success => Exit::Success,
@@ -80,8 +122,50 @@ pub(crate) fn run(a: &RunArgs, limit: u64) -> Outcome {
     })
 }
 
+/// The run on a robot: SIGINT and SIGTERM stop it with a hold (exit 130, 143); a
+/// robot that cannot be reached or goes silent ends it with exit 3.
+fn on_robot(request: &ebt_api::RunRequest) -> Result<ebt_api::RunReport, Error> {
+    let signals = Signals::listen()
+        .map_err(|e| Error::invalid(format!("cannot listen for SIGINT and SIGTERM: {e}")))?;
+    let mut observer = Observer(signals.clone());
+    match ebt_api::run_observed(request, &mut observer) {
+        Err(ebt_api::Error::Stopped) => {
+            let sig = signals.heard().unwrap_or(signal_hook::consts::SIGINT);
+            Err(Error::robot(
+                format!(
+                    "stopped by {}: commanded a hold at the measured pose with zero wrench",
+                    signal_name(sig)
+                ),
+                128 + sig,
+            ))
+        }
+        Err(e @ ebt_api::Error::Robot(_)) => Err(Error::robot(e.to_string(), 3)),
+        Err(e) => Err(e.into()),
+        Ok(run) => {
+            eprintln!(
+                "ebt: the run ended ({}): the robot holds at its measured pose with zero wrench",
+                run.report.outcome.name()
+            );
+            Ok(run)
+        }
+    }
+}
+
+/// Prints the warnings before the run, and stops it on a signal.
+struct Observer(Signals);
+
+impl ebt_api::RunObserver for Observer {
+    fn warnings(&mut self, w: &ebt_api::Diagnostics) {
+        print_diagnostics(&w.sources, &w.diags);
+    }
+
+    fn stop(&self) -> bool {
+        self.0.heard().is_some()
+    }
+}
+
 /// The outcome line, the goal's verdict and each contact's first touch.
-fn print_human(report: &ebt_sim::Report) {
+fn print_human(report: &ebt_sim::Report, timing: Option<&ebt_ros2::Timing>) {
     let p = report.final_position;
     outln!(
         "{}: {} after {:.3} s ({} ticks); final position [{:.4}, {:.4}, {:.4}] m; max force {:.2} N",
@@ -103,5 +187,15 @@ fn print_human(report: &ebt_sim::Report) {
             Some(t) => outln!("contact {name}: first at {t:.3} s"),
             None => outln!("contact {name}: never"),
         }
+    }
+    if let Some(t) = timing {
+        let us = |q: f64| t.quantile(q).map_or(0.0, |d| d.as_secs_f64() * 1e6);
+        outln!(
+            "targets: {} published, latency median {:.0} us, p99 {:.0} us, {} late",
+            t.count(),
+            us(0.5),
+            us(0.99),
+            t.missed
+        );
     }
 }

@@ -5,7 +5,7 @@
 use crate::binary::root;
 
 /// The layer crates, bottom first.
-const LAYERS: [&str; 9] = [
+const LAYERS: [&str; 10] = [
     "lang",
     "motion",
     "world",
@@ -13,12 +13,13 @@ const LAYERS: [&str; 9] = [
     "sim",
     "enumerate",
     "report",
+    "ros2",
     "lsp",
     "api",
 ];
 
 /// What each crate may depend on: the crates drawn below it in docs/architecture.md.
-const BELOW: [(&str, &[&str]); 9] = [
+const BELOW: [(&str, &[&str]); 10] = [
     ("lang", &[]),
     ("motion", &["lang"]),
     ("world", &["lang", "motion"]),
@@ -26,6 +27,7 @@ const BELOW: [(&str, &[&str]); 9] = [
     ("sim", &["lang", "world", "motion", "exec"]),
     ("enumerate", &["lang", "world", "motion", "exec"]),
     ("report", &["lang", "world", "motion", "exec", "sim"]),
+    ("ros2", &["world", "motion", "exec", "sim"]),
     ("lsp", &["lang", "world", "exec"]),
     (
         "api",
@@ -37,6 +39,7 @@ const BELOW: [(&str, &[&str]); 9] = [
             "sim",
             "enumerate",
             "report",
+            "ros2",
         ],
     ),
 ];

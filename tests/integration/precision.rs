@@ -53,6 +53,7 @@ fn traced(trace: &Path) -> Vec<Vec<f64>> {
         warn_bare_numbers: true,
         seed: 1,
         runtime: ebt_sim::RuntimeKind::Rapier,
+        robot: None,
         max_time: Some(1.5),
         trace: Some(trace.to_path_buf()),
         plot: None,

@@ -21,6 +21,7 @@ fn run_request(max_time: f64) -> ebt_api::RunRequest {
         warn_bare_numbers: false,
         seed: 0,
         runtime: ebt_sim::RuntimeKind::Free,
+        robot: None,
         max_time: Some(max_time),
         trace: None,
         precision: None,

@@ -36,6 +36,8 @@ pub enum Error {
     /// The caller stopped the run or the sweep ([`crate::RunObserver::stop`],
     /// [`crate::SweepProgress::stop`]) before it ended.
     Stopped,
+    /// The robot could not be reached, or stopped answering (a hold was commanded).
+    Robot(ebt_ros2::Ros2Error),
     /// The request, or a file it names, is refused.
     Refused {
         /// Why, in one sentence.
@@ -68,6 +70,7 @@ impl fmt::Display for Error {
             } => f.write_str(s),
             Error::Diagnosed { summary: None, .. } => f.write_str("invalid input"),
             Error::Stopped => f.write_str("stopped by the caller"),
+            Error::Robot(e) => write!(f, "{e}"),
             Error::Refused { reason, .. } => f.write_str(reason),
         }
     }

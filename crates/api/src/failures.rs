@@ -280,6 +280,7 @@ fn replay(
         warn_bare_numbers: false,
         seed: f.seed,
         runtime: request.runtime,
+        robot: None,
         max_time: request.max_time,
         trace: None,
         precision: None,

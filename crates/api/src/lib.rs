@@ -55,7 +55,7 @@ pub use failures::{FailureBin, FailureClass, Failures, FailuresRequest, failures
 pub use format::{FmtFile, FmtOutcome, FmtRequest, ReadFailure, fmt};
 pub use map::{MapRequest, map};
 pub use merge::{MergeRequest, merge};
-pub use run::{RunObserver, RunReport, RunRequest, run, run_observed};
+pub use run::{RobotRun, RunObserver, RunReport, RunRequest, run, run_observed};
 pub use stack::{STACK_BYTES, big_stack};
 pub use sweep::{SweepProgress, SweepReport, SweepRequest, sweep};
 pub use tree::{TreeFormat, TreeRequest, tree};

@@ -25,8 +25,10 @@ pub struct RunRequest {
     pub warn_bare_numbers: bool,
     /// Seed of the world's random values.
     pub seed: u64,
-    /// What moves the end effector.
+    /// What moves the end effector in simulation.
     pub runtime: RuntimeKind,
+    /// Drive a robot over ROS 2 instead of simulating (`--runtime ros2`): its settings.
+    pub robot: Option<ebt_ros2::Options>,
     /// Simulated seconds before the run times out (default: the world's `robot.max_time`).
     pub max_time: Option<f64>,
     /// Write one row per tick here: `.csv`, `.jsonl` or `.mcap`.
@@ -47,6 +49,8 @@ pub struct RunReport {
     pub report: ebt_sim::Report,
     /// The input's warnings (the checker's and the world's).
     pub warnings: Diagnostics,
+    /// On a robot: how punctually the targets went out.
+    pub timing: Option<ebt_ros2::Timing>,
 }
 
 /// Checks the file, loads the world, builds the tree in it and runs it, writing
@@ -103,11 +107,100 @@ pub fn run_observed(
         request.warn_bare_numbers,
         &mut checked,
     )?;
+    if let Some(opts) = &request.robot {
+        return on_robot(request, opts, world, checked, root, observer);
+    }
     let runtime = runtime(request.runtime, &world, &mut checked)?;
     let (mut exec, warnings) = build_exec(&mut checked, root, &world)?;
     observer.warnings(&warnings);
     let report = simulate(request, &mut exec, &world, runtime, observer)?;
-    Ok(RunReport { report, warnings })
+    Ok(RunReport {
+        report,
+        warnings,
+        timing: None,
+    })
+}
+
+/// The run on a robot: the tree built in the world's scene, the robot reached
+/// before the run, each tick's statuses published, the run stopped as soon as
+/// the robot goes silent.
+fn on_robot(
+    request: &RunRequest,
+    opts: &ebt_ros2::Options,
+    mut world: ebt_world::World,
+    mut checked: ebt_lang::Checked,
+    root: ebt_lang::SkillId,
+    observer: &mut dyn RunObserver,
+) -> Result<RunReport, Error> {
+    // The robot's controller steps at the bridge's rate; the tree at the world's tick rate.
+    world.robot.controller_rate = opts.rate;
+    let (mut exec, warnings) = build_exec(&mut checked, root, &world)?;
+    let (ros2, bridge) = ebt_ros2::Ros2::connect(&world, opts).map_err(Error::Robot)?;
+    observer.warnings(&warnings);
+    let mut watched = Watched {
+        inner: observer,
+        bridge: &bridge,
+    };
+    let ran = simulate(request, &mut exec, &world, Box::new(ros2), &mut watched);
+    if let Some(lost) = bridge.lost() {
+        return Err(Error::Robot(lost));
+    }
+    Ok(RunReport {
+        report: ran?,
+        warnings,
+        timing: Some(bridge.timing()),
+    })
+}
+
+/// `ebt run --runtime ros2 --format json`: the run's summary and its targets' timing.
+#[derive(Debug, serde::Serialize)]
+pub struct RobotRun {
+    #[serde(flatten)]
+    run: ebt_sim::RunSummary,
+    targets: TargetTiming,
+}
+
+/// How punctually the targets went out (microseconds).
+#[derive(Debug, serde::Serialize)]
+struct TargetTiming {
+    published: usize,
+    late: u64,
+    median_us: f64,
+    p99_us: f64,
+}
+
+impl RobotRun {
+    /// The summary of `report`, a run on a robot with world seed `seed`, and its timing.
+    pub fn new(report: &ebt_sim::Report, seed: u64, timing: &ebt_ros2::Timing) -> RobotRun {
+        let us = |q: f64| timing.quantile(q).map_or(0.0, |d| d.as_secs_f64() * 1e6);
+        RobotRun {
+            run: ebt_sim::RunSummary::named(report, "ros2", seed),
+            targets: TargetTiming {
+                published: timing.count(),
+                late: timing.missed,
+                median_us: us(0.5),
+                p99_us: us(0.99),
+            },
+        }
+    }
+}
+
+/// The caller's observer, with the robot's silence as a reason to stop and each
+/// row's statuses published.
+struct Watched<'a> {
+    inner: &'a mut dyn RunObserver,
+    bridge: &'a ebt_ros2::Bridge,
+}
+
+impl RunObserver for Watched<'_> {
+    fn row(&mut self, row: &ebt_sim::Row<'_>) {
+        self.bridge.publish_status(row);
+        self.inner.row(row);
+    }
+
+    fn stop(&self) -> bool {
+        self.bridge.lost().is_some() || self.inner.stop()
+    }
 }
 
 /// Refuses, before the run, outputs it could not write as asked: a plot is SVG,

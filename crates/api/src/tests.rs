@@ -81,6 +81,7 @@ fn a_plot_that_is_not_svg_is_refused_before_the_run() {
             warn_bare_numbers: true,
             seed: 0,
             runtime: ebt_sim::RuntimeKind::Free,
+            robot: None,
             max_time: Some(0.1),
             trace: None,
             precision: None,

@@ -185,6 +185,16 @@ fn excitation(osc: &[Oscillation], c: &Vector3<f64>, t: f64) -> Vector3<f64> {
     f
 }
 
+/// `F_e` and its rotational twin at time `t` (eq. 5): every excitation's
+/// sinusoid plus the constants, before saturation. What a robot bridge sends
+/// as the controller's feed-forward wrench.
+pub fn feedforward(cfg: &Config, t: f64) -> (Vector3<f64>, Vector3<f64>) {
+    (
+        excitation(&cfg.force_osc, &cfg.c_f, t),
+        excitation(&cfg.torque_osc, &cfg.c_t, t),
+    )
+}
+
 fn saturate(f: Vector3<f64>, max: f64) -> Vector3<f64> {
     let n = f.norm();
     if n > max { f * (max / n) } else { f }
@@ -195,11 +205,12 @@ pub fn command(cfg: &Config, robot: &Impedance, s: &EeState, t: f64) -> Command 
     let (b, f_max) = cfg.damping(robot);
     let (b_rot, t_max) = cfg.angular_damping(robot);
     let goal = cfg.x_g + cfg.x_off;
-    let f_c = -cfg.k.component_mul(&(s.x - goal)) + excitation(&cfg.force_osc, &cfg.c_f, t);
+    let (f_e, t_e) = feedforward(cfg, t);
+    let f_c = -cfg.k.component_mul(&(s.x - goal)) + f_e;
     // Attitude error as the rotation vector from the current to the goal attitude.
     let q_goal = cfg.q_g * cfg.q_off;
     let err = (q_goal * s.q.inverse()).scaled_axis();
-    let t_c = cfg.kappa.component_mul(&err) + excitation(&cfg.torque_osc, &cfg.c_t, t);
+    let t_c = cfg.kappa.component_mul(&err) + t_e;
     Command {
         force: saturate(f_c, f_max) + cfg.f_w,
         torque: saturate(t_c, t_max),

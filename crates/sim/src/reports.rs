@@ -49,6 +49,11 @@ pub struct GoalSummary {
 impl RunSummary {
     /// Summarises `report` of a run on `runtime` with world seed `seed`.
     pub fn new(report: &Report, runtime: RuntimeKind, seed: u64) -> RunSummary {
+        RunSummary::named(report, runtime.name(), seed)
+    }
+
+    /// Summarises `report` of a run on the runtime called `runtime` (`ros2` for a robot).
+    pub fn named(report: &Report, runtime: &'static str, seed: u64) -> RunSummary {
         let p = report.final_position;
         // Times are whole ticks or controller steps; nanoseconds drop the float noise
         // (`6.6000000000000005`) without losing a step.
@@ -71,7 +76,7 @@ impl RunSummary {
                 .iter()
                 .map(|(n, t)| (n.clone(), t.map(time)))
                 .collect(),
-            runtime: runtime.name(),
+            runtime,
             seed,
         }
     }

@@ -220,6 +220,7 @@ impl<'r, 'rt> Run<'r, 'rt> {
         let status = self.exec.tick(&ctx);
         self.exec.merge(&self.base, &ctx, &mut self.cfg);
         self.exec.active_paths(&mut self.paths);
+        self.runtime.configure(&self.cfg);
         status
     }
 

@@ -20,7 +20,7 @@ use nalgebra::{Isometry3, Vector3};
 
 use ebt_world::World;
 
-use ebt_motion::{Command, EeState};
+use ebt_motion::{Command, Config, EeState};
 
 /// What the robot senses after a step.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -43,6 +43,11 @@ impl Sensing {
 pub trait Runtime {
     /// The end effector's state before the first step.
     fn start(&self) -> EeState;
+    /// Hears the configuration in force after each tick, before its steps: a robot
+    /// bridge sends its set-points from it; a simulation needs only the command.
+    fn configure(&mut self, cfg: &Config) {
+        let _ = cfg;
+    }
     /// Advances one controller step of `dt` seconds under `cmd`, with the scripted
     /// disturbance wrench `(f_d, t_d)` acting on the end effector.
     fn step(&mut self, cmd: &Command, f_d: &Vector3<f64>, t_d: &Vector3<f64>, dt: f64) -> Sensing;
