@@ -45,11 +45,11 @@ pub(crate) struct RobotArgs {
     #[arg(long, value_enum, default_value_t = Rmw::Fastdds, help_heading = "ROS 2 (--runtime ros2)")]
     rmw: Rmw,
     /// How long the pose and the wrench may be silent before ebt holds and stops.
-    #[arg(long, value_name = "TIME", default_value = "100ms", value_parser = super::seconds, help_heading = "ROS 2 (--runtime ros2)")]
-    feedback_timeout: f64,
+    #[arg(long, value_name = "TIME", default_value = "100ms", value_parser = timeout, help_heading = "ROS 2 (--runtime ros2)")]
+    feedback_timeout: Duration,
     /// How long ebt waits at start for the robot's first pose and wrench.
-    #[arg(long, value_name = "TIME", default_value = "5s", value_parser = super::seconds, help_heading = "ROS 2 (--runtime ros2)")]
-    connect_timeout: f64,
+    #[arg(long, value_name = "TIME", default_value = "5s", value_parser = timeout, help_heading = "ROS 2 (--runtime ros2)")]
+    connect_timeout: Duration,
 }
 
 /// ROS 2 middlewares.
@@ -80,8 +80,8 @@ impl RobotArgs {
                 Rmw::Fastdds => Middleware::FastDds,
                 Rmw::Cyclonedds => Middleware::CycloneDds,
             },
-            feedback_timeout: Duration::from_secs_f64(self.feedback_timeout),
-            connect_timeout: Duration::from_secs_f64(self.connect_timeout),
+            feedback_timeout: self.feedback_timeout,
+            connect_timeout: self.connect_timeout,
         }
     }
 
@@ -120,6 +120,17 @@ fn hertz(text: &str) -> Result<f64, String> {
     Ok(f)
 }
 
+/// A time-out: a time above zero and at most a day.
+fn timeout(text: &str) -> Result<Duration, String> {
+    let t = super::seconds(text)?;
+    match Duration::try_from_secs_f64(t) {
+        Ok(d) if t > 0.0 && t <= 86_400.0 => Ok(d),
+        _ => Err(format!(
+            "a time-out is above 0 and at most a day, not {text}"
+        )),
+    }
+}
+
 fn frames(text: &str) -> Result<(String, String), String> {
     match text.split_once(':') {
         Some((a, b)) if !a.is_empty() && !b.is_empty() => Ok((a.into(), b.into())),
@@ -134,10 +145,12 @@ fn frames(text: &str) -> Result<(String, String), String> {
 pub(crate) struct Signals(Arc<AtomicUsize>);
 
 impl Signals {
-    /// Listens for SIGINT and SIGTERM from now on: they stop the run, not the process.
+    /// Listens for SIGINT, SIGTERM and SIGHUP (a closed terminal) from now on: they
+    /// stop the run with a hold, not the process.
     pub(crate) fn listen() -> std::io::Result<Signals> {
         let got = Arc::new(AtomicUsize::new(0));
-        for sig in [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM] {
+        use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
+        for sig in [SIGINT, SIGTERM, SIGHUP] {
             let got = Arc::clone(&got);
             // Safety of the handler: it only stores into an atomic.
             signal_hook::flag::register_usize(sig, got, sig as usize)?;
@@ -159,6 +172,7 @@ pub(crate) fn signal_name(sig: i32) -> &'static str {
     match sig {
         signal_hook::consts::SIGINT => "SIGINT (Ctrl-C)",
         signal_hook::consts::SIGTERM => "SIGTERM",
+        signal_hook::consts::SIGHUP => "SIGHUP",
         _ => "a signal",
     }
 }

@@ -133,7 +133,7 @@ fn on_robot(request: &ebt_api::RunRequest) -> Result<ebt_api::RunReport, Error> 
             let sig = signals.heard().unwrap_or(signal_hook::consts::SIGINT);
             Err(Error::robot(
                 format!(
-                    "stopped by {}: commanded a hold at the measured pose with zero wrench",
+                    "stopped by {}: the robot, once reached, was left holding at its measured pose with zero wrench",
                     signal_name(sig)
                 ),
                 128 + sig,
@@ -195,7 +195,7 @@ fn print_human(report: &ebt_sim::Report, timing: Option<&ebt_ros2::Timing>) {
             t.count(),
             us(0.5),
             us(0.99),
-            t.missed
+            t.late()
         );
     }
 }

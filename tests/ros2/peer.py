@@ -64,6 +64,7 @@ def arguments(argv):
     p.add_argument("--duration", type=float, default=60.0)
     p.add_argument("--record", required=True)
     p.add_argument("--listen", action="store_true", help="record ebt's messages only")
+    p.add_argument("--refuse-stiffness", action="store_true", help="answer every set_parameters with a refusal")
     return p.parse_args(argv)
 
 
@@ -88,6 +89,8 @@ class Peer:
         self.first_target = None
         self.t = 0.0
         self.stopping = False
+        # FZI's default: target_wrench in the end effector's frame until ebt says otherwise.
+        self.hand_frame = True
         if a.listen:
             return
         self.pose = DataWriter(self.dp, topic(f"rt/{ns}/current_pose", msgs.PoseStamped), qos=RELIABLE)
@@ -106,8 +109,8 @@ class Peer:
             self.tf = DataWriter(self.dp, topic("rt/tf", TFMessage), qos=RELIABLE)
 
     def log(self, **row):
+        # Buffered: flushed at the end (a killed peer's record is not read).
         self.out.write(json.dumps(row) + "\n")
-        self.out.flush()
 
     def hear(self, wall):
         # A writer's end arrives as an invalid sample (no data): skipped.
@@ -138,11 +141,16 @@ class Peer:
             results = []
             for p in r.parameters:
                 axis = {"stiffness.trans_x": 0, "stiffness.trans_y": 1, "stiffness.trans_z": 2}.get(p.name)
-                if axis is not None and p.value.type == 3:  # PARAMETER_DOUBLE
+                known = (p.name.startswith("stiffness.") and p.value.type == 3) or (  # PARAMETER_DOUBLE
+                    p.name == "hand_frame_control" and p.value.type == 1  # PARAMETER_BOOL
+                )
+                ok = known and not self.a.refuse_stiffness
+                if ok and axis is not None:
                     self.k[axis] = p.value.double_value
-                ok = p.name.startswith("stiffness.") and p.value.type == 3
-                results.append(msgs.SetParametersResult(successful=ok, reason="" if ok else "not a stiffness"))
-            self.log(kind="stiffness", wall=wall, t=self.t, k=list(self.k))
+                if ok and p.name == "hand_frame_control":
+                    self.hand_frame = p.value.bool_value
+                results.append(msgs.SetParametersResult(successful=ok, reason="" if ok else f"refused {p.name}"))
+            self.log(kind="stiffness", wall=wall, t=self.t, k=list(self.k), hand_frame=self.hand_frame)
             self.replies.write(
                 msgs.SetParametersResponse(guid=r.guid, seq_high=r.seq_high, seq_low=r.seq_low, results=results)
             )
@@ -188,12 +196,15 @@ class Peer:
         while self.t < self.a.duration and not self.stopping:
             wall = time.time()
             self.hear(wall)
+            # The peer's time is the wall clock's: a late period integrates the steps it missed.
+            f_ext = [0.0, 0.0, 0.0]
+            while self.t < time.perf_counter() - began:
+                f_ext = self.step(dt) if not self.a.listen else f_ext
+                if self.a.listen:
+                    self.t += dt
             if not self.a.listen:
-                f_ext = self.step(dt)
                 self.publish(f_ext)
                 self.log(kind="state", wall=wall, t=self.t, x=self.x, v=self.v, f=f_ext)
-            else:
-                self.t += dt
             n += 1
             left = began + n * dt - time.perf_counter()
             if left > 0:
@@ -211,6 +222,7 @@ def main(argv):
     signal.signal(signal.SIGTERM, stop)
     signal.signal(signal.SIGINT, stop)
     peer.log(kind="ready", wall=time.time())
+    peer.out.flush()
     peer.run()
     peer.out.close()
 

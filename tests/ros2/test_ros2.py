@@ -59,9 +59,14 @@ class Peer:
         assert "Traceback" not in err, err
 
 
+# The peer is Python on a 2-core machine: a 300 ms silence, not 100 ms, before ebt
+# gives up on it, except where the time to the hold is what a test measures.
+SLACK = ("--feedback-timeout", "300ms")
+
+
 def ebt(domain, skill, world, *args, timeout=60):
     cmd = [EBT, "run", skill, "--world", world, "--runtime", "ros2", "--domain-id", str(domain),
-           "--rmw", "cyclonedds", *args]
+           "--rmw", "cyclonedds", *SLACK, *args]
     return subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=timeout)
 
 
@@ -99,8 +104,10 @@ def test_a_guarded_approach_reaches_done_on_the_wall(tmp_path):
     assert r.returncode == 0, r.stdout + r.stderr
     assert r.stdout.startswith("success"), r.stdout
     last = peer.rows("state")[-1]
-    # Resting on the wall under the 8 N press: 8 N / 20 kN/m = 0.4 mm into it.
+    # At rest on the wall (the 8 N press ended in the hold): within 0.5 mm of its face.
     assert 0.4695 < last["x"][2] < 0.4700, last
+    # ebt's wrench is in the base frame: it told the controller so.
+    assert all(s["hand_frame"] is False for s in peer.rows("stiffness"))
     # Align's k_z = 0 reached the controller through set_parameters.
     assert any(s["k"][2] == 0.0 for s in peer.rows("stiffness"))
     # The hold: no wrench once the run ended, and the robot's stiffness back.
@@ -110,7 +117,7 @@ def test_a_guarded_approach_reaches_done_on_the_wall(tmp_path):
 
 
 def test_targets_obey_the_velocity_bound(tmp_path):
-    # The retreat's goal jumps 45 cm: eq. 3 would saturate; the targets ramp at v_max.
+    # The retreat's goal jumps 5 cm above the robot: the targets ramp at v_max.
     peer = Peer(tmp_path, 43, "--start", "0.5,0,0.5", "--push", "0.5:2.5:0,0,30")
     r = ebt(43, "tests/ros2/retreat.skill", "tests/ros2/wall.yaml", "--max-time", "3s")
     peer.stop()
@@ -121,6 +128,10 @@ def test_targets_obey_the_velocity_bound(tmp_path):
         dt = b["stamp"] - a["stamp"]
         step = math.dist(a["x"], b["x"])
         assert step <= V_MAX * dt + 1e-9, f"{step * 1e3:.3f} mm in {dt * 1e3:.1f} ms"
+    # And on the peer's clock, as the targets arrived: within its 2 ms period of jitter.
+    for a, b in zip(targets, targets[1:]):
+        heard = b["t"] - a["t"]
+        assert math.dist(a["x"], b["x"]) <= V_MAX * (heard + 0.002) + 1e-9
 
 
 def test_the_retreat_branch_fires_on_the_scripted_contact(tmp_path):
@@ -154,13 +165,13 @@ def test_the_tree_is_published_as_diagnostics(tmp_path):
     assert any(s == ["ebt: guarded_motion", "success", 0] for a in arrays for s in a["status"])
 
 
-def long_run(tmp, domain):
+def long_run(tmp, domain, *extra):
     """A listener recording what ebt sends, the robot, and a 20 s run started in the background."""
     listener = Peer(tmp, domain, "--listen", name="listener")
     peer = Peer(tmp, domain, "--start", "0.5,0,0.5")
     run = subprocess.Popen(
         [EBT, "run", "tests/ros2/retreat.skill", "--world", "tests/ros2/wall.yaml", "--runtime", "ros2",
-         "--domain-id", str(domain), "--rmw", "cyclonedds", "--max-time", "20s"],
+         "--domain-id", str(domain), "--rmw", "cyclonedds", "--max-time", "20s", "--trace", str(tmp / "run.csv"), *extra],
         cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
     )
     return listener, peer, run
@@ -177,6 +188,8 @@ def test_killing_the_robot_gives_a_hold_within_200_ms_and_exit_3(tmp_path):
     listener.stop()
     assert run.returncode == 3, err
     assert "went silent" in err and "hold" in err, err
+    # The trace is written as far as the run went (about 2 s of 20 Hz ticks).
+    assert len((tmp_path / "run.csv").read_text().splitlines()) > 30
     assert ended - killed < 1.0
     # The first zero wrench after the kill, at the last measured pose: the hold.
     holds = [w for w in listener.rows("wrench") if w["wall"] > killed and w["f"] == [0.0, 0.0, 0.0]]
@@ -185,7 +198,7 @@ def test_killing_the_robot_gives_a_hold_within_200_ms_and_exit_3(tmp_path):
 
 
 def test_sigterm_holds_and_exits_143(tmp_path):
-    listener, peer, run = long_run(tmp_path, 47)
+    listener, peer, run = long_run(tmp_path, 47, *SLACK)
     time.sleep(1.5)
     sent = time.time()
     run.send_signal(signal.SIGTERM)
@@ -229,5 +242,49 @@ def test_bridge_flags_are_refused_on_a_simulation():
 
 def test_a_rate_that_is_not_a_multiple_of_the_tick_rate_is_refused(tmp_path):
     r = ebt(50, "skills/guarded_motion.skill", "tests/ros2/wall.yaml", "--rate", "30Hz")
-    assert r.returncode == 3 or r.returncode == 2, r.stderr
+    assert r.returncode == 2, r.stderr
     assert "whole multiple" in r.stderr
+
+
+def test_the_docs_example_runs(tmp_path):
+    """docs/ros2.md's ```sh block: the peer's command and ebt's, as a reader types them."""
+    text = (ROOT / "docs" / "ros2.md").read_text()
+    block = text.split("```sh\n", 1)[1].split("```", 1)[0].splitlines()
+    peer_line = next(line for line in block if "peer.py" in line).split("peer.py", 1)[1].split()
+    run_line = next(line for line in block if line.startswith("ebt run")).split()[1:]
+    # The reader's domain and record path, made this test's own.
+    peer_args = peer_line[:]
+    peer_args[peer_args.index("--domain") + 1] = "51"
+    i = peer_args.index("--record")
+    peer_args = peer_args[:i] + peer_args[i + 2:]
+    peer = Peer(tmp_path, 51, *[a for a in peer_args if a not in ("--domain", "51")])
+    run_args = run_line[:]
+    run_args[run_args.index("--domain-id") + 1] = "51"
+    r = subprocess.run([EBT, *run_args, "--max-time", "15s"], cwd=ROOT, capture_output=True, text=True, timeout=60)
+    peer.stop()
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert r.stdout.startswith("success"), r.stdout
+
+
+def test_a_refused_stiffness_holds_and_exits_3(tmp_path):
+    peer = Peer(tmp_path, 52, "--start", "0.5,0,0.5", "--refuse-stiffness")
+    r = ebt(52, "skills/guarded_motion.skill", "tests/ros2/wall.yaml", "--max-time", "15s")
+    peer.stop()
+    assert r.returncode == 3, r.stderr
+    assert "refused the stiffness" in r.stderr and "hold" in r.stderr, r.stderr
+    assert peer.rows("wrench")[-1]["f"] == [0.0, 0.0, 0.0]
+
+
+def test_ctrl_c_while_waiting_for_the_robot_exits_130(tmp_path):
+    run = subprocess.Popen(
+        [EBT, "run", "skills/guarded_motion.skill", "--world", "tests/ros2/wall.yaml", "--runtime", "ros2",
+         "--domain-id", "53", "--connect-timeout", "30s"],
+        cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+    )
+    time.sleep(1.0)
+    sent = time.time()
+    run.send_signal(signal.SIGINT)
+    out, err = run.communicate(timeout=10)
+    assert run.returncode == 130, err
+    assert "SIGINT" in err, err
+    assert time.time() - sent < 1.0

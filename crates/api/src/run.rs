@@ -135,8 +135,13 @@ fn on_robot(
     // The robot's controller steps at the bridge's rate; the tree at the world's tick rate.
     world.robot.controller_rate = opts.rate;
     let (mut exec, warnings) = build_exec(&mut checked, root, &world)?;
-    let (ros2, bridge) = ebt_ros2::Ros2::connect(&world, opts).map_err(Error::Robot)?;
     observer.warnings(&warnings);
+    let stop = || observer.stop();
+    let (ros2, bridge) = ebt_ros2::Ros2::connect(&world, opts, &stop).map_err(|e| match e {
+        ebt_ros2::Ros2Error::Interrupted => Error::Stopped,
+        e if e.is_usage() => Error::refused(e.to_string()),
+        e => Error::Robot(e),
+    })?;
     let mut watched = Watched {
         inner: observer,
         bridge: &bridge,
@@ -163,7 +168,7 @@ pub struct RobotRun {
 /// How punctually the targets went out (microseconds).
 #[derive(Debug, serde::Serialize)]
 struct TargetTiming {
-    published: usize,
+    published: u64,
     late: u64,
     median_us: f64,
     p99_us: f64,
@@ -177,7 +182,7 @@ impl RobotRun {
             run: ebt_sim::RunSummary::named(report, "ros2", seed),
             targets: TargetTiming {
                 published: timing.count(),
-                late: timing.missed,
+                late: timing.late(),
                 median_us: us(0.5),
                 p99_us: us(0.99),
             },
@@ -260,17 +265,28 @@ fn simulate(
         &mut rows,
         &stop,
     );
-    let report = match ran {
-        Ok(report) => report,
-        Err(ebt_sim::Stopped { .. }) => return Err(Error::Stopped),
+    // The runtime goes first: a robot's holds as it is dropped, before any file is written.
+    drop(runtime);
+    // A stopped run's trace and plot are written too, as far as it went: on a robot
+    // they are the record of what happened before the hold.
+    let (report, stopped) = match ran {
+        Ok(report) => (report, false),
+        Err(ebt_sim::Stopped { report }) => (*report, true),
     };
     let title = format!(
         "{} on {}: {} after {:.2} s",
         request.file.display(),
         request.world.display(),
-        report.outcome.name(),
+        if stopped {
+            "stopped"
+        } else {
+            report.outcome.name()
+        },
         report.sim_time
     );
     outputs.finish(request.plot.as_deref(), &title, world.goal.is_some())?;
+    if stopped {
+        return Err(Error::Stopped);
+    }
     Ok(report)
 }

@@ -36,6 +36,18 @@ pub enum Ros2Error {
         /// What went silent.
         what: String,
     },
+    /// The caller stopped the wait for the robot (SIGINT, SIGTERM).
+    Interrupted,
+    /// The controller refused a stiffness (or `hand_frame_control`); ebt commanded a hold.
+    Refused {
+        /// The controller's reason.
+        reason: String,
+    },
+    /// The controller did not answer a `set_parameters` call in time; ebt commanded a hold.
+    Unanswered {
+        /// How long ebt waited.
+        waited: Duration,
+    },
     /// A rate that is not a whole multiple of the world's tick rate, or not positive.
     Rate {
         /// The rate asked for (Hz).
@@ -66,12 +78,30 @@ impl fmt::Display for Ros2Error {
                  commanded a hold at the last measured pose with zero wrench",
                 silent_for.as_millis()
             ),
+            Ros2Error::Interrupted => f.write_str("stopped while waiting for the robot"),
+            Ros2Error::Refused { reason } => write!(
+                f,
+                "the controller refused the stiffness: {reason}; commanded a hold"
+            ),
+            Ros2Error::Unanswered { waited } => write!(
+                f,
+                "the controller did not answer set_parameters within {:.1} s (is --rmw its \
+                 middleware?); commanded a hold",
+                waited.as_secs_f64()
+            ),
             Ros2Error::Rate { rate, tick_rate } => write!(
                 f,
                 "--rate {rate} Hz: the control rate is a whole multiple of the world's \
                  tick rate ({tick_rate} Hz)"
             ),
         }
+    }
+}
+
+impl Ros2Error {
+    /// A usage error (a bad rate or name), not the robot's doing.
+    pub fn is_usage(&self) -> bool {
+        matches!(self, Ros2Error::Rate { .. } | Ros2Error::Name { .. })
     }
 }
 

@@ -9,6 +9,7 @@
 //! | failures | [`Ros2Error`] |
 
 mod error;
+mod feedback;
 mod limiter;
 mod link;
 mod mapping;
@@ -16,6 +17,7 @@ mod msgs;
 mod options;
 mod runtime;
 mod status;
+mod stiffness;
 mod timing;
 
 pub use error::Ros2Error;

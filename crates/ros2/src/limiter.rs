@@ -17,7 +17,11 @@ impl Bounded {
     fn toward(&mut self, want: Vector3<f64>, speed: f64, accel: f64, dt: f64) -> Vector3<f64> {
         let gap = want - self.at;
         let d = gap.norm();
-        let cap = speed.min((2.0 * accel * d).sqrt()).min(d / dt);
+        // The speed from which steps slowing by `accel dt` each stop within `d`:
+        // v^2 / 2a + v dt / 2 = d (the continuous sqrt(2 a d) would overshoot).
+        let h = accel * dt / 2.0;
+        let stoppable = (2.0 * accel * d + h * h).sqrt() - h;
+        let cap = speed.min(stoppable).min(d / dt);
         let wish = if d > 0.0 { gap * (cap / d) } else { gap };
         let change = wish - self.rate;
         let most = accel * dt;
@@ -90,11 +94,6 @@ impl Limiter {
         self.attitude = UnitQuaternion::from_scaled_axis(turn) * self.attitude;
         (p, self.attitude)
     }
-
-    /// Starts again from a pose, at rest (a hold commanded there).
-    pub(crate) fn reset(&mut self, position: Vector3<f64>, attitude: UnitQuaternion<f64>) {
-        *self = Limiter::at(position, attitude);
-    }
 }
 
 #[cfg(test)]
@@ -126,6 +125,36 @@ mod tests {
             assert!(p.x <= goal.x + 1e-12, "overshoot {}", p.x);
             (last, rate) = (p, v);
         }
+        assert!((last - goal).norm() < 1e-9, "ends at {last}");
+    }
+
+    #[test]
+    fn a_binding_acceleration_limit_ramps_up_and_brakes_without_overshoot() {
+        // a dt = 0.02 m/s, a fifth of v_max: both bounds bind on a 5 cm move.
+        let limits = Limits {
+            v_max: 0.1,
+            a_max: 2.0,
+            ..LIMITS
+        };
+        let dt = 0.01;
+        let q = UnitQuaternion::identity();
+        let mut l = Limiter::at(Vector3::zeros(), q);
+        let goal = Vector3::new(0.05, 0.0, 0.0);
+        let (mut last, mut rate, mut fastest) = (Vector3::zeros(), Vector3::zeros(), 0.0_f64);
+        for _ in 0..200 {
+            let (p, _) = l.step(goal, q, &limits, dt);
+            let v: Vector3<f64> = (p - last) / dt;
+            assert!(v.norm() <= limits.v_max + 1e-12);
+            assert!(
+                (v - rate).norm() <= limits.a_max * dt + 1e-9,
+                "{}",
+                (v - rate).norm()
+            );
+            assert!(p.x <= goal.x + 1e-12, "overshoot {:.3e} m", p.x - goal.x);
+            fastest = fastest.max(v.norm());
+            (last, rate) = (p, v);
+        }
+        assert!((fastest - limits.v_max).abs() < 1e-9, "reached {fastest}");
         assert!((last - goal).norm() < 1e-9, "ends at {last}");
     }
 

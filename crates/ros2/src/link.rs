@@ -12,31 +12,13 @@ use ros2_client::{
 };
 
 use crate::error::Ros2Error;
+use crate::feedback::{Feedback, Heard};
 use crate::mapping::Target;
 use crate::msgs::{
     Clock, DiagnosticArray, Header, Pose, PoseStamped, Quaternion, TfMessage, Time, Typed, Vec3,
     Wrench, WrenchStamped,
 };
 use crate::options::{Middleware, Options, PoseSource};
-
-/// A pose the robot reported, with when it was taken (its stamp) and heard.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct Heard<T> {
-    pub(crate) value: T,
-    pub(crate) stamp: f64,
-    pub(crate) at: Instant,
-}
-
-/// The latest of each thing the robot says.
-#[derive(Clone, Debug, Default)]
-pub(crate) struct Feedback {
-    pub(crate) pose: Option<Heard<(Vector3<f64>, UnitQuaternion<f64>)>>,
-    /// The wrench on the end effector, in the base frame.
-    pub(crate) wrench: Option<Heard<(Vector3<f64>, Vector3<f64>)>>,
-    pub(crate) clock: Option<f64>,
-    /// Messages heard since the start: poses, wrenches.
-    pub(crate) counts: (u64, u64),
-}
 
 enum PoseReader {
     Current(Subscription<PoseStamped>),
@@ -103,63 +85,25 @@ impl Link {
             .new_node(node_name, NodeOptions::new())
             .map_err(dds("create the node"))?;
         let ns = opts.namespace.as_str();
-        macro_rules! topic {
-            ($ns:expr, $base:expr, $ty:ty, $qos:expr) => {
-                node.create_topic(&name($ns, $base)?, <$ty>::type_name(), &$qos)
-                    .map_err(dds("create a topic"))?
-            };
-        }
-        let t = topic!(ns, "target_frame", PoseStamped, command_qos());
-        let target_frame = node.create_publisher(&t, None).map_err(dds("publish"))?;
-        let t = topic!(ns, "target_wrench", WrenchStamped, command_qos());
-        let target_wrench = node.create_publisher(&t, None).map_err(dds("publish"))?;
-        let t = topic!("/", "diagnostics", DiagnosticArray, command_qos());
-        let diagnostics = node.create_publisher(&t, None).map_err(dds("publish"))?;
-        let t = topic!(ns, "ft_sensor_wrench", WrenchStamped, sensor_qos());
-        let wrench = node
-            .create_subscription(&t, None)
-            .map_err(dds("subscribe"))?;
+        let target_frame = publisher::<PoseStamped>(&mut node, ns, "target_frame")?;
+        let target_wrench = publisher::<WrenchStamped>(&mut node, ns, "target_wrench")?;
+        let diagnostics = publisher::<DiagnosticArray>(&mut node, "/", "diagnostics")?;
+        let wrench = subscription::<WrenchStamped>(&mut node, ns, "ft_sensor_wrench")?;
         let pose = match &opts.pose {
             PoseSource::CurrentPose => {
-                let t = topic!(ns, "current_pose", PoseStamped, sensor_qos());
-                PoseReader::Current(
-                    node.create_subscription(&t, None)
-                        .map_err(dds("subscribe"))?,
-                )
+                PoseReader::Current(subscription(&mut node, ns, "current_pose")?)
             }
-            PoseSource::Tf { parent, child } => {
-                let t = topic!("/", "tf", TfMessage, sensor_qos());
-                PoseReader::Tf {
-                    sub: node
-                        .create_subscription(&t, None)
-                        .map_err(dds("subscribe"))?,
-                    parent: parent.clone(),
-                    child: child.clone(),
-                }
-            }
+            PoseSource::Tf { parent, child } => PoseReader::Tf {
+                sub: subscription(&mut node, "/", "tf")?,
+                parent: parent.clone(),
+                child: child.clone(),
+            },
         };
-        let clock = if opts.use_sim_time {
-            let t = topic!("/", "clock", Clock, sensor_qos());
-            Some(
-                node.create_subscription(&t, None)
-                    .map_err(dds("subscribe"))?,
-            )
-        } else {
-            None
+        let clock = match opts.use_sim_time {
+            true => Some(subscription(&mut node, "/", "clock")?),
+            false => None,
         };
-        let mapping = match opts.middleware {
-            Middleware::FastDds => ServiceMapping::Enhanced,
-            Middleware::CycloneDds => ServiceMapping::Cyclone,
-        };
-        let params = node
-            .create_client::<SetParametersRequest, SetParametersResponse>(
-                mapping,
-                &name(ns, "set_parameters")?,
-                &ServiceTypeName::new("rcl_interfaces", "SetParameters"),
-                command_qos(),
-                command_qos(),
-            )
-            .map_err(dds("create the parameter client"))?;
+        let params = parameter_client(&mut node, opts)?;
         Ok(Link {
             _node: node,
             target_frame,
@@ -192,13 +136,11 @@ impl Link {
                 stamp: w.header.stamp.secs(),
                 at: now,
             });
-            fb.counts.1 += 1;
         }
         match &self.pose {
             PoseReader::Current(sub) => {
                 while let Ok(Some((p, _))) = sub.take() {
                     fb.pose = Some(heard_pose(&p.pose, p.header.stamp, now));
-                    fb.counts.0 += 1;
                 }
             }
             PoseReader::Tf { sub, parent, child } => {
@@ -213,14 +155,18 @@ impl Link {
                             orientation: t.transform.rotation,
                         };
                         fb.pose = Some(heard_pose(&pose, t.header.stamp, now));
-                        fb.counts.0 += 1;
                     }
                 }
             }
         }
         if let Some(c) = &self.clock {
             while let Ok(Some((m, _))) = c.take() {
-                fb.clock = Some(m.clock.secs());
+                let secs = m.clock.secs();
+                fb.clock = Some(Heard {
+                    value: secs,
+                    stamp: secs,
+                    at: now,
+                });
             }
         }
     }
@@ -267,12 +213,13 @@ impl Link {
         let _ = self.diagnostics.publish(msg);
     }
 
-    /// Asks the controller for these stiffnesses (`stiffness.trans_x` ... `rot_z`);
-    /// the answer is not waited for.
-    pub(crate) fn set_stiffness(&self, k: &Vector3<f64>, kappa: &Vector3<f64>) {
+    /// Asks the controller for these stiffnesses (`stiffness.trans_x` ... `rot_z`),
+    /// and with `hand_frame`, for `hand_frame_control: false` (the wrench in the base
+    /// frame); the answer is read by [`Link::stiffness_answer`].
+    pub(crate) fn set_stiffness(&self, k: &Vector3<f64>, kappa: &Vector3<f64>, hand_frame: bool) {
         let names = ["trans_x", "trans_y", "trans_z", "rot_x", "rot_y", "rot_z"];
         let values = [k.x, k.y, k.z, kappa.x, kappa.y, kappa.z];
-        let parameter = names
+        let mut parameter: Vec<_> = names
             .iter()
             .zip(values)
             .map(|(n, v)| {
@@ -283,17 +230,73 @@ impl Link {
                 .into()
             })
             .collect();
+        if hand_frame {
+            parameter.push(
+                Parameter {
+                    name: "hand_frame_control".into(),
+                    value: ParameterValue::Boolean(false),
+                }
+                .into(),
+            );
+        }
         let _ = self.params.send_request(SetParametersRequest { parameter });
     }
 
-    /// Whether the controller has answered a parameter call since the last ask, and how.
-    pub(crate) fn stiffness_answer(&self) -> Option<bool> {
+    /// The controller's latest answer to a parameter call, if one came: a refusal
+    /// carries the controller's reason.
+    pub(crate) fn stiffness_answer(&self) -> Option<Result<(), String>> {
         let mut last = None;
         while let Ok(Some((_, r))) = self.params.receive_response() {
-            last = Some(r.results.iter().all(|x| x.successful));
+            let refused: Vec<&str> = (r.results.iter())
+                .filter(|x| !x.successful)
+                .map(|x| x.reason.as_str())
+                .collect();
+            last = Some(if refused.is_empty() {
+                Ok(())
+            } else {
+                Err(refused.join("; "))
+            });
         }
         last
     }
+}
+
+fn publisher<M: Typed>(node: &mut Node, ns: &str, base: &str) -> Result<Publisher<M>, Ros2Error> {
+    let topic = node
+        .create_topic(&name(ns, base)?, M::type_name(), &command_qos())
+        .map_err(dds("create a topic"))?;
+    node.create_publisher(&topic, None).map_err(dds("publish"))
+}
+
+fn subscription<M: Typed + 'static>(
+    node: &mut Node,
+    ns: &str,
+    base: &str,
+) -> Result<Subscription<M>, Ros2Error> {
+    let topic = node
+        .create_topic(&name(ns, base)?, M::type_name(), &sensor_qos())
+        .map_err(dds("create a topic"))?;
+    node.create_subscription(&topic, None)
+        .map_err(dds("subscribe"))
+}
+
+/// The controller's `set_parameters` service, in its middleware's request mapping.
+fn parameter_client(
+    node: &mut Node,
+    opts: &Options,
+) -> Result<Client<SetParametersRequest, SetParametersResponse>, Ros2Error> {
+    let mapping = match opts.middleware {
+        Middleware::FastDds => ServiceMapping::Enhanced,
+        Middleware::CycloneDds => ServiceMapping::Cyclone,
+    };
+    node.create_client::<SetParametersRequest, SetParametersResponse>(
+        mapping,
+        &name(&opts.namespace, "set_parameters")?,
+        &ServiceTypeName::new("rcl_interfaces", "SetParameters"),
+        command_qos(),
+        command_qos(),
+    )
+    .map_err(dds("create the parameter client"))
 }
 
 fn v3(v: &Vec3) -> Vector3<f64> {

@@ -1,24 +1,27 @@
 //! The robot as a runtime: each controller step publishes the set-points of the
 //! configuration in force, waits for the period's end on the wall clock (or
 //! `/clock`) and returns what the robot last reported. When the robot goes
-//! silent, the run stops, or the runtime is dropped, it commands a hold.
+//! silent or refuses a stiffness, the caller stops, or the runtime is dropped,
+//! it commands a hold.
 
 use std::cell::RefCell;
 use std::rc::Rc;
 use std::time::{Duration, Instant};
 
-use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Translation3, Vector3};
 
 use ebt_motion::{Command, Config, EeState, Impedance};
 use ebt_sim::{Row, Runtime, Sensing};
 use ebt_world::World;
 
 use crate::error::Ros2Error;
+use crate::feedback::{Feedback, Motion};
 use crate::limiter::{Limiter, Limits};
-use crate::link::{Feedback, Link};
+use crate::link::Link;
 use crate::mapping::{self, Target};
 use crate::options::Options;
 use crate::status::diagnostics;
+use crate::stiffness::Stiffness;
 use crate::timing::Timing;
 
 /// What the run's caller shares with the runtime: the link, and how it went.
@@ -26,12 +29,10 @@ struct Shared {
     link: Link,
     opts: Options,
     lost: RefCell<Option<Ros2Error>>,
-    /// The controller's last answer to a stiffness call: accepted or not.
-    stiffness: RefCell<Option<bool>>,
     timing: RefCell<Timing>,
-    /// The run's time zero: the wall clock's instant, and the ROS time stamps count
-    /// from (`/clock`'s with sim time, else the system time's).
-    zero: (Instant, f64),
+    /// The ROS time stamps count from: `/clock`'s at the first step with sim
+    /// time, else the system time's.
+    stamp_zero: RefCell<f64>,
 }
 
 /// The caller's side of a [`Ros2`] runtime: whether the robot was lost, the
@@ -50,13 +51,8 @@ impl Bridge {
     /// Publishes a tick's node statuses on `/diagnostics`.
     pub fn publish_status(&self, row: &Row<'_>) {
         let s = &self.shared;
-        let stamp = s.zero.1 + row.t;
+        let stamp = *s.stamp_zero.borrow() + row.t;
         s.link.diagnose(diagnostics(row, stamp, &s.opts.frame));
-    }
-
-    /// Whether the controller accepted the last stiffness it was sent (none: no answer yet).
-    pub fn stiffness_accepted(&self) -> Option<bool> {
-        *self.shared.stiffness.borrow()
     }
 
     /// How punctually the targets went out.
@@ -69,24 +65,32 @@ impl Bridge {
 pub struct Ros2 {
     shared: Rc<Shared>,
     robot: Impedance,
-    default_stiffness: (Vector3<f64>, Vector3<f64>),
     cfg: Option<Config>,
-    sent_stiffness: Option<(Vector3<f64>, Vector3<f64>)>,
+    stiffness: Stiffness,
     limiter: Limiter,
     feedback: Feedback,
-    ee: EeState,
-    /// The pose before the last, for the velocity: position, attitude, its stamp.
-    previous: Option<(Vector3<f64>, UnitQuaternion<f64>, f64)>,
+    motion: Motion,
+    /// Each object with a body: its pose in the end effector's frame for what it
+    /// carries (`true`), else the world's belief (the robot senses nothing else).
+    bodies: Vec<Option<(bool, Isometry3<f64>)>>,
     steps: u64,
+    /// The wall-clock instant of the first step: the run's time zero.
+    zero: Option<Instant>,
+    /// The run's time of the last target sent.
+    last_sent: Option<f64>,
     period: Duration,
     held: bool,
 }
 
 impl Ros2 {
     /// Joins the domain and waits for the robot's first pose and wrench (and `/clock`
-    /// with sim time) within the connect time-out; the world's robot gives the
-    /// motion generator's mass, limits and default stiffnesses.
-    pub fn connect(world: &World, opts: &Options) -> Result<(Ros2, Bridge), Ros2Error> {
+    /// with sim time) within the connect time-out, or until `stop` says so; the
+    /// world's robot gives the motion generator's mass, limits and default stiffnesses.
+    pub fn connect(
+        world: &World,
+        opts: &Options,
+        stop: &dyn Fn() -> bool,
+    ) -> Result<(Ros2, Bridge), Ros2Error> {
         let tick = world.robot.tick_rate;
         let ratio = opts.rate / tick;
         if !(opts.rate.is_finite() && ratio >= 1.0 && (ratio - ratio.round()).abs() < 1e-9) {
@@ -96,117 +100,94 @@ impl Ros2 {
             });
         }
         let link = Link::open(opts)?;
-        let mut feedback = Feedback::default();
-        let began = Instant::now();
-        loop {
-            link.poll(&mut feedback);
-            let clock_ok = !opts.use_sim_time || feedback.clock.is_some();
-            if feedback.pose.is_some() && feedback.wrench.is_some() && clock_ok {
-                break;
-            }
-            if began.elapsed() >= opts.connect_timeout {
-                return Err(no_robot(opts, &feedback));
-            }
-            std::thread::sleep(Duration::from_millis(5));
-        }
+        let feedback = first_feedback(&link, opts, stop)?;
         let robot = world.robot.impedance();
-        let pose = feedback.pose.expect("heard above").value;
-        let ee = EeState {
-            x: pose.0,
-            v: Vector3::zeros(),
-            q: pose.1,
-            w: Vector3::zeros(),
-        };
+        let motion = Motion::from(&feedback);
+        let ee = motion.ee();
         let shared = Rc::new(Shared {
             link,
             opts: opts.clone(),
             lost: RefCell::new(None),
-            stiffness: RefCell::new(None),
             timing: RefCell::new(Timing::default()),
-            zero: (Instant::now(), feedback.clock.unwrap_or_else(epoch_now)),
+            stamp_zero: RefCell::new(0.0),
         });
         let bridge = Bridge {
             shared: Rc::clone(&shared),
         };
-        let mut ros2 = Ros2 {
+        let ros2 = Ros2 {
+            stiffness: Stiffness::new(
+                robot.stiffness,
+                robot.angular_stiffness,
+                opts.connect_timeout,
+            ),
+            bodies: bodies(world),
             shared,
             robot,
-            default_stiffness: (robot.stiffness, robot.angular_stiffness),
             cfg: None,
-            sent_stiffness: None,
             limiter: Limiter::at(ee.x, ee.q),
             feedback,
-            ee,
-            previous: None,
+            motion,
             steps: 0,
+            zero: None,
+            last_sent: None,
             period: Duration::from_secs_f64(1.0 / opts.rate),
             held: false,
         };
-        ros2.absorb();
         Ok((ros2, bridge))
     }
 
-    /// The run's time now: the wall clock's, or `/clock`'s, since the start.
+    /// The run's time now: the wall clock's, or `/clock`'s, since the first step.
     fn now(&self) -> f64 {
         let s = &self.shared;
         match (s.opts.use_sim_time, self.feedback.clock) {
-            (true, Some(c)) => c - s.zero.1,
-            _ => s.zero.0.elapsed().as_secs_f64(),
+            (true, Some(c)) => c.value - *s.stamp_zero.borrow(),
+            _ => self.zero.map_or(0.0, |z| z.elapsed().as_secs_f64()),
         }
     }
 
-    /// The measured state from the latest feedback; the velocity from the last two poses.
-    fn absorb(&mut self) {
-        if let Some(p) = self.feedback.pose {
-            let (x, q) = p.value;
-            if let Some((x0, q0, s0)) = self.previous {
-                let dt = p.stamp - s0;
-                if dt > 1e-6 {
-                    self.ee.v = (x - x0) / dt;
-                    self.ee.w = (q * q0.inverse()).scaled_axis() / dt;
-                }
-            }
-            if self.previous.is_none_or(|(_, _, s0)| p.stamp > s0) {
-                self.previous = Some((x, q, p.stamp));
-            }
-            self.ee.x = x;
-            self.ee.q = q;
+    /// Starts the run's clock at the first step: setup before it is not the run's time.
+    fn start_clock(&mut self) {
+        if self.zero.is_none() {
+            self.zero = Some(Instant::now());
+            let zero = match (self.shared.opts.use_sim_time, self.feedback.clock) {
+                (true, Some(c)) => c.value,
+                _ => epoch_now(),
+            };
+            *self.shared.stamp_zero.borrow_mut() = zero;
         }
     }
 
-    /// How long the robot has been silent (the older of its pose and its wrench).
-    fn silence(&self) -> (Duration, &'static str) {
-        let fb = &self.feedback;
-        let pose = fb.pose.map_or(Duration::MAX, |h| h.at.elapsed());
-        let wrench = fb.wrench.map_or(Duration::MAX, |h| h.at.elapsed());
-        if pose >= wrench {
-            (pose, "the pose")
-        } else {
-            (wrench, "ft_sensor_wrench")
-        }
+    /// The ROS time now (`/clock`'s with sim time).
+    fn stamp_now(&self) -> f64 {
+        *self.shared.stamp_zero.borrow() + self.now()
     }
 
-    /// Commands the hold: the measured pose, zero wrench, the robot's own stiffness.
+    /// Commands the hold (once): the measured pose, zero wrench, the robot's own stiffness.
     fn hold(&mut self) {
-        let target = Target::hold(&self.ee);
+        if self.held {
+            return;
+        }
+        let ee = self.motion.ee();
         let link = &self.shared.link;
-        let _ = link.send(&target, self.stamp(self.now()));
-        link.set_stiffness(&self.default_stiffness.0, &self.default_stiffness.1);
-        self.limiter.reset(self.ee.x, self.ee.q);
+        let _ = link.send(&Target::hold(&ee), self.stamp_now());
+        self.stiffness.restore(link);
         self.held = true;
     }
 
-    /// The ROS time of the run's time `t`: a period's target is stamped with its start.
-    fn stamp(&self, t: f64) -> f64 {
-        self.shared.zero.1 + t
+    /// Holds, and records why the run must stop (the first reason only).
+    fn stop_with(&mut self, why: Ros2Error) {
+        self.hold();
+        self.shared.lost.borrow_mut().get_or_insert(why);
     }
 
-    /// The set-points of the configuration in force at the measured state, bounded.
+    /// The set-points of the configuration in force at the measured state, bounded
+    /// over `dt` seconds of wall-clock time.
     fn next_target(&mut self, t: f64, dt: f64) -> Target {
+        let ee = self.motion.ee();
         let Some(cfg) = &self.cfg else {
-            return Target::hold(&self.ee);
+            return Target::hold(&ee);
         };
-        let want = mapping::target(cfg, &self.robot, &self.ee, t);
+        let want = mapping::target(cfg, &self.robot, &ee, t);
         let limits = Limits {
             v_max: cfg.v_max,
             a_max: cfg.a_max,
@@ -221,24 +202,23 @@ impl Ros2 {
         }
     }
 
-    /// Polls until the run's time reaches `end`, or the robot has gone silent.
+    /// Polls until the run's time reaches `end`, or the robot has gone silent or
+    /// refused a stiffness.
     fn wait_until(&mut self, end: f64) {
         loop {
             self.shared.link.poll(&mut self.feedback);
-            self.absorb();
-            if let Some(ok) = self.shared.link.stiffness_answer() {
-                *self.shared.stiffness.borrow_mut() = Some(ok);
+            self.motion.absorb(&self.feedback);
+            if let Err(e) = self.stiffness.check(&self.shared.link) {
+                return self.stop_with(e);
             }
-            let (silent, what) = self.silence();
+            let (silent, what) = self.feedback.silence(self.shared.opts.use_sim_time);
             if silent > self.shared.opts.feedback_timeout {
                 let at = self.now();
-                self.hold();
-                *self.shared.lost.borrow_mut() = Some(Ros2Error::Lost {
+                return self.stop_with(Ros2Error::Lost {
                     at,
                     silent_for: silent,
                     what: what.into(),
                 });
-                return;
             }
             let left = end - self.now();
             if left <= 0.0 {
@@ -253,18 +233,32 @@ impl Ros2 {
             }
         }
     }
+
+    /// Sends this period's target; a period that starts late moves the target by
+    /// no more than the wall-clock time since the last one allows.
+    fn publish(&mut self, t: f64, dt: f64) {
+        let now = self.now();
+        let span = self.last_sent.map_or(dt, |s| (now - s).clamp(0.0, dt));
+        let target = self.next_target(t, span);
+        let stamp = *self.shared.stamp_zero.borrow() + t;
+        let sent = self.shared.link.send(&target, stamp);
+        self.last_sent = Some(now);
+        let late = Duration::from_secs_f64((self.now() - t).max(0.0));
+        self.shared.timing.borrow_mut().record(late, self.period);
+        if let Err(e) = sent {
+            self.stop_with(e);
+        }
+    }
 }
 
 impl Runtime for Ros2 {
     fn start(&self) -> EeState {
-        self.ee
+        self.motion.ee()
     }
 
     fn configure(&mut self, cfg: &Config) {
-        let stiffness = (cfg.k, cfg.kappa);
-        if self.sent_stiffness != Some(stiffness) && !self.held {
-            self.shared.link.set_stiffness(&cfg.k, &cfg.kappa);
-            self.sent_stiffness = Some(stiffness);
+        if !self.held {
+            self.stiffness.want(&self.shared.link, &cfg.k, &cfg.kappa);
         }
         match &mut self.cfg {
             Some(c) => c.clone_from(cfg),
@@ -279,35 +273,34 @@ impl Runtime for Ros2 {
         _t_d: &Vector3<f64>,
         dt: f64,
     ) -> Sensing {
+        self.start_clock();
         let t = self.steps as f64 * dt;
         if !self.held {
-            let target = self.next_target(t, dt);
-            let sent = self.shared.link.send(&target, self.stamp(t));
-            let late = Duration::from_secs_f64((self.now() - t).max(0.0));
-            self.shared.timing.borrow_mut().record(late, self.period);
-            if let Err(e) = sent {
-                self.hold();
-                *self.shared.lost.borrow_mut() = Some(e);
-            }
+            self.publish(t, dt);
         }
-        self.wait_until(t + dt);
+        if !self.held {
+            self.wait_until(t + dt);
+        }
         self.steps += 1;
         let (force, torque) = self
             .feedback
             .wrench
             .map_or_else(Default::default, |h| h.value);
-        Sensing::new(self.ee, force, torque)
+        Sensing::new(self.motion.ee(), force, torque)
     }
 
     fn at_rest(&self) -> bool {
         false
     }
 
-    fn pose_of(&self, _object: usize) -> Option<Isometry3<f64>> {
-        Some(Isometry3::from_parts(
-            Translation3::from(self.ee.x),
-            self.ee.q,
-        ))
+    fn pose_of(&self, object: usize) -> Option<Isometry3<f64>> {
+        let (carried, pose) = (*self.bodies.get(object)?)?;
+        let ee = self.motion.ee();
+        Some(if carried {
+            Isometry3::from_parts(Translation3::from(ee.x), ee.q) * pose
+        } else {
+            pose
+        })
     }
 }
 
@@ -315,40 +308,62 @@ impl Drop for Ros2 {
     /// Whatever ended the run, the robot is left holding where it is, with no wrench.
     fn drop(&mut self) {
         self.shared.link.poll(&mut self.feedback);
-        self.absorb();
-        for _ in 0..3 {
-            self.hold();
+        self.motion.absorb(&self.feedback);
+        self.hold();
+        // Best effort twice more: a command topic keeps only the last message.
+        let ee = self.motion.ee();
+        for _ in 0..2 {
             std::thread::sleep(Duration::from_millis(10));
+            let _ = self.shared.link.send(&Target::hold(&ee), self.stamp_now());
         }
     }
 }
 
+/// Waits for the first pose and wrench (and `/clock` with sim time) within the
+/// connect time-out; `stop` ends the wait early.
+fn first_feedback(
+    link: &Link,
+    opts: &Options,
+    stop: &dyn Fn() -> bool,
+) -> Result<Feedback, Ros2Error> {
+    let mut fb = Feedback::default();
+    let began = Instant::now();
+    loop {
+        link.poll(&mut fb);
+        let clock_ok = !opts.use_sim_time || fb.clock.is_some();
+        if fb.pose.is_some() && fb.wrench.is_some() && clock_ok {
+            return Ok(fb);
+        }
+        if stop() {
+            return Err(Ros2Error::Interrupted);
+        }
+        if began.elapsed() >= opts.connect_timeout {
+            return Err(fb.no_robot(opts));
+        }
+        std::thread::sleep(Duration::from_millis(5));
+    }
+}
+
+/// Each object's pose as the robot's side knows it: the believed poses, those the
+/// end effector carries in its frame.
+fn bodies(world: &World) -> Vec<Option<(bool, Isometry3<f64>)>> {
+    let mut poses = Vec::new();
+    world.poses(None, &mut poses);
+    let ee = world.ee.map_or_else(Isometry3::identity, |e| poses[e]);
+    (world.objects.iter().enumerate())
+        .map(|(i, o)| {
+            let is_ee = Some(i) == world.ee;
+            (o.body.is_some() || is_ee).then(|| match world.carried(i) || is_ee {
+                true => (true, ee.inverse() * poses[i]),
+                false => (false, poses[i]),
+            })
+        })
+        .collect()
+}
+
 /// Seconds since the Unix epoch: ROS's wall-clock time.
-fn epoch_now() -> f64 {
+pub(crate) fn epoch_now() -> f64 {
     std::time::SystemTime::now()
         .duration_since(std::time::UNIX_EPOCH)
         .map_or(0.0, |d| d.as_secs_f64())
-}
-
-fn no_robot(opts: &Options, fb: &Feedback) -> Ros2Error {
-    let ns = opts.namespace.trim_end_matches('/');
-    let mut silent = Vec::new();
-    if fb.pose.is_none() {
-        silent.push(match &opts.pose {
-            crate::options::PoseSource::CurrentPose => format!("{ns}/current_pose"),
-            crate::options::PoseSource::Tf { parent, child } => {
-                format!("/tf ({parent} -> {child})")
-            }
-        });
-    }
-    if fb.wrench.is_none() {
-        silent.push(format!("{ns}/ft_sensor_wrench"));
-    }
-    if opts.use_sim_time && fb.clock.is_none() {
-        silent.push("/clock".into());
-    }
-    Ros2Error::NoRobot {
-        waited: opts.connect_timeout,
-        silent,
-    }
 }
