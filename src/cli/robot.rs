@@ -19,9 +19,9 @@ pub(crate) struct RobotArgs {
         help_heading = "ROS 2 (--runtime ros2)"
     )]
     namespace: String,
-    /// The DDS domain (default: `ROS_DOMAIN_ID`, else 0).
-    #[arg(long, value_name = "N", env = "ROS_DOMAIN_ID", default_value_t = 0, value_parser = clap::value_parser!(u16).range(0..=232), help_heading = "ROS 2 (--runtime ros2)")]
-    domain_id: u16,
+    /// The DDS domain, 0 to 232 (default: `ROS_DOMAIN_ID`, else 0).
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(0..=232), help_heading = "ROS 2 (--runtime ros2)")]
+    domain_id: Option<u16>,
     /// Target messages per second (`100Hz`, `1kHz`, or a bare number of Hz): a whole
     /// multiple of the world's tick rate.
     #[arg(long, value_name = "RATE", default_value = "100Hz", value_parser = hertz, help_heading = "ROS 2 (--runtime ros2)")]
@@ -62,10 +62,28 @@ enum Rmw {
 }
 
 impl RobotArgs {
-    pub(crate) fn options(&self) -> Options {
+    /// The bridge's settings; the domain from `ROS_DOMAIN_ID` when not given (read
+    /// only here, so that a stray value never breaks a simulated run).
+    pub(crate) fn options(&self) -> Result<Options, String> {
+        let domain_id = match (self.domain_id, std::env::var("ROS_DOMAIN_ID")) {
+            (Some(d), _) => d,
+            (None, Ok(v)) if !v.trim().is_empty() => match v.trim().parse::<u16>() {
+                Ok(d) if d <= 232 => d,
+                _ => {
+                    return Err(format!(
+                        "ROS_DOMAIN_ID={v}: a DDS domain is 0 to 232; or give --domain-id"
+                    ));
+                }
+            },
+            _ => 0,
+        };
+        Ok(self.settings(domain_id))
+    }
+
+    fn settings(&self, domain_id: u16) -> Options {
         Options {
             namespace: self.namespace.clone(),
-            domain_id: self.domain_id,
+            domain_id,
             rate: self.rate,
             use_sim_time: self.use_sim_time,
             frame: self.frame.clone(),
@@ -88,8 +106,9 @@ impl RobotArgs {
     /// The bridge flags given on a simulated run, where they would do nothing.
     pub(crate) fn given(&self) -> Option<&'static str> {
         let d = Options::default();
-        let o = self.options();
+        let o = self.settings(0);
         [
+            (self.domain_id.is_some(), "--domain-id"),
             (o.namespace != d.namespace, "--namespace"),
             (o.rate != d.rate, "--rate"),
             (o.use_sim_time, "--use-sim-time"),

@@ -91,7 +91,10 @@ pub(crate) fn run(a: &RunArgs, limit: u64) -> Outcome {
         warn_bare_numbers: true,
         seed: a.seed,
         runtime: simulated.unwrap_or_default(),
-        robot: simulated.is_none().then(|| a.robot.options()),
+        robot: match simulated {
+            Some(_) => None,
+            None => Some(a.robot.options().map_err(Error::invalid)?),
+        },
         max_time: a.max_time,
         trace: a.trace.clone(),
         precision: a.precision,

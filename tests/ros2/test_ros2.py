@@ -288,3 +288,21 @@ def test_ctrl_c_while_waiting_for_the_robot_exits_130(tmp_path):
     assert run.returncode == 130, err
     assert "SIGINT" in err, err
     assert time.time() - sent < 1.0
+
+
+def test_ros_domain_id_is_the_default_domain_and_never_breaks_a_simulation(tmp_path):
+    peer = Peer(tmp_path, 54, "--start", "0.5,0,0.5", "--wall", "0.47")
+    env = {**os.environ, "ROS_DOMAIN_ID": "54"}
+    cmd = [EBT, "run", "skills/guarded_motion.skill", "--world", "tests/ros2/wall.yaml", "--runtime", "ros2",
+           "--rmw", "cyclonedds", *SLACK, "--max-time", "15s"]
+    r = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=60, env=env)
+    peer.stop()
+    assert r.returncode == 0, r.stderr
+    for value in ("", "abc"):
+        env = {**os.environ, "ROS_DOMAIN_ID": value}
+        sim = subprocess.run([EBT, "run", "tests/ros2/step.skill", "--world", "tests/ros2/step.yaml",
+                              "--runtime", "free", "--max-time", "0.1"], cwd=ROOT, capture_output=True, text=True, env=env)
+        assert sim.returncode == 1, sim.stderr  # a time-out: the simulation ran
+    env = {**os.environ, "ROS_DOMAIN_ID": "abc"}
+    bad = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, env=env)
+    assert bad.returncode == 2 and "ROS_DOMAIN_ID=abc" in bad.stderr, bad.stderr
