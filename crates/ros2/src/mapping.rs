@@ -135,6 +135,23 @@ mod tests {
     }
 
     #[test]
+    fn the_controller_applies_the_commanded_torque() {
+        let r = robot();
+        let ee = at(Vector3::new(0.0, 0.0, 0.3));
+        // A small turn (unsaturated) and a large one (saturated at T_max = I alpha_max / 2).
+        for yaw in [0.01, 1.0] {
+            let mut cfg = Config::defaults(&r, ee.x, ee.q);
+            cfg.q_g = UnitQuaternion::from_euler_angles(0.0, 0.0, yaw) * ee.q;
+            cfg.c_t.z = 0.2;
+            let want = command(&cfg, &r, &ee, 0.0).torque;
+            let t = target(&cfg, &r, &ee, 0.0);
+            let spring = cfg.kappa.component_mul(&(t.attitude * ee.q.inverse()).scaled_axis());
+            let got = spring + t.torque;
+            assert!((want - got).norm() < 1e-9, "yaw {yaw}: {want} vs {got}");
+        }
+    }
+
+    #[test]
     fn an_axis_without_stiffness_is_targeted_where_it_is() {
         let r = robot();
         let ee = at(Vector3::new(0.0, 0.0, 0.3));
