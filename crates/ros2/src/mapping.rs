@@ -145,7 +145,9 @@ mod tests {
             cfg.c_t.z = 0.2;
             let want = command(&cfg, &r, &ee, 0.0).torque;
             let t = target(&cfg, &r, &ee, 0.0);
-            let spring = cfg.kappa.component_mul(&(t.attitude * ee.q.inverse()).scaled_axis());
+            let spring = cfg
+                .kappa
+                .component_mul(&(t.attitude * ee.q.inverse()).scaled_axis());
             let got = spring + t.torque;
             assert!((want - got).norm() < 1e-9, "yaw {yaw}: {want} vs {got}");
         }
