@@ -114,6 +114,12 @@ def test_a_guarded_approach_reaches_done_on_the_wall(tmp_path):
     assert peer.rows("wrench")[-1]["f"] == [0.0, 0.0, 0.0]
     assert peer.rows("stiffness")[-1]["k"] == [1000.0, 1000.0, 1000.0]
     assert "holds at its measured pose" in r.stderr
+    # The tree arrived as DiagnosticArrays, the root's success among them.
+    arrays = peer.rows("diagnostics")
+    assert arrays, "no DiagnosticArray heard"
+    names = {s[0] for a in arrays for s in a["status"]}
+    assert "ebt: guarded_motion" in names, sorted(names)[:5]
+    assert any(s == ["ebt: guarded_motion", "success", 0] for a in arrays for s in a["status"])
 
 
 def test_targets_obey_the_velocity_bound(tmp_path):
@@ -151,18 +157,6 @@ def test_the_retreat_branch_fires_on_the_scripted_contact(tmp_path):
     assert not any("react/retreat" in row[active] for row in rows if float(row[t]) < 0.45)
     # The peer rose while retreating: its targets climbed above the start.
     assert max(x["x"][2] for x in peer.rows("target")) > 0.52
-
-
-def test_the_tree_is_published_as_diagnostics(tmp_path):
-    peer = Peer(tmp_path, 45, "--start", "0.5,0,0.5", "--wall", "0.47")
-    r = ebt(45, "skills/guarded_motion.skill", "tests/ros2/wall.yaml", "--max-time", "15s")
-    peer.stop()
-    assert r.returncode == 0, r.stderr
-    arrays = peer.rows("diagnostics")
-    assert arrays, "no DiagnosticArray heard"
-    names = {s[0] for a in arrays for s in a["status"]}
-    assert "ebt: guarded_motion" in names, sorted(names)[:5]
-    assert any(s == ["ebt: guarded_motion", "success", 0] for a in arrays for s in a["status"])
 
 
 def long_run(tmp, domain, *extra):

@@ -11,7 +11,7 @@
 //! | what | items |
 //! |---|---|
 //! | build | [`build`] a checked program's tree under a root, grounded in a world → [`Executor`]; [`ground_check`] for `ebt check --world`, with [`world_lint`] (what only a world tells) |
-//! | tick | [`Executor::tick`] with a [`TickInput`] → [`Status`]; [`Executor::merge`] of the contributions alive ([`Executor::merge_of`] of any set) |
+//! | tick | [`Executor::tick`] with a [`TickInput`] → [`Status`] ([`Status::name`] as traces write it); [`Executor::merge`] of the contributions alive ([`Executor::merge_of`] of any set) |
 //! | the instance tree | [`Tree`] of [`Node`]s addressed by [`NodeId`], [`NodeKind`], [`Guard`] and its [`Test`], [`ResolvedSetting`], [`Input`] |
 //! | explanations | [`Executor::cause`] of a failed root, [`Executor::why`] of one node ([`Cause`], [`Reading`]), [`Executor::running_leaves`] at a time-out |
 //! | state | [`Memory`] of a run, the blackboard's [`BlackboardValue`]s |

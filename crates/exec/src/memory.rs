@@ -18,6 +18,20 @@ pub enum Status {
     Skipped,
 }
 
+impl Status {
+    /// A node's last status as traces and diagnostics write it; `idle` when the
+    /// tick did not visit it.
+    pub fn name(status: Option<Status>) -> &'static str {
+        match status {
+            None => "idle",
+            Some(Status::Running) => "running",
+            Some(Status::Success) => "success",
+            Some(Status::Failure) => "failure",
+            Some(Status::Skipped) => "skipped",
+        }
+    }
+}
+
 /// What decided a node's last failure or skip, when the node itself did (not a child).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub(crate) enum Blame {

@@ -16,8 +16,6 @@ use ebt_exec::Reading;
 use ebt_sim::Row;
 use ebt_world::{Object, Shape, World};
 
-use crate::trace::status_name;
-
 /// The frame every pose is given in.
 const WORLD: &str = "world";
 
@@ -275,7 +273,7 @@ fn tree_status(r: &Row) -> TreeStatus {
             let why = r.tree.why(i, r.world, r.state);
             NodeStatus {
                 path: n.path.clone(),
-                status: status_name(r.tree.last_status(i)).into(),
+                status: ebt_exec::Status::name(r.tree.last_status(i)).into(),
                 condition: why
                     .as_ref()
                     .and_then(|w| w.condition.clone())

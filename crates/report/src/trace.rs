@@ -44,17 +44,6 @@ struct NodeJson<'a> {
     values: Option<Vec<ebt_exec::Reading>>,
 }
 
-/// A node's status as traces write it; `idle` when the tick did not visit it.
-pub(crate) fn status_name(s: Option<ebt_exec::Status>) -> &'static str {
-    match s {
-        None => "idle",
-        Some(ebt_exec::Status::Running) => "running",
-        Some(ebt_exec::Status::Success) => "success",
-        Some(ebt_exec::Status::Failure) => "failure",
-        Some(ebt_exec::Status::Skipped) => "skipped",
-    }
-}
-
 /// How a trace is written.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum TraceFormat {
@@ -211,7 +200,7 @@ impl<W: Write> Trace<W> {
                             let why = r.tree.why(i, r.world, r.state);
                             NodeJson {
                                 path: &n.path,
-                                status: status_name(r.tree.last_status(i)),
+                                status: ebt_exec::Status::name(r.tree.last_status(i)),
                                 values: why.as_ref().map(|w| w.values.clone()),
                                 condition: why.and_then(|w| w.condition),
                             }

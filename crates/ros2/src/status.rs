@@ -11,16 +11,6 @@ const OK: u8 = 0;
 const WARN: u8 = 1;
 const ERROR: u8 = 2;
 
-fn name(s: Option<Status>) -> &'static str {
-    match s {
-        Some(Status::Success) => "success",
-        Some(Status::Failure) => "failure",
-        Some(Status::Running) => "running",
-        Some(Status::Skipped) => "skipped",
-        None => "idle",
-    }
-}
-
 /// A failing node is a warning (a fallback may try the next child); the root's failure is an error.
 fn level(s: Option<Status>, root: bool) -> u8 {
     match s {
@@ -50,7 +40,7 @@ pub(crate) fn diagnostics(row: &Row<'_>, stamp: f64, frame: &str) -> DiagnosticA
             DiagnosticStatus {
                 level: level(s, i == ebt_exec::NodeId::ROOT),
                 name: format!("ebt: {}", n.path),
-                message: name(s).into(),
+                message: Status::name(s).into(),
                 hardware_id: "ebt".into(),
                 values,
             }
