@@ -29,7 +29,7 @@ class Bin:
     successes: int
     timeouts: int
     at_rest: int
-    """Of the time-outs, those that ended early at a fixed point (``early_end``)."""
+    """Of the time-outs, those that ended early at a fixed point or a cycle (``early_end``)."""
     low: float
     """The Wilson interval's lower end."""
     high: float
@@ -190,9 +190,9 @@ def sweep(
     default). The GIL is released while the trials run; Ctrl-C stops the sweep
     within a second and raises KeyboardInterrupt. ``progress`` is called with
     (trials done, total) after each trial; ``progress="tqdm"`` draws a bar.
-    ``early_end`` ends a trial at a fixed point as the time-out it would become,
-    as ``ebt sweep`` does unless ``--no-early-end``. The input's warnings are in
-    the result's ``warnings``.
+    ``early_end`` ends a trial at a fixed point or a cycle of up to 2 s as the
+    time-out it would become, as ``ebt sweep`` does unless ``--no-early-end``.
+    The input's warnings are in the result's ``warnings``.
     """
     bar = _Bar() if progress == "tqdm" else None
     tell = bar if bar is not None else progress

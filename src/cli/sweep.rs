@@ -75,8 +75,9 @@ pub(crate) struct SweepArgs {
     #[arg(long, value_name = "SECONDS", allow_hyphen_values = true, value_parser = super::seconds)]
     max_time: Option<f64>,
     /// Simulate every trial to its end. By default a trial that has come to a fixed
-    /// point (every body at rest for 1 s, nothing that changes with time alone) ends
-    /// there as the time-out it would become (docs/cli.md).
+    /// point or a cycle of up to 2 s (its state repeating once a period for 1 s,
+    /// nothing that changes with time alone but an excitation's whole turns) ends
+    /// there as the time-out it would become (docs/cli.md, "Ending at rest").
     #[arg(long)]
     no_early_end: bool,
     /// Run only bin N (from 0; in a grid, cell N, the first key's bins varying slowest)

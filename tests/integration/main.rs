@@ -36,6 +36,7 @@ mod rough_edges;
 mod round_bore;
 mod seeds;
 mod semantics;
+mod settled_cycles;
 mod shards;
 mod skill_gen;
 mod skill_setting;

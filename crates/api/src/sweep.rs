@@ -42,7 +42,7 @@ pub struct SweepRequest {
     pub resume: Option<PathBuf>,
     /// Simulated seconds before a trial times out (default: the world's `robot.max_time`).
     pub max_time: Option<f64>,
-    /// End a trial at a fixed point as the time-out it would become.
+    /// End a trial at a fixed point or a cycle of up to 2 s as the time-out it would become.
     pub early_end: bool,
     /// Run only this bin (cell) with the seeds its trials have in the whole sweep.
     pub only_cell: Option<usize>,

@@ -138,6 +138,33 @@ impl Memory {
         (tick == self.tick_count && tick > 0).then_some(status)
     }
 
+    /// Whether the next tick from this memory would do what the next tick from
+    /// `earlier` did, given the same inputs: everything a tick reads is the same
+    /// (running flags, memory processors' positions, tries, children done, the
+    /// blackboard, the contributions in force and those alive in the last tick, the
+    /// last tick's statuses and blames, which clocks are started). When things
+    /// happened (tick stamps, start times) is not compared: a tree without a running
+    /// clock does not read it (`Executor::clocked`).
+    pub fn same_course(&self, earlier: &Memory) -> bool {
+        let last = |m: &Memory, i: usize| {
+            let (tick, status) = m.visited[i];
+            let fresh = tick == m.tick_count && tick > 0;
+            (fresh.then_some(status), m.alive[i] == m.tick_count)
+        };
+        self.running == earlier.running
+            && self.index == earlier.index
+            && self.done == earlier.done
+            && self.tries == earlier.tries
+            && self.blame == earlier.blame
+            && self.blackboard == earlier.blackboard
+            && self.active == earlier.active
+            && self.stopping == earlier.stopping
+            && (0..self.running.len()).all(|i| {
+                last(self, i) == last(earlier, i)
+                    && self.started[i].is_some() == earlier.started[i].is_some()
+            })
+    }
+
     /// What node `n` returned when last visited, if that was in the last tick.
     pub(crate) fn ended(&self, n: NodeId, status: Status) -> bool {
         let (tick, s) = self.visited[n.index()];

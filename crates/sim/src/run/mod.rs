@@ -7,6 +7,7 @@
 //! [`Runtime`]; it adds no branch here.
 
 mod clock;
+mod cycle;
 mod outcome;
 mod rest;
 mod row;
@@ -18,6 +19,7 @@ use nalgebra::{Isometry3, Translation3, Vector3};
 
 use crate::runtime::Runtime;
 use clock::{Clock, TIME_SLACK};
+use cycle::Tick;
 use ebt_exec::{Cause, Executor, NodeId, Status, TickInput};
 use ebt_lang::sensed::{self, Sensed};
 use ebt_motion::{self, Config, EeState, Impedance};
@@ -26,12 +28,18 @@ use rest::Rest;
 
 /// Runs the tree until it succeeds, fails, or `max_time` passes; `trace` sees every tick.
 ///
-/// With `early_end`, a run that has reached a fixed point ends there as the time-out
-/// it would become: for `REST_WINDOW` every body at rest (`Runtime::at_rest`), the
-/// end effector within `REST_DRIFT` of where it was, the same contributions alive,
-/// and nothing that changes with time alone (no excitation, no running `Wait` or
-/// `Timeout`, no settle clock, no scripted event to come). Its inputs then stay as
-/// they are, so every later tick would return what this one did.
+/// With `early_end`, a run that has reached a fixed point, or a cycle of up to
+/// `MAX_PERIOD` ticks, ends there as the time-out it would become: for `REST_WINDOW`
+/// and two periods nothing that changes with time alone but excitations turning a
+/// whole number of times a period (no running `Wait` or `Timeout`, no settle clock,
+/// no scripted event to come), every tick leaving the tree's memory as the tick a
+/// period before did (`Memory::same_course`), and every body, sampled once a period,
+/// within `REST_DRIFT` and `REST_TURN` of where it was, also when that drift is
+/// continued to the limit; a fixed point also has every body at rest
+/// (`Runtime::at_rest`). The tick-to-tick map of the tree and the bodies is then at a
+/// fixed point of its `p`-th power, so every later tick would return what the tick a
+/// period before it did; the run ends at a tick at the same point of the cycle as the
+/// limit's (docs/cli.md, "Ending at rest").
 pub fn run(
     exec: &mut Executor,
     world: &World,
@@ -150,6 +158,10 @@ struct Run<'r, 'rt> {
     /// Controller steps taken.
     step: u64,
     rest: Rest,
+    /// The poses the rest detector compares, filled each tick.
+    poses: Vec<Isometry3<f64>>,
+    /// The excitations in force, in turns a tick, filled each tick.
+    turns: Vec<f64>,
 }
 
 impl<'r, 'rt> Run<'r, 'rt> {
@@ -187,6 +199,8 @@ impl<'r, 'rt> Run<'r, 'rt> {
             paths: String::new(),
             step: 0,
             rest: Rest::default(),
+            poses: Vec::new(),
+            turns: Vec::new(),
         }
     }
 
@@ -292,15 +306,36 @@ impl<'r, 'rt> Run<'r, 'rt> {
         }
     }
 
-    /// Since when the run has held a fixed point long enough to end early, if it has.
+    /// Since when the run has held a fixed point, or a cycle of up to `MAX_PERIOD`
+    /// ticks, long enough to end early, if it has.
     fn still_since(&mut self, t: f64) -> Option<f64> {
-        let holds = !self.exec.clocked()
-            && self.cfg.force_osc.is_empty()
-            && self.cfg.torque_osc.is_empty()
-            && self.world.script.iter().all(|e| e.until <= t)
-            && self.runtime.at_rest();
-        self.rest
-            .observe(holds, t, &self.paths, &self.ee.x, self.max_time)
+        let unclocked = !self.exec.clocked() && self.world.script.iter().all(|e| e.until <= t);
+        let tick_period = self.clock.steps as f64 * self.clock.dt;
+        self.turns.clear();
+        let excitations = self.cfg.force_osc.iter().chain(&self.cfg.torque_osc);
+        self.turns.extend(
+            excitations
+                .filter(|o| o.amplitude != 0.0)
+                .map(|o| o.frequency * tick_period),
+        );
+        self.poses.clear();
+        self.poses.push(pose(&self.ee));
+        let bodies = (0..self.world.objects.len()).filter_map(|k| self.runtime.pose_of(k));
+        self.poses.extend(bodies);
+        let index = self.step / self.clock.steps;
+        let (last, limit) = self.clock.last_tick(index, self.max_time);
+        let tick = Tick {
+            unclocked,
+            turns: &self.turns,
+            at_rest: self.runtime.at_rest(),
+            index,
+            t,
+            last,
+            limit,
+            memory: self.exec.memory(),
+            poses: &self.poses,
+        };
+        self.rest.observe(&tick)
     }
 
     /// The time-out the run at rest since `since` would become, without simulating it.
