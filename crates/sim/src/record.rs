@@ -19,7 +19,7 @@ pub(crate) const SUCCESS: u8 = b'S';
 pub(crate) const FAILURE: u8 = b'F';
 /// A time-out simulated to its end.
 pub(crate) const TIMEOUT: u8 = b'T';
-/// A time-out that ended early at a fixed point.
+/// A time-out that ended early at a fixed point or a cycle.
 pub(crate) const AT_REST: u8 = b'R';
 
 /// Per shard-local trial: its outcome and, per contact monitor, whether the pair touched.

@@ -90,7 +90,7 @@ pub struct Plan<'a> {
     pub shard: Option<Shard>,
     /// Simulated seconds before a trial times out (default: the world's).
     pub max_time: Option<f64>,
-    /// End a trial at a fixed point as the time-out it would become (see [`run`]).
+    /// End a trial at a fixed point or a cycle as the time-out it would become (see [`run`]).
     pub early_end: bool,
     /// Run only this cell's trials (from 0), with the seeds they have in the whole
     /// sweep: the other cells stay empty. Re-checks one cell of a published sweep.

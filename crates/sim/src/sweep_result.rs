@@ -68,7 +68,7 @@ pub struct SweepIdentity {
     pub max_time: Option<f64>,
     /// The runtime's name (`--runtime`).
     pub runtime: String,
-    /// Whether a trial at a fixed point ends early (`--no-early-end` turns it off).
+    /// Whether a trial at a fixed point or a cycle ends early (`--no-early-end` turns it off).
     pub early_end: bool,
 }
 
@@ -83,7 +83,7 @@ pub struct CellResult {
     pub successes: usize,
     /// Trials that timed out.
     pub timeouts: usize,
-    /// Of the time-outs, those that ended early at a fixed point (`ebt_sim::run`).
+    /// Of the time-outs, those that ended early at a fixed point or a cycle (`ebt_sim::run`).
     pub at_rest: usize,
     /// Per contact monitor: trials in which the pair touched, and how many of those succeeded.
     pub contacts: BTreeMap<String, ContactCount>,

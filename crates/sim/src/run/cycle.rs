@@ -8,7 +8,7 @@ use nalgebra::Isometry3;
 use super::clock::TIME_SLACK;
 
 /// How long a run must hold a cycle before it may end early (s).
-pub(super) const REST_WINDOW: f64 = 1.0;
+const REST_WINDOW: f64 = 1.0;
 /// How far a body may drift, sampled once a period, and still be at rest (m): a
 /// margin over how far the solver's soft contacts still move a held part (under
 /// 0.1 um over 20 s with Coulomb friction on the piston world's deck; rapier's
@@ -17,7 +17,7 @@ pub(super) const REST_WINDOW: f64 = 1.0;
 pub(super) const REST_DRIFT: f64 = 1e-5;
 /// How far a body may turn, sampled once a period, likewise (rad): what a body at
 /// the runtimes' rest spin (1e-4 rad/s) turns in 1 s.
-pub(super) const REST_TURN: f64 = 1e-4;
+const REST_TURN: f64 = 1e-4;
 /// How close to a whole number of turns an excitation must make over a period.
 const WHOLE_TURNS: f64 = 1e-9;
 
@@ -63,6 +63,8 @@ pub(super) struct Cycle {
     /// first `filled` entries (the rest is room kept from earlier windows).
     at: Vec<Vec<Isometry3<f64>>>,
     filled: usize,
+    /// Ticks in a row whose drift, continued to the limit, stayed within the margins.
+    settled: usize,
 }
 
 impl Cycle {
@@ -72,6 +74,7 @@ impl Cycle {
             start: None,
             at: Vec::with_capacity(period),
             filled: 0,
+            settled: 0,
         }
     }
 
@@ -106,10 +109,19 @@ impl Cycle {
         let window = tick.t - since >= REST_WINDOW - TIME_SLACK
             && tick.index - first >= 2 * self.period as u64 - 1;
         match drift(&self.at[phase], tick.poses, held, left) {
-            Drift::Settled if repeats && window => Some(since),
-            // A drift that would add up before the limit: the window slides on, so
-            // that a cycle still converging is judged by its latest rate.
-            Drift::Settled | Drift::Slow if repeats && !window => None,
+            Drift::Settled if repeats => {
+                // Every point of the cycle must pass at its latest comparison: a
+                // period of settled ticks in a row.
+                self.settled += 1;
+                (window && self.settled >= self.period).then_some(since)
+            }
+            // A drift that would add up before the limit: within the window, wait for
+            // it to slow; past it, start again, so that a cycle still converging is
+            // judged by its latest second.
+            Drift::Slow if repeats && !window => {
+                self.settled = 0;
+                None
+            }
             _ => {
                 self.restart(tick);
                 None
@@ -121,6 +133,7 @@ impl Cycle {
     fn restart(&mut self, tick: &Tick<'_>) {
         self.start = Some((tick.index, tick.t));
         self.filled = 0;
+        self.settled = 0;
         self.keep(tick.poses);
     }
 

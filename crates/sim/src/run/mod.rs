@@ -36,9 +36,9 @@ use rest::Rest;
 /// period before did (`Memory::same_course`), and every body, sampled once a period,
 /// within `REST_DRIFT` and `REST_TURN` of where it was, also when that drift is
 /// continued to the limit; a fixed point also has every body at rest
-/// (`Runtime::at_rest`). The tick-to-tick map of the tree and the bodies is then at a
-/// fixed point of its `p`-th power, so every later tick would return what the tick a
-/// period before it did; the run ends at a tick at the same point of the cycle as the
+/// (`Runtime::at_rest`). The tick-to-tick map of the tree and the bodies is then, to
+/// within those margins, at a fixed point of its `p`-th power, so every later tick
+/// would return what the tick a period before it did; the run ends at a tick at the same point of the cycle as the
 /// limit's (docs/cli.md, "Ending at rest").
 pub fn run(
     exec: &mut Executor,
@@ -310,14 +310,11 @@ impl<'r, 'rt> Run<'r, 'rt> {
     /// ticks, long enough to end early, if it has.
     fn still_since(&mut self, t: f64) -> Option<f64> {
         let unclocked = !self.exec.clocked() && self.world.script.iter().all(|e| e.until <= t);
-        let tick_period = self.clock.steps as f64 * self.clock.dt;
+        let tick_period = self.clock.tick_period();
         self.turns.clear();
         let excitations = self.cfg.force_osc.iter().chain(&self.cfg.torque_osc);
-        self.turns.extend(
-            excitations
-                .filter(|o| o.amplitude != 0.0)
-                .map(|o| o.frequency * tick_period),
-        );
+        self.turns
+            .extend(excitations.map(|o| o.frequency * tick_period));
         self.poses.clear();
         self.poses.push(pose(&self.ee));
         let bodies = (0..self.world.objects.len()).filter_map(|k| self.runtime.pose_of(k));

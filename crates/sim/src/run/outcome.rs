@@ -52,8 +52,9 @@ pub struct Report {
     /// Which node decided a failure and why, or what a time-out interrupted; none
     /// for a success.
     pub cause: Option<Cause>,
-    /// When the run came to the fixed point it then held until its time-out, if it
-    /// ended early there instead of simulating the rest (see [`run`](crate::run)).
+    /// Since when the run held the fixed point or cycle it was ended early at (the
+    /// window's start), if it ended so instead of simulating the rest (see
+    /// [`run`](crate::run)).
     pub at_rest_from: Option<f64>,
 }
 

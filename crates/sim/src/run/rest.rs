@@ -181,12 +181,14 @@ skill b { children { ConfigMotion(k.y: 0 N/m) } }
 
     #[test]
     fn contributions_taking_turns_end_a_still_run_at_the_limits_phase() {
+        // An odd number of ticks to the limit: the window is full at an even tick,
+        // so the cycle of 2 must wait one tick for the limit's phase.
         let ran = run(
             TURNS,
             |n| if n.is_multiple_of(2) { 20.0 } else { 0.0 },
             still,
             false,
-            LAST,
+            LAST + 1,
             &[],
         );
         let (n, since) = ran
@@ -196,10 +198,48 @@ skill b { children { ConfigMotion(k.y: 0 N/m) } }
         assert!(n as f64 * TICK - since >= 1.0 - 1e-9, "held {since}..{n}");
         assert!(n < 30, "ended at tick {n}, the window being 20 ticks");
         assert_eq!(
-            (LAST - n) % 2,
+            (LAST + 1 - n) % 2,
             0,
             "the limit's tick is the same point of the cycle"
         );
+    }
+
+    #[test]
+    fn a_cycle_with_one_point_still_drifting_is_not_ended() {
+        // A cycle of 10 whose third point creeps 2 um/s (1 um a period) while the
+        // others stand: within the margin over the window, not when continued to
+        // the limit. Every point must pass, so it ends, if at all, only in the
+        // last seconds, when 2 um/s can no longer add up to 10 um.
+        let creep = |n: u64| {
+            if n % 10 == 3 {
+                0.5 + n as f64 * REST_DRIFT / 100.0
+            } else {
+                0.5
+            }
+        };
+        let turns = |n: u64| if n.is_multiple_of(2) { 20.0 } else { 0.0 };
+        let ran = run(TURNS, turns, creep, false, LAST, &[0.1]);
+        if let Some((n, _)) = ran.ended {
+            let left = (LAST - n) as f64 * TICK;
+            assert!(left <= 4.6, "ended {left} s before the limit");
+        }
+    }
+
+    #[test]
+    fn a_cycle_under_a_running_wait_is_not_ended() {
+        // The TURNS cycle, which ends within its window on its own, beside a Wait
+        // that outlasts the limit: its clock could end it, so the run goes on.
+        let waiting = "
+skill root { processor: Parallel children { turns, MotionCtrl, Wait(100 s) } }
+skill turns { processor: Selector children { a, b } }
+skill a { params { g: Gripper } pre { property(> g[ForceNorm] 10 N) } children { ConfigMotion(k.x: 0 N/m) } }
+skill b { children { ConfigMotion(k.y: 0 N/m) } }
+";
+        let turns = |n: u64| if n.is_multiple_of(2) { 20.0 } else { 0.0 };
+        let ran = run(waiting, turns, still, false, LAST, &[]);
+        assert!(periodic(&ran.alive, 2, 0) && ran.alive[0] != ran.alive[1]);
+        assert_eq!(ran.ended, None);
+        assert_eq!(ran.alive.len() as u64, LAST, "ran to the limit");
     }
 
     #[test]
