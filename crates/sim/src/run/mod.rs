@@ -8,6 +8,7 @@
 
 mod clock;
 mod cycle;
+mod noise;
 mod outcome;
 mod rest;
 mod row;
@@ -212,7 +213,10 @@ impl<'r, 'rt> Run<'r, 'rt> {
     /// Senses, ticks the tree and merges what is alive into the configuration.
     fn tick(&mut self) -> Status {
         let t = self.now();
-        self.state.force = self.force;
+        let robot = &self.world.robot;
+        let index = self.step / self.clock.steps;
+        self.state.force =
+            self.force + noise::force_noise(robot.noise_seed, index, robot.force_noise);
         self.state.torque = self.torque;
         self.state.velocity = self.ee.v;
         self.state.forced.clear();
@@ -221,7 +225,6 @@ impl<'r, 'rt> Run<'r, 'rt> {
                 self.state.forced.push((f.object, f.what, f.value));
             }
         }
-        let robot = &self.world.robot;
         let ctx = TickInput {
             world: self.world,
             state: &self.state,
@@ -309,7 +312,10 @@ impl<'r, 'rt> Run<'r, 'rt> {
     /// Since when the run has held a fixed point, or a cycle of up to `MAX_PERIOD`
     /// ticks, long enough to end early, if it has.
     fn still_since(&mut self, t: f64) -> Option<f64> {
-        let unclocked = !self.exec.clocked() && self.world.script.iter().all(|e| e.until <= t);
+        // A noisy sensor is a time-dependent input: the map of a period is not the same twice.
+        let unclocked = !self.exec.clocked()
+            && self.world.script.iter().all(|e| e.until <= t)
+            && self.world.robot.force_noise == 0.0;
         let tick_period = self.clock.tick_period();
         self.turns.clear();
         let excitations = self.cfg.force_osc.iter().chain(&self.cfg.torque_osc);

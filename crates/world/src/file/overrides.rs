@@ -100,6 +100,7 @@ pub(super) fn robot_number<'r>(r: &'r mut RobotDef, field: &str) -> Option<&'r m
         "settle_time" => Some(&mut r.settle_time),
         "max_time" => Some(&mut r.max_time),
         "tolerance" => Some(&mut r.tolerance),
+        "force_noise" => Some(&mut r.force_noise),
         _ => None,
     }
 }
@@ -228,7 +229,7 @@ fn suggestion(why: &SetProblem, raw: &WorldFile) -> Option<String> {
 }
 
 /// What `--set robot.FIELD` accepts, for suggestions.
-const ROBOT_FIELDS: [&str; 16] = [
+const ROBOT_FIELDS: [&str; 17] = [
     "mass",
     "inertia",
     "v_max",
@@ -242,6 +243,7 @@ const ROBOT_FIELDS: [&str; 16] = [
     "settle_time",
     "max_time",
     "tolerance",
+    "force_noise",
     "stiffness",
     "constants",
     "angular_stiffness",

@@ -13,6 +13,8 @@ impl Validator<'_> {
         self.motion_settings(r, &mut robot);
         self.run_settings(r, &mut robot);
         robot.constants = self.constant_rule(r.constants.as_ref());
+        robot.force_noise = self.force_noise(r.force_noise.as_ref());
+        robot.noise_seed = crate::random::named(self.seed, "robot.force_noise");
         self.stiffness_not_negative(r, &robot);
         let ratio = self.steps_per_tick(r, &robot);
         robot.controller_rate = robot.tick_rate * ratio.round().max(1.0);
@@ -105,6 +107,21 @@ impl Validator<'_> {
             );
             None
         }
+    }
+
+    /// `robot.force_noise`: 0 or more newtons (0, the default, senses exactly).
+    fn force_noise(&mut self, n: Option<&Num>) -> f64 {
+        let Some(n) = n else { return 0.0 };
+        let sigma = self.num(n, Dim::FORCE, "robot.force_noise");
+        if sigma < 0.0 {
+            self.err(
+                &n.referenced,
+                Code::NotPositive,
+                format!("robot.force_noise must not be negative, not {sigma}"),
+                "it is the noise's standard deviation per axis: 0 N senses exactly",
+            );
+        }
+        sigma.max(0.0)
     }
 
     /// `robot.settle_time`: 0 or more seconds (0 settles at the first slow tick).

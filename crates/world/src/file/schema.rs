@@ -83,6 +83,7 @@ pub(super) struct RobotDef {
     pub(super) settle_time: Option<Num>,
     pub(super) max_time: Option<Num>,
     pub(super) tolerance: Option<Num>,
+    pub(super) force_noise: Option<Num>,
     pub(super) constants: Option<Spanned<String>>,
 }
 

@@ -38,6 +38,11 @@ pub struct Robot {
     pub tolerance: f64,
     /// How the contributions' constant force and torque combine.
     pub constants: ConstantRule,
+    /// The standard deviation (N) of the zero-mean Gaussian noise added to each
+    /// axis of the sensed force, drawn anew every tick; 0: an exact sensor.
+    pub force_noise: f64,
+    /// The seed the noise draws from (the run's seed and the key's name).
+    pub noise_seed: u64,
 }
 
 /// How the constant components `c_F` and `c_T` of several contributions combine.
@@ -89,6 +94,8 @@ impl Default for Robot {
             max_time: 60.0,
             tolerance: 0.001,
             constants: ConstantRule::Override,
+            force_noise: 0.0,
+            noise_seed: 0,
         }
     }
 }
