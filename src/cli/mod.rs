@@ -14,10 +14,12 @@ mod enumerate;
 mod error;
 mod failures;
 mod fmt;
+mod indices;
 mod lsp;
 mod map;
 mod merge;
 mod robot;
+mod robustness;
 mod run;
 mod sweep;
 mod sweep_table;
@@ -73,6 +75,10 @@ enum Command {
     Curve(curve::CurveArgs),
     /// Draw a sweep over two keys (`ebt sweep --vary A=.. --vary B=..`) as a heat map of the success rate in an SVG.
     Map(map::MapArgs),
+    /// Monte-Carlo with every uncertain parameter drawn at once: the success rate, and the share of the outcome each parameter explains (first-order Sobol indices with bootstrap intervals).
+    Robustness(robustness::RobustnessArgs),
+    /// Draw robustness studies (`ebt robustness --format json`) side by side: each parameter's Sobol index per study, in an SVG.
+    Indices(indices::IndicesArgs),
 }
 
 impl Command {
@@ -85,11 +91,13 @@ impl Command {
             Command::Sweep(a) => a.format,
             Command::Compare(a) => a.format,
             Command::Failures(a) => a.format,
+            Command::Robustness(a) => a.format,
             Command::Tree(_)
             | Command::Fmt(_)
             | Command::Lsp(_)
             | Command::Curve(_)
             | Command::Map(_)
+            | Command::Indices(_)
             | Command::Merge(_) => {
                 return false;
             }
@@ -129,6 +137,8 @@ pub(crate) fn main(args: impl IntoIterator<Item = impl Into<OsString> + Clone>) 
         Command::Curve(a) => curve::run(&a, limit),
         Command::Map(a) => map::run(&a, limit),
         Command::Merge(a) => merge::run(&a, limit),
+        Command::Robustness(a) => robustness::run(&a, limit),
+        Command::Indices(a) => indices::run(&a, limit),
     };
     exit_code(outcome, json)
 }

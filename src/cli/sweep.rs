@@ -217,7 +217,8 @@ pub(crate) fn run(a: &SweepArgs, limit: u64) -> Outcome {
 }
 
 /// A progress bar on stderr, drawn only on a terminal.
-struct Bar(std::sync::OnceLock<indicatif::ProgressBar>);
+#[derive(Default)]
+pub(crate) struct Bar(std::sync::OnceLock<indicatif::ProgressBar>);
 
 impl ebt_api::SweepProgress for Bar {
     fn start(&self, total: u64) {

@@ -16,6 +16,8 @@
 //! | `ebt failures` | [`failures()`] | [`FailuresRequest`] → [`Failures`]: a sweep's failed trials replayed, by how they ended |
 //! | `ebt curve` | [`curve()`] | [`CurveRequest`] → the SVG written |
 //! | `ebt map` | [`map()`] | [`MapRequest`] → the SVG written |
+//! | `ebt robustness` | [`robustness()`] | [`RobustnessRequest`], a [`SweepProgress`] → [`Robustness`]: the success rate over jointly drawn keys, each key's first-order Sobol index |
+//! | `ebt indices` | [`indices()`] | [`IndicesRequest`] → the SVG written |
 //! | a sweep's varied keys | [`axes`] | `--vary`, `--bins` → the [`ebt_sim::Axis`]es, checked against each key's dimension, and the warnings of bare numbers |
 //! | the thread to run on | [`big_stack`] ([`STACK_BYTES`]) | deep trees recurse |
 //! | refusals | [`Error`], [`Diagnostics`] | |
@@ -29,9 +31,11 @@ mod enumerate;
 mod error;
 mod failures;
 mod format;
+mod indices;
 mod load;
 mod map;
 mod merge;
+mod robustness;
 mod run;
 mod stack;
 mod sweep;
@@ -52,9 +56,13 @@ pub use curve::{CurveRequest, curve};
 pub use enumerate::{EnumerateRequest, Enumeration, SUMMARY_BUDGET, Safety, enumerate};
 pub use error::{Diagnostics, Error};
 pub use failures::{FailureBin, FailureClass, Failures, FailuresRequest, failures};
+pub use indices::{IndicesRequest, indices};
 pub use format::{FmtFile, FmtOutcome, FmtRequest, ReadFailure, fmt};
 pub use map::{MapRequest, map};
 pub use merge::{MergeRequest, merge};
+pub use robustness::{
+    Draw, KeyIndex, Robustness, RobustnessRequest, RunRecord, robustness,
+};
 pub use run::{RobotRun, RunObserver, RunReport, RunRequest, run, run_observed};
 pub use stack::{STACK_BYTES, big_stack};
 pub use sweep::{SweepProgress, SweepReport, SweepRequest, sweep};

@@ -1,0 +1,259 @@
+//! `ebt robustness`: a task's success with every uncertain parameter drawn at
+//! once, each uniformly and independently over its range, and which of them
+//! explain the outcome (first-order Sobol indices, `ebt_report::first_order`).
+//!
+//! The trials are a sweep's over one cell whose bins are the parameters' whole
+//! ranges, so a trial's draws depend only on the seed and its index: two skills
+//! run with one seed meet the same worlds, trial by trial, and the first n
+//! trials of a run are those of a run of n.
+
+use std::num::NonZeroUsize;
+use std::path::PathBuf;
+use std::sync::{Mutex, PoisonError};
+
+use ebt_report::{SobolSettings, first_order, wilson};
+use ebt_sim::{Axis, Outcome, RuntimeKind};
+use serde::{Deserialize, Serialize};
+
+use crate::error::Error;
+use crate::sweep::{SweepProgress, SweepRequest, sweep};
+
+/// What to run.
+#[derive(Debug, Clone)]
+pub struct RobustnessRequest {
+    /// The skill file whose root skill each trial runs.
+    pub file: PathBuf,
+    /// The world file every trial starts from.
+    pub world: PathBuf,
+    /// The drawn keys, each with its range as the two edges of one bin.
+    pub draws: Vec<Axis>,
+    /// Trials; at least twice the bins of the indices (20).
+    pub trials: usize,
+    /// The seed every trial's draws derive from.
+    pub seed: u64,
+    /// Threads (default: the machine's cores); the result does not depend on it.
+    pub jobs: Option<NonZeroUsize>,
+    /// The root skill, when the file has several candidates.
+    pub skill: Option<String>,
+    /// Fixed overrides for every trial, `KEY=VALUE`.
+    pub sets: Vec<String>,
+    /// What moves the end effector.
+    pub runtime: RuntimeKind,
+    /// Simulated seconds before a trial times out (default: the world's).
+    pub max_time: Option<f64>,
+    /// End a trial at a fixed point or a cycle as the time-out it would become.
+    pub early_end: bool,
+    /// The largest input file read, in bytes.
+    pub max_file_bytes: u64,
+}
+
+/// A study's result, as `--format json` prints it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Robustness {
+    /// The skill file.
+    pub file: String,
+    /// The world file.
+    pub world: String,
+    /// The seed.
+    pub seed: u64,
+    /// The fixed overrides.
+    pub sets: Vec<String>,
+    /// The drawn keys and their ranges (SI).
+    pub draws: Vec<Draw>,
+    /// Trials run.
+    pub trials: usize,
+    /// Trials that succeeded.
+    pub successes: usize,
+    /// The success rate's 95 % Wilson interval, `[low, high]`.
+    pub interval: [f64; 2],
+    /// Equal-count bins per key of the indices' estimator.
+    pub bins: usize,
+    /// The bootstrap's resamples.
+    pub resamples: usize,
+    /// Each key's first-order index, in the order of `draws`; none when every
+    /// trial ended alike (nothing to explain).
+    pub indices: Option<Vec<KeyIndex>>,
+    /// Each trial, in trial order: its draws, its world's seed (a string: readers
+    /// that hold numbers as doubles round it) and its outcome.
+    pub runs: Vec<RunRecord>,
+}
+
+/// A drawn key and its range.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Draw {
+    /// The key, as `--set` writes it.
+    pub key: String,
+    /// The range's lower end (SI).
+    pub from: f64,
+    /// The range's upper end (SI).
+    pub to: f64,
+}
+
+/// One key's share of the outcome's variance, and the success where it is low and high.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct KeyIndex {
+    /// The key.
+    pub key: String,
+    /// The first-order Sobol index.
+    pub first_order: f64,
+    /// Its 95 % bootstrap interval, `[low, high]`.
+    pub interval: [f64; 2],
+    /// The trials whose value lies in the lowest fifth of the range, and their successes.
+    pub lowest_fifth: [usize; 2],
+    /// The same in the highest fifth.
+    pub highest_fifth: [usize; 2],
+}
+
+/// One trial: what it drew and how it ended (`ebt run --seed SEED --set KEY=VALUE...` replays it).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RunRecord {
+    /// Its value of each drawn key (SI), in the order of `draws`.
+    pub values: Vec<f64>,
+    /// Its world's seed.
+    pub seed: String,
+    /// How it ended.
+    pub outcome: Outcome,
+}
+
+/// The trials as they finish, passed on to the caller's progress.
+struct Collect<'a> {
+    progress: &'a dyn SweepProgress,
+    runs: Mutex<Vec<(u64, RunRecord)>>,
+}
+
+impl SweepProgress for Collect<'_> {
+    fn start(&self, total: u64) {
+        self.progress.start(total);
+    }
+    fn advance(&self, trials: u64) {
+        self.progress.advance(trials);
+    }
+    fn finish(&self) {
+        self.progress.finish();
+    }
+    fn trial(&self, trial: &ebt_sim::Trial<'_>) {
+        let record = RunRecord {
+            values: trial.values.clone(),
+            seed: trial.seed.to_string(),
+            outcome: trial.report.outcome,
+        };
+        let mut runs = self.runs.lock().unwrap_or_else(PoisonError::into_inner);
+        runs.push((trial.index, record));
+        drop(runs);
+        self.progress.trial(trial);
+    }
+    fn stop(&self) -> bool {
+        self.progress.stop()
+    }
+}
+
+/// Runs the trials and estimates each key's first-order index.
+pub fn robustness(
+    request: &RobustnessRequest,
+    progress: &dyn SweepProgress,
+) -> Result<Robustness, Error> {
+    let settings = SobolSettings::default();
+    if request.draws.is_empty() {
+        return Err(Error::refused("give at least one --draw KEY=FROM..TO"));
+    }
+    if let Some(a) = request.draws.iter().find(|a| a.edges.len() != 2) {
+        return Err(Error::refused(format!(
+            "`{}` is drawn over one range, not {} bins",
+            a.key,
+            a.edges.len().saturating_sub(1)
+        )));
+    }
+    if request.trials < 2 * settings.bins {
+        return Err(Error::refused(format!(
+            "--trials {} is too few: the indices cut each range into {} bins of at least 2 trials",
+            request.trials, settings.bins
+        )));
+    }
+    let collect = Collect {
+        progress,
+        runs: Mutex::new(Vec::with_capacity(request.trials)),
+    };
+    sweep(&sweep_request(request), &collect)?;
+    let mut runs = collect
+        .runs
+        .into_inner()
+        .unwrap_or_else(PoisonError::into_inner);
+    runs.sort_by_key(|r| r.0);
+    let runs: Vec<RunRecord> = runs.into_iter().map(|r| r.1).collect();
+    Ok(summarise(request, runs, settings))
+}
+
+/// The one-cell sweep the study's trials are.
+fn sweep_request(r: &RobustnessRequest) -> SweepRequest {
+    SweepRequest {
+        file: r.file.clone(),
+        world: r.world.clone(),
+        axes: r.draws.clone(),
+        trials: r.trials,
+        seed: r.seed,
+        jobs: r.jobs,
+        skill: r.skill.clone(),
+        sets: r.sets.clone(),
+        runtime: r.runtime,
+        shard: None,
+        out: None,
+        resume: None,
+        max_time: r.max_time,
+        early_end: r.early_end,
+        only_cell: None,
+        max_file_bytes: r.max_file_bytes,
+    }
+}
+
+/// The success rate, the indices and the conditional rates of the trials `runs`.
+fn summarise(r: &RobustnessRequest, runs: Vec<RunRecord>, settings: SobolSettings) -> Robustness {
+    let passed: Vec<bool> = runs.iter().map(|x| x.outcome == Outcome::Success).collect();
+    let values: Vec<Vec<f64>> = runs.iter().map(|x| x.values.clone()).collect();
+    let successes = passed.iter().filter(|&&p| p).count();
+    let (low, high) = wilson(successes, runs.len());
+    let indices = first_order(&values, &passed, settings).map(|found| {
+        (r.draws.iter().enumerate().zip(found))
+            .map(|((k, axis), s)| {
+                let (from, to) = (axis.edges[0], axis.edges[1]);
+                let fifth = (to - from) / 5.0;
+                let count = |inside: &dyn Fn(f64) -> bool| {
+                    let mut c = [0, 0];
+                    for (v, &p) in values.iter().zip(&passed) {
+                        if inside(v[k]) {
+                            c[0] += 1;
+                            c[1] += usize::from(p);
+                        }
+                    }
+                    c
+                };
+                KeyIndex {
+                    key: axis.key.clone(),
+                    first_order: s.index,
+                    interval: [s.interval.0, s.interval.1],
+                    lowest_fifth: count(&|v| v < from + fifth),
+                    highest_fifth: count(&|v| v >= to - fifth),
+                }
+            })
+            .collect()
+    });
+    Robustness {
+        file: r.file.display().to_string(),
+        world: r.world.display().to_string(),
+        seed: r.seed,
+        sets: r.sets.clone(),
+        draws: (r.draws.iter())
+            .map(|a| Draw {
+                key: a.key.clone(),
+                from: a.edges[0],
+                to: a.edges[1],
+            })
+            .collect(),
+        trials: runs.len(),
+        successes,
+        interval: [low, high],
+        bins: settings.bins,
+        resamples: settings.resamples,
+        indices,
+        runs,
+    }
+}
