@@ -205,12 +205,15 @@ fn reproduction_commands_regenerate_the_plots() {
                     args[k] = dir.join(name).display().to_string();
                 }
                 if k > 0 && args[k - 1] == "--trials" {
-                    args[k] = "1".into();
+                    // A robustness study's indices need 20 trials (two a bin).
+                    args[k] = if args[0] == "robustness" { "20" } else { "1" }.into();
                 }
             }
             // Sweeps run one short trial per bin: they must run and feed the curves and
             // maps drawn from them; published.rs replays their published counts.
-            if args[0] == "sweep" && !args.iter().any(|a| a == "--max-time") {
+            if ["sweep", "robustness"].contains(&args[0].as_str())
+                && !args.iter().any(|a| a == "--max-time")
+            {
                 args.extend(["--max-time".to_string(), "1".to_string()]);
             }
             let refs: Vec<&str> = args.iter().map(String::as_str).collect();
@@ -234,7 +237,7 @@ fn reproduction_commands_regenerate_the_plots() {
             }
             match (args[0].as_str(), compare) {
                 ("run", Some(_)) => plots += 1,
-                ("curve" | "map", Some(_)) => {
+                ("curve" | "map" | "indices", Some(_)) => {
                     curves += 1;
                     // The one-trial sweeps just written feed the same command.
                     let mut again = args.clone();

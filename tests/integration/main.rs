@@ -34,6 +34,7 @@ mod published;
 mod refused_requests;
 mod rough_edges;
 mod round_bore;
+mod search;
 mod seeds;
 mod semantics;
 mod settled_cycles;

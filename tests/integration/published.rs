@@ -121,6 +121,39 @@ fn one_bin_of_every_published_sweep_replays() {
     assert!(n >= 7, "{n} sweeps replayed");
 }
 
+#[test]
+#[ignore = "long (about a minute a study): .ci/run runs it with --ignored"]
+fn the_first_trials_of_every_robustness_study_replay() {
+    // A study's trial t draws from the seed and t alone: its first 20 are a run of 20's.
+    const FIRST: usize = 20;
+    let mut n = 0;
+    for (cmd, out) in script() {
+        let Some(out) = out.filter(|_| cmd[0] == "robustness") else {
+            continue;
+        };
+        let file = data(&out);
+        let runs = file["runs"].as_array().unwrap();
+        let successes = runs.iter().filter(|r| r["outcome"] == "success").count() as u64;
+        assert_eq!(file["successes"].as_u64(), Some(successes), "{out}");
+        assert_eq!(file["trials"].as_u64(), Some(runs.len() as u64), "{out}");
+        let mut args: Vec<String> = cmd.clone();
+        let at = args.iter().position(|a| a == "--trials").unwrap() + 1;
+        args[at] = FIRST.to_string();
+        let refs: Vec<&str> = args.iter().map(String::as_str).collect();
+        let r = ebt(&refs);
+        assert_eq!(r.code, 0, "{}: {}", args.join(" "), r.stderr);
+        let again: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+        assert_eq!(
+            again["runs"].as_array().unwrap()[..],
+            runs[..FIRST],
+            "the first {FIRST} trials of {out} are not what `ebt {}` gives: run docs/regenerate.sh",
+            args.join(" ")
+        );
+        n += 1;
+    }
+    assert!(n >= 4, "{n} robustness studies replayed");
+}
+
 /// The 95 % Wilson score interval of `k` successes in `n` trials (the one the plots
 /// draw, `ebt_report::wilson`), in whole percent.
 pub(crate) fn wilson(k: u64, n: u64) -> (u64, u64) {
