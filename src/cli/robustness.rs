@@ -20,7 +20,12 @@ pub(crate) struct RobustnessArgs {
     /// A key drawn per trial, uniformly over its range and independently of the
     /// others: `piston.body.friction=0.02..0.3`, `block.body.chamfer=0.2..1mm`. Once
     /// per key; any `--set` key. A bare number is SI; a unit on one end applies to both.
-    #[arg(long, value_name = "KEY=FROM..TO", required = true, allow_hyphen_values = true)]
+    #[arg(
+        long,
+        value_name = "KEY=FROM..TO",
+        required = true,
+        allow_hyphen_values = true
+    )]
     draw: Vec<String>,
     /// Trials (at least 20: the indices cut each range into 10 equal-count bins).
     #[arg(long, value_name = "N", default_value_t = 200)]

@@ -13,7 +13,10 @@ fn waypoints() -> Vec<(f64, f64)> {
         .filter_map(|l| l.trim().strip_prefix("visit(offset: ["))
         .map(|rest| {
             let inside = rest.split(']').next().unwrap();
-            let xs: Vec<f64> = inside.split(',').map(|v| v.trim().parse().unwrap()).collect();
+            let xs: Vec<f64> = inside
+                .split(',')
+                .map(|v| v.trim().parse().unwrap())
+                .collect();
             assert_eq!(xs[2], 0.0, "a waypoint off the deck's plane: {rest}");
             (xs[0] * 1e-3, xs[1] * 1e-3)
         })
@@ -29,7 +32,12 @@ fn catch_range() -> f64 {
     let mut sources = ebt_lang::SourceMap::default();
     let file = sources.add("piston.yaml".into(), yaml.clone().into());
     let world = ebt_world::parse(file, &yaml, &[]).unwrap_or_else(|d| panic!("{}", d[0].message));
-    let body = |name: &str| world.objects[world.find(name).unwrap()].body.clone().unwrap();
+    let body = |name: &str| {
+        world.objects[world.find(name).unwrap()]
+            .body
+            .clone()
+            .unwrap()
+    };
     let (bore, piston) = (body("block"), body("piston"));
     bore.chamfer.unwrap() + piston.edge_radius.unwrap() + bore.radius.unwrap()
         - piston.radius.unwrap()
@@ -50,8 +58,15 @@ fn distance_to_segment(p: (f64, f64), a: (f64, f64), b: (f64, f64)) -> f64 {
 fn the_spiral_leaves_no_point_of_the_5_mm_disc_beyond_the_catch_range() {
     let path = waypoints();
     let catch = catch_range();
-    assert!((catch - 0.95e-3).abs() < 1e-9, "the skill's comment says 0.95 mm: {catch}");
-    assert_eq!(path[0], (0.0, 0.0), "the search starts where the piston landed");
+    assert!(
+        (catch - 0.95e-3).abs() < 1e-9,
+        "the skill's comment says 0.95 mm: {catch}"
+    );
+    assert_eq!(
+        path[0],
+        (0.0, 0.0),
+        "the search starts where the piston landed"
+    );
     for w in path.windows(2) {
         let step = (w[1].0 - w[0].0).hypot(w[1].1 - w[0].1);
         // 1 mm apart, written to 0.01 mm.

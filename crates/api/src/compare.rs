@@ -159,7 +159,7 @@ pub fn compare(request: &CompareRequest) -> Result<Comparison, Error> {
         )));
     }
     let sweeps = (files.iter())
-        .map(|f| read_sweep(f, request.max_file_bytes).and_then(|s| comparable(f, s)))
+        .map(|f| read_comparable(f, request.max_file_bytes).and_then(|s| comparable(f, s)))
         .collect::<Result<Vec<_>, _>>()?;
     let first = &sweeps[0];
     let mut seeds = BTreeSet::new();
@@ -214,6 +214,22 @@ pub fn compare(request: &CompareRequest) -> Result<Comparison, Error> {
         pairs,
         bins,
     })
+}
+
+/// A sweep result, or a robustness study (`ebt robustness --format json`) as the
+/// one-bin sweep over its joint draw that it is.
+fn read_comparable(path: &Path, limit: u64) -> Result<SweepResult, Error> {
+    let bytes = ebt_lang::read_file(path, limit)
+        .map_err(|e| Error::refused(format!("`{}`: {e}", path.display())))?;
+    match serde_json::from_slice::<crate::robustness::Robustness>(&bytes) {
+        Ok(study) => study.as_sweep().map_err(|why| {
+            Error::refused(format!(
+                "`{}` is not a robustness study: {why}",
+                path.display()
+            ))
+        }),
+        Err(_) => read_sweep(path, limit),
+    }
 }
 
 /// A sweep that can be paired: one key, every failure listed, not a shard.

@@ -100,7 +100,10 @@ fn study(s: &Robustness) -> ebt_report::Study {
         pct(s.interval[0]),
         pct(s.interval[1])
     );
-    let indices = (s.indices.as_ref())
-        .map(|ix| (ix.iter().map(|k| (k.first_order, (k.interval[0], k.interval[1])))).collect());
+    let indices = (s.indices.as_ref()).map(|ix| {
+        (ix.iter()
+            .map(|k| (k.first_order, (k.interval[0], k.interval[1]))))
+        .collect()
+    });
     ebt_report::Study { label, indices }
 }

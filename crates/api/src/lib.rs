@@ -56,13 +56,11 @@ pub use curve::{CurveRequest, curve};
 pub use enumerate::{EnumerateRequest, Enumeration, SUMMARY_BUDGET, Safety, enumerate};
 pub use error::{Diagnostics, Error};
 pub use failures::{FailureBin, FailureClass, Failures, FailuresRequest, failures};
-pub use indices::{IndicesRequest, indices};
 pub use format::{FmtFile, FmtOutcome, FmtRequest, ReadFailure, fmt};
+pub use indices::{IndicesRequest, indices};
 pub use map::{MapRequest, map};
 pub use merge::{MergeRequest, merge};
-pub use robustness::{
-    Draw, KeyIndex, Robustness, RobustnessRequest, RunRecord, robustness,
-};
+pub use robustness::{Draw, KeyIndex, Robustness, RobustnessRequest, RunRecord, robustness};
 pub use run::{RobotRun, RunObserver, RunReport, RunRequest, run, run_observed};
 pub use stack::{STACK_BYTES, big_stack};
 pub use sweep::{SweepProgress, SweepReport, SweepRequest, sweep};

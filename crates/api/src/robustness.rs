@@ -257,3 +257,41 @@ fn summarise(r: &RobustnessRequest, runs: Vec<RunRecord>, settings: SobolSetting
         runs,
     }
 }
+
+impl Robustness {
+    /// The study as a one-bin sweep over the joint draw (its failures listed by
+    /// world seed), so that `ebt compare` pairs two studies of the same worlds.
+    pub(crate) fn as_sweep(&self) -> Result<ebt_sim::SweepResult, String> {
+        let mut cell = ebt_sim::CellResult::empty(vec![[0.0, 1.0]]);
+        cell.trials = self.runs.len();
+        for r in &self.runs {
+            match r.outcome {
+                Outcome::Success => cell.successes += 1,
+                failed => {
+                    cell.timeouts += usize::from(failed == Outcome::Timeout);
+                    let seed = (r.seed.parse())
+                        .map_err(|_| format!("a run's seed `{}` is not a number", r.seed))?;
+                    cell.failures.push(ebt_sim::FailureResult {
+                        values: vec![0.0],
+                        seed,
+                        outcome: failed,
+                        reason: String::new(),
+                        trial: None,
+                    });
+                }
+            }
+        }
+        Ok(ebt_sim::SweepResult {
+            keys: vec![JOINT_DRAW.into()],
+            file: self.file.clone(),
+            world: self.world.clone(),
+            seed: self.seed,
+            trials: self.trials,
+            cells: vec![cell],
+            shard: None,
+        })
+    }
+}
+
+/// The one "key" a study compares over: every drawn key at once.
+pub(crate) const JOINT_DRAW: &str = "joint draw";

@@ -102,14 +102,24 @@ where
     for (s, study) in indices.studies.iter().enumerate() {
         let y = 8 + 20 * s as i32;
         let colour = Palette99::pick(s).to_rgba();
-        area.draw(&Rectangle::new([(LABEL_PX as i32, y), (LABEL_PX as i32 + 24, y + 12)], colour.filled()))
-            .map_err(draw)?;
+        area.draw(&Rectangle::new(
+            [(LABEL_PX as i32, y), (LABEL_PX as i32 + 24, y + 12)],
+            colour.filled(),
+        ))
+        .map_err(draw)?;
         let text = match study.indices {
             Some(_) => study.label.clone(),
-            None => format!("{} (every trial ended alike: nothing to explain)", study.label),
+            None => format!(
+                "{} (every trial ended alike: nothing to explain)",
+                study.label
+            ),
         };
-        area.draw(&Text::new(text, (LABEL_PX as i32 + 32, y), ("sans-serif", 13)))
-            .map_err(draw)?;
+        area.draw(&Text::new(
+            text,
+            (LABEL_PX as i32 + 32, y),
+            ("sans-serif", 13),
+        ))
+        .map_err(draw)?;
     }
     Ok(())
 }

@@ -170,7 +170,11 @@ mod tests {
         let s = first_order(&x, &y, settings).expect("the outcome varies");
         for k in 0..2 {
             assert!((s[k].index - 1.0 / 3.0).abs() < 0.05, "{:?}", s[k]);
-            assert!(s[k].interval.0 < 1.0 / 3.0 && 1.0 / 3.0 < s[k].interval.1, "{:?}", s[k]);
+            assert!(
+                s[k].interval.0 < 1.0 / 3.0 && 1.0 / 3.0 < s[k].interval.1,
+                "{:?}",
+                s[k]
+            );
         }
         assert!(s[2].index.abs() < 0.02, "{:?}", s[2]);
     }
@@ -190,8 +194,14 @@ mod tests {
     #[test]
     fn an_outcome_that_never_varies_has_no_indices() {
         let x = sample(100, 4);
-        assert_eq!(first_order(&x, &[true; 100], SobolSettings::default()), None);
-        assert_eq!(first_order(&x[..10], &[true, false].repeat(5), SobolSettings::default()), None);
+        assert_eq!(
+            first_order(&x, &[true; 100], SobolSettings::default()),
+            None
+        );
+        assert_eq!(
+            first_order(&x[..10], &[true, false].repeat(5), SobolSettings::default()),
+            None
+        );
     }
 
     #[test]
