@@ -36,6 +36,14 @@ ebt compare docs/data/table2_a.json docs/data/table2_b.json docs/data/table2_a_s
 ebt compare docs/data/table2_b.json docs/data/table2_c.json docs/data/table2_b_s2.json docs/data/table2_c_s2.json docs/data/table2_b_s3.json docs/data/table2_c_s3.json --format json > docs/data/table2_bc.json
 ebt curve docs/data/table2_a.json docs/data/table2_b.json docs/data/table2_c.json --title "Table II, seed 1: success over misalignment (mm), 100 trials a bin, 95 % Wilson bands" -o docs/plots/table2.svg
 
+# Experiment D (docs/reproduction.md, "Experiment D"): C's branches and a spiral search, on the
+# trials of A, B and C (the same seeds), compared with C trial by trial.
+ebt sweep skills/insert_d.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 100 --seed 1 --format json > docs/data/table2_d.json
+ebt sweep skills/insert_d.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 100 --seed 2 --format json > docs/data/table2_d_s2.json
+ebt sweep skills/insert_d.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 100 --seed 3 --format json > docs/data/table2_d_s3.json
+ebt compare docs/data/table2_c.json docs/data/table2_d.json docs/data/table2_c_s2.json docs/data/table2_d_s2.json docs/data/table2_c_s3.json docs/data/table2_d_s3.json --format json > docs/data/table2_cd.json
+ebt curve docs/data/table2_a.json docs/data/table2_b.json docs/data/table2_c.json docs/data/table2_d.json --title "Table II and experiment D, seed 1: success over misalignment (mm), 100 trials a bin, 95 % Wilson bands" -o docs/plots/table2_d.svg
+
 # Experiment C with the paper's CheckCollision read literally (the offset alone).
 ebt sweep skills/insert_c_literal.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins 0,1mm,2mm,5mm --trials 20 --seed 1 --format json > docs/data/table2_c_literal.json
 
@@ -109,6 +117,15 @@ ebt sweep skills/insert_b.skill --world worlds/piston.yaml --vary misalignment=0
 ebt map docs/data/map_push_b.json --title "Push force c_F.z (N) x misalignment: experiment B, 10 trials per cell" -o docs/plots/map_push_b.svg
 ebt sweep skills/insert_c.skill --world worlds/piston.yaml --vary misalignment=0..5mm --bins misalignment=0,1mm,2mm,5mm --vary skill.push.c_F.z=-120N..-40N --bins skill.push.c_F.z=-120N,-100N,-80N,-60N,-40N --trials 10 --seed 1 --format json > docs/data/map_push_c.json
 ebt map docs/data/map_push_c.json --title "Push force c_F.z (N) x misalignment: experiment C, 10 trials per cell" -o docs/plots/map_push_c.svg
+
+# Robustness over every uncertain parameter at once (docs/reproduction.md; the ranges are
+# docs/operating-point.md's Sec. 7): A, B, C and D on the same 500 worlds, D paired with C.
+ebt robustness skills/insert_a.skill --world worlds/piston.yaml --draw misalignment=0..5mm --draw lateral_stiffness=500..5000 --draw piston.body.friction=0.02..0.3 --draw block.body.chamfer=0.2..1mm --draw block.body.radius=40.02..40.2mm --draw start_offset=0..10cm --draw big_end.body.mass=0.15..0.6kg --draw robot.force_noise=0..2N --trials 500 --seed 1 --format json > docs/data/robustness_a.json
+ebt robustness skills/insert_b.skill --world worlds/piston.yaml --draw misalignment=0..5mm --draw lateral_stiffness=500..5000 --draw piston.body.friction=0.02..0.3 --draw block.body.chamfer=0.2..1mm --draw block.body.radius=40.02..40.2mm --draw start_offset=0..10cm --draw big_end.body.mass=0.15..0.6kg --draw robot.force_noise=0..2N --trials 500 --seed 1 --format json > docs/data/robustness_b.json
+ebt robustness skills/insert_c.skill --world worlds/piston.yaml --draw misalignment=0..5mm --draw lateral_stiffness=500..5000 --draw piston.body.friction=0.02..0.3 --draw block.body.chamfer=0.2..1mm --draw block.body.radius=40.02..40.2mm --draw start_offset=0..10cm --draw big_end.body.mass=0.15..0.6kg --draw robot.force_noise=0..2N --trials 500 --seed 1 --format json > docs/data/robustness_c.json
+ebt robustness skills/insert_d.skill --world worlds/piston.yaml --draw misalignment=0..5mm --draw lateral_stiffness=500..5000 --draw piston.body.friction=0.02..0.3 --draw block.body.chamfer=0.2..1mm --draw block.body.radius=40.02..40.2mm --draw start_offset=0..10cm --draw big_end.body.mass=0.15..0.6kg --draw robot.force_noise=0..2N --trials 500 --seed 1 --format json > docs/data/robustness_d.json
+ebt compare docs/data/robustness_c.json docs/data/robustness_d.json --format json > docs/data/robustness_cd.json
+ebt indices docs/data/robustness_a.json docs/data/robustness_b.json docs/data/robustness_c.json docs/data/robustness_d.json --title "What explains the outcome when every uncertain parameter is off at once: 500 worlds, first-order Sobol indices, 95 % bootstrap intervals" -o docs/plots/robustness.svg
 
 # Fig. 8: single runs, the timeline's (docs/operating-point.md); B on C's rod strike, without CheckCollision.
 ebt run skills/insert_a.skill --world worlds/piston.yaml --set misalignment=0.5mm --seed 1 --plot docs/plots/insert_a.svg

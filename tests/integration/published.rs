@@ -212,7 +212,7 @@ fn the_tables_quote_their_data() {
         for row in table {
             let cells: Vec<&str> = row.split('|').map(str::trim).collect();
             let letter = cells[1].chars().next().unwrap_or(' ');
-            if !"ABC".contains(letter) || cells[1].len() > 1 && !cells[1].contains(' ') {
+            if !"ABCD".contains(letter) || cells[1].len() > 1 && !cells[1].contains(' ') {
                 continue;
             }
             let file = data(&pattern.replace("{}", &letter.to_ascii_lowercase().to_string()));
@@ -230,11 +230,13 @@ fn the_tables_quote_their_data() {
             }
             rows += 1;
         }
-        // A row for every experiment the data has (Table II's: A, B and C).
-        let experiments = ["a", "b", "c"]
+        // A row for every experiment the data has (Table II's A, B and C, and D).
+        let experiments = ["a", "b", "c", "d"]
             .iter()
             .filter(|x| root().join(pattern.replace("{}", x)).exists())
             .count();
+        // A pattern that names no file would check nothing.
+        assert!(experiments > 0, "`<!-- data: {pattern} -->` names no file of docs/data");
         assert_eq!(
             rows, experiments,
             "{pattern}: a row per experiment with data"

@@ -282,7 +282,8 @@ impl Robustness {
             }
         }
         Ok(ebt_sim::SweepResult {
-            keys: vec![JOINT_DRAW.into()],
+            // The draws name the key, so that studies of other ranges do not pair.
+            keys: vec![format!("{JOINT_DRAW} ({})", self.draw_list())],
             file: self.file.clone(),
             world: self.world.clone(),
             seed: self.seed,
@@ -290,6 +291,12 @@ impl Robustness {
             cells: vec![cell],
             shard: None,
         })
+    }
+
+    /// `KEY=FROM..TO` of every draw, SI, comma-separated.
+    fn draw_list(&self) -> String {
+        let each = self.draws.iter().map(|d| format!("{}={}..{}", d.key, d.from, d.to));
+        each.collect::<Vec<_>>().join(", ")
     }
 }
 
