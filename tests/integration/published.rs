@@ -236,7 +236,10 @@ fn the_tables_quote_their_data() {
             .filter(|x| root().join(pattern.replace("{}", x)).exists())
             .count();
         // A pattern that names no file would check nothing.
-        assert!(experiments > 0, "`<!-- data: {pattern} -->` names no file of docs/data");
+        assert!(
+            experiments > 0,
+            "`<!-- data: {pattern} -->` names no file of docs/data"
+        );
         assert_eq!(
             rows, experiments,
             "{pattern}: a row per experiment with data"

@@ -295,7 +295,10 @@ impl Robustness {
 
     /// `KEY=FROM..TO` of every draw, SI, comma-separated.
     fn draw_list(&self) -> String {
-        let each = self.draws.iter().map(|d| format!("{}={}..{}", d.key, d.from, d.to));
+        let each = self
+            .draws
+            .iter()
+            .map(|d| format!("{}={}..{}", d.key, d.from, d.to));
         each.collect::<Vec<_>>().join(", ")
     }
 }

@@ -170,7 +170,10 @@ mod tests {
         let s = first_order(&x, &y, settings).expect("the outcome varies");
         for k in &s[..2] {
             assert!((k.index - 1.0 / 3.0).abs() < 0.05, "{k:?}");
-            assert!(k.interval.0 < 1.0 / 3.0 && 1.0 / 3.0 < k.interval.1, "{k:?}");
+            assert!(
+                k.interval.0 < 1.0 / 3.0 && 1.0 / 3.0 < k.interval.1,
+                "{k:?}"
+            );
         }
         assert!(s[2].index.abs() < 0.02, "{:?}", s[2]);
     }
