@@ -69,8 +69,8 @@ fn the_spiral_leaves_no_point_of_the_5_mm_disc_beyond_the_catch_range() {
     );
     for w in path.windows(2) {
         let step = (w[1].0 - w[0].0).hypot(w[1].1 - w[0].1);
-        // 1 mm apart, written to 0.01 mm.
-        assert!(step <= 1.0e-3 + 2e-5, "waypoints {step} m apart");
+        // 1 mm of arc at the step's first radius: 1.05 mm at most.
+        assert!(step <= 1.05e-3, "waypoints {step} m apart");
     }
     let (h, reach) = (2e-5, 5e-3);
     let n = (reach / h) as i32;
