@@ -51,6 +51,11 @@ pub(crate) struct RobustnessArgs {
     /// Simulate every trial to its end (as `ebt sweep --no-early-end`).
     #[arg(long)]
     no_early_end: bool,
+    /// Estimate again from the trials of an earlier study of the same file, world,
+    /// seed, settings, draws and trial count, without running them (another
+    /// estimator, the same worlds); its runs are checked against the draws.
+    #[arg(long, value_name = "STUDY.json")]
+    reuse: Option<PathBuf>,
     /// Write the JSON result to this file instead of stdout.
     #[arg(long, short, value_name = "OUT.json")]
     out: Option<PathBuf>,
@@ -88,6 +93,7 @@ pub(crate) fn run(a: &RobustnessArgs, limit: u64) -> Outcome {
             max_time: a.max_time,
             early_end: !a.no_early_end,
             max_file_bytes: limit,
+            reuse: a.reuse.clone(),
         },
         &super::sweep::Bar::default(),
     )?;
@@ -138,11 +144,12 @@ fn print_human(s: &ebt_api::Robustness, seconds: f64) {
         "highest fifth"
     );
     let rate = |c: [usize; 2]| format!("{}/{}", c[1], c[0]);
+    let si = |x: f64| ebt_report::Unit::PLAIN.number(x);
     for (d, k) in s.draws.iter().zip(indices) {
         outln!(
             "{:<28} {:>22} {:>8.3} {:>16} {:>14} {:>14}",
             k.key,
-            format!("{}..{}", d.from, d.to),
+            format!("{}..{}", si(d.from), si(d.to)),
             k.first_order,
             format!("{:.3}..{:.3}", k.interval[0], k.interval[1]),
             rate(k.lowest_fifth),

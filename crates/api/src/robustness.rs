@@ -45,6 +45,9 @@ pub struct RobustnessRequest {
     pub early_end: bool,
     /// The largest input file read, in bytes.
     pub max_file_bytes: u64,
+    /// Estimate from this earlier study's trials instead of running them: it must
+    /// be this study's (the same file, world, seed, settings, draws and trials).
+    pub reuse: Option<PathBuf>,
 }
 
 /// A study's result, as `--format json` prints it.
@@ -58,6 +61,15 @@ pub struct Robustness {
     pub seed: u64,
     /// The fixed overrides.
     pub sets: Vec<String>,
+    /// What moved the end effector (absent in the first studies' files).
+    #[serde(default)]
+    pub runtime: Option<String>,
+    /// The time limit given, if one (else the world's).
+    #[serde(default)]
+    pub max_time: Option<f64>,
+    /// Whether a trial could end early at rest (absent in the first studies' files).
+    #[serde(default)]
+    pub early_end: Option<bool>,
     /// The drawn keys and their ranges (SI).
     pub draws: Vec<Draw>,
     /// Trials run.
@@ -169,6 +181,10 @@ pub fn robustness(
             request.trials, settings.bins
         )));
     }
+    if let Some(path) = &request.reuse {
+        let runs = reused_runs(request, path)?;
+        return Ok(summarise(request, runs, settings));
+    }
     let collect = Collect {
         progress,
         runs: Mutex::new(Vec::with_capacity(request.trials)),
@@ -181,6 +197,66 @@ pub fn robustness(
     runs.sort_by_key(|r| r.0);
     let runs: Vec<RunRecord> = runs.into_iter().map(|r| r.1).collect();
     Ok(summarise(request, runs, settings))
+}
+
+/// The trials of the earlier study at `path`, if it is this request's: the same
+/// inputs, and every run's draws and world seed those its trial index gives.
+fn reused_runs(r: &RobustnessRequest, path: &std::path::Path) -> Result<Vec<RunRecord>, Error> {
+    let refuse = |why: String| {
+        Error::refused(format!(
+            "--reuse `{}` cannot stand for this study: {why}",
+            path.display()
+        ))
+    };
+    let bytes = ebt_lang::read_file(path, r.max_file_bytes).map_err(|e| refuse(e.to_string()))?;
+    let old: Robustness = serde_json::from_slice(&bytes).map_err(|e| refuse(e.to_string()))?;
+    let bounds: Vec<[f64; 2]> = r.draws.iter().map(|a| [a.edges[0], a.edges[1]]).collect();
+    let drawn: Vec<[f64; 2]> = old.draws.iter().map(|d| [d.from, d.to]).collect();
+    let keys: Vec<&str> = r.draws.iter().map(|a| a.key.as_str()).collect();
+    let old_keys: Vec<&str> = old.draws.iter().map(|d| d.key.as_str()).collect();
+    let inputs = (
+        old.file == r.file.display().to_string(),
+        old.world == r.world.display().to_string(),
+        old.seed == r.seed && old.sets == r.sets && old.trials == r.trials,
+    );
+    let how = (
+        (old.runtime.as_deref()).is_none_or(|x| x == r.runtime.name()),
+        old.early_end.is_none_or(|x| x == r.early_end),
+        old.max_time == r.max_time,
+    );
+    if inputs != (true, true, true) || how != (true, true, true) {
+        return Err(refuse(format!(
+            "it ran {} on {} with seed {}, {} trials, --set {:?}, runtime {:?}, --max-time {:?} \
+             and early end {:?}",
+            old.file,
+            old.world,
+            old.seed,
+            old.trials,
+            old.sets,
+            old.runtime,
+            old.max_time,
+            old.early_end
+        )));
+    }
+    if keys != old_keys || drawn != bounds {
+        return Err(refuse(format!("it drew {old_keys:?} over {drawn:?}")));
+    }
+    for (t, run) in old.runs.iter().enumerate() {
+        let (values, seed) = ebt_sim::trial_values(&bounds, ebt_sim::trial_seed(r.seed, 0, t));
+        if run.values != values || run.seed != seed.to_string() {
+            return Err(refuse(format!(
+                "trial {t} drew other values (was the file edited?)"
+            )));
+        }
+    }
+    if old.runs.len() != r.trials {
+        return Err(refuse(format!(
+            "it lists {} runs of {}",
+            old.runs.len(),
+            r.trials
+        )));
+    }
+    Ok(old.runs)
 }
 
 /// The one-cell sweep the study's trials are.
@@ -241,6 +317,9 @@ fn summarise(r: &RobustnessRequest, runs: Vec<RunRecord>, settings: SobolSetting
         world: r.world.display().to_string(),
         seed: r.seed,
         sets: r.sets.clone(),
+        runtime: Some(r.runtime.name().to_owned()),
+        max_time: r.max_time,
+        early_end: Some(r.early_end),
         draws: (r.draws.iter())
             .map(|a| Draw {
                 key: a.key.clone(),

@@ -6,7 +6,13 @@
 //! the bins, corrected for the share chance alone puts there (the ANOVA
 //! estimator: (SSB - (M - 1) SSW / (N - M)) / SST, M bins of N trials), so that
 //! a parameter that does nothing scores about 0, not about (M - 1) / N. Its 95 %
-//! interval is the bootstrap's (trials resampled with replacement, percentiles).
+//! interval is the bootstrap's (trials resampled with replacement): the 2.5 and
+//! 97.5 % percentiles of the resamples' estimates, less their bias (their mean
+//! less the sample's estimate). The bias is real: a resample repeats about a
+//! third of the trials, repeats fall into one bin and look like signal, so at
+//! 500 trials the resamples' estimates sit about 0.02 above the sample's (a
+//! parameter that does nothing: raw percentiles -0.01 to 0.045, against the
+//! estimator's own spread of -0.014 to 0.026 over fresh samples).
 //! It estimates Var(E[Y | X_k]) / Var(Y) when the parameters are drawn
 //! independently; the indices' sum is what single parameters explain, and the
 //! rest is their interactions and the values the study does not draw.
@@ -18,7 +24,7 @@ use ebt_world::random::{splitmix, unit};
 pub struct FirstOrder {
     /// The estimate (may be a little below 0 for a parameter that does nothing).
     pub index: f64,
-    /// The 2.5 % and 97.5 % percentiles of the bootstrap's estimates.
+    /// The bootstrap's 2.5 and 97.5 % percentiles, less its bias.
     pub interval: (f64, f64),
 }
 
@@ -82,7 +88,7 @@ pub fn first_order(
         .zip(&mut boot)
         .map(|(&index, b)| FirstOrder {
             index,
-            interval: percentiles(b).unwrap_or((index, index)),
+            interval: debiased_percentiles(index, b),
         })
         .collect();
     Some(indices)
@@ -118,14 +124,17 @@ fn anova_share(
     Some((ssb - (m - 1) as f64 * within) / sst)
 }
 
-/// The 2.5 % and 97.5 % percentiles (nearest rank) of `xs`; none if it is empty.
-fn percentiles(xs: &mut [f64]) -> Option<(f64, f64)> {
-    if xs.is_empty() {
-        return None;
+/// The 2.5 and 97.5 % percentiles (nearest rank) of the resamples' estimates
+/// `boot`, shifted by their bias against the sample's `index` (the point itself
+/// when no resample varied).
+fn debiased_percentiles(index: f64, boot: &mut [f64]) -> (f64, f64) {
+    if boot.is_empty() {
+        return (index, index);
     }
-    xs.sort_by(f64::total_cmp);
-    let at = |q: f64| xs[((q * xs.len() as f64).ceil() as usize).clamp(1, xs.len()) - 1];
-    Some((at(0.025), at(0.975)))
+    let bias = boot.iter().sum::<f64>() / boot.len() as f64 - index;
+    boot.sort_by(f64::total_cmp);
+    let at = |q: f64| boot[((q * boot.len() as f64).ceil() as usize).clamp(1, boot.len()) - 1];
+    (at(0.025) - bias, at(0.975) - bias)
 }
 
 #[cfg(test)]
@@ -186,7 +195,10 @@ mod tests {
         for k in &s {
             // Without the correction each would be about (M - 1) / N = 0.009.
             assert!(k.index.abs() < 0.01, "{k:?}");
-            assert!(k.interval.0 < 0.0 && 0.0 < k.interval.1 + 0.01, "{k:?}");
+            assert!(k.interval.0 < 0.0 && 0.0 < k.interval.1, "{k:?}");
+            // About as wide as the estimator's own spread (about +-0.014 at 1000
+            // trials), not shifted up by the resamples' repeats (+0.01 at 1000).
+            assert!(k.interval.1 < 0.025, "{k:?}");
         }
     }
 

@@ -37,7 +37,7 @@ pub use runtime::{Free, Rapier, Runtime, RuntimeKind, SceneError, Sensing};
 pub use shard::{Shard, content_hash};
 pub use sweep::{
     Axis, Checkpoints, Plan, Progress, SweepError, TrialObserver, cell_bounds, cell_count, sweep,
-    template, trial_seed,
+    template, trial_seed, trial_values,
 };
 pub use sweep_result::{
     CellResult, ContactCount, FailureResult, ShardInfo, SweepIdentity, SweepResult,

@@ -136,7 +136,7 @@ pub fn trial_seed(seed: u64, c: usize, t: usize) -> u64 {
 
 /// The varied values of the trial with seed `seed` in a cell with these bounds (one
 /// `[from, to)` per axis), and the seed its world's own random values draw from.
-pub(crate) fn trial_values(bounds: &[[f64; 2]], seed: u64) -> (Vec<f64>, u64) {
+pub fn trial_values(bounds: &[[f64; 2]], seed: u64) -> (Vec<f64>, u64) {
     let values = (bounds.iter().enumerate())
         .map(|(i, &[lo, hi])| lo + (hi - lo) * draw(seed, i))
         .collect();
