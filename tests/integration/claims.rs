@@ -152,7 +152,9 @@ fn every_rate_in_a_claims_stretch_is_sourced() {
                 continue;
             }
             // A number directly before ` %` or ` points` must be a claim's:
-            // `97<!-- ... --> %`, never `97 %`.
+            // `97<!-- ... --> %`, never `97 %`. The markers themselves are left
+            // out: `<!-- robustness_a interval.0 % -->` names a path and a scale.
+            let line = &without_comments(line);
             let bytes = line.as_bytes();
             for unit in [" %", " points"] {
                 let mut from = 0;
@@ -176,4 +178,20 @@ fn every_rate_in_a_claims_stretch_is_sourced() {
         }
         assert!(!inside, "{doc}: a `<!-- claims -->` stretch is not closed");
     }
+}
+
+/// `line` with every `<!-- ... -->` replaced by `<>`, so that a marker's path is
+/// not read as prose.
+fn without_comments(line: &str) -> String {
+    let mut out = String::with_capacity(line.len());
+    let mut rest = line;
+    while let Some(at) = rest.find("<!--") {
+        out.push_str(&rest[..at]);
+        out.push_str("<>");
+        rest = rest[at..]
+            .find("-->")
+            .map_or("", |end| &rest[at + end + 3..]);
+    }
+    out.push_str(rest);
+    out
 }

@@ -128,3 +128,43 @@ fn the_search_seats_a_piston_whose_bore_is_beyond_shakes_reach() {
     assert!(goal["depth"].as_f64().unwrap().abs() <= 1e-3, "{goal}");
     assert!(goal["radial"].as_f64().unwrap() <= 0.5e-3, "{goal}");
 }
+
+#[test]
+fn the_corner_that_defeats_d_is_counted_from_its_published_runs() {
+    // docs/reproduction.md counts D's failed worlds of the robustness study by
+    // their chamfer and misalignment; the counts are the file's.
+    let text = std::fs::read_to_string(root().join("docs/data/robustness_d.json")).unwrap();
+    let study: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let keys: Vec<&str> = (study["draws"].as_array().unwrap().iter())
+        .map(|d| d["key"].as_str().unwrap())
+        .collect();
+    let at = |k: &str| keys.iter().position(|x| *x == k).unwrap();
+    let (chamfer, misalignment) = (at("block.body.chamfer"), at("misalignment"));
+    let (mut failed, mut deep, mut deep_far) = (0, 0, 0);
+    let (mut corner, mut corner_ok, mut rest, mut rest_ok) = (0, 0, 0, 0);
+    for run in study["runs"].as_array().unwrap() {
+        let v = |k: usize| run["values"][k].as_f64().unwrap();
+        let ok = run["outcome"] == "success";
+        let (is_deep, is_far) = (v(chamfer) > 0.8e-3, v(misalignment) > 3.8e-3);
+        failed += usize::from(!ok);
+        deep += usize::from(!ok && is_deep);
+        deep_far += usize::from(!ok && is_deep && is_far);
+        if is_deep && is_far {
+            (corner, corner_ok) = (corner + 1, corner_ok + usize::from(ok));
+        } else {
+            (rest, rest_ok) = (rest + 1, rest_ok + usize::from(ok));
+        }
+    }
+    let doc = std::fs::read_to_string(root().join("docs/reproduction.md")).unwrap();
+    let doc = doc.split_whitespace().collect::<Vec<_>>().join(" ");
+    for said in [
+        format!("{deep} of its {failed} failed worlds have a chamfer deeper than 0.8 mm"),
+        format!("and {deep_far} of those a misalignment above 3.8 mm"),
+        format!("D succeeds in {corner_ok} of {corner} worlds, elsewhere in {rest_ok} of {rest}"),
+    ] {
+        assert!(
+            doc.contains(&said),
+            "docs/reproduction.md does not say: {said}"
+        );
+    }
+}
