@@ -156,7 +156,7 @@ fn print_human(s: &ebt_api::Robustness, seconds: f64) {
             rate(k.highest_fifth)
         );
     }
-    let sum: f64 = indices.iter().map(|k| k.first_order).sum();
+    let sum = s.explained.unwrap_or_default();
     outln!(
         "the indices sum to {sum:.2}: the rest of the outcome's variance is interactions and the world's own random values"
     );

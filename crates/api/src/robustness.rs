@@ -85,6 +85,10 @@ pub struct Robustness {
     /// Each key's first-order index, in the order of `draws`; none when every
     /// trial ended alike (nothing to explain).
     pub indices: Option<Vec<KeyIndex>>,
+    /// The indices' sum: what single keys explain (the rest is their
+    /// interactions and the values not drawn); none without indices.
+    #[serde(default)]
+    pub explained: Option<f64>,
     /// Each trial, in trial order: its draws, its world's seed (a string: readers
     /// that hold numbers as doubles round it) and its outcome.
     pub runs: Vec<RunRecord>,
@@ -287,7 +291,7 @@ fn summarise(r: &RobustnessRequest, runs: Vec<RunRecord>, settings: SobolSetting
     let values: Vec<Vec<f64>> = runs.iter().map(|x| x.values.clone()).collect();
     let successes = passed.iter().filter(|&&p| p).count();
     let (low, high) = wilson(successes, runs.len());
-    let indices = first_order(&values, &passed, settings).map(|found| {
+    let indices: Option<Vec<KeyIndex>> = first_order(&values, &passed, settings).map(|found| {
         (r.draws.iter().enumerate().zip(found))
             .map(|((k, axis), s)| {
                 let (from, to) = (axis.edges[0], axis.edges[1]);
@@ -332,6 +336,7 @@ fn summarise(r: &RobustnessRequest, runs: Vec<RunRecord>, settings: SobolSetting
         interval: [low, high],
         bins: settings.bins,
         resamples: settings.resamples,
+        explained: (indices.as_ref()).map(|ix| ix.iter().map(|k| k.first_order).sum::<f64>()),
         indices,
         runs,
     }

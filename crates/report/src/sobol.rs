@@ -222,4 +222,56 @@ mod tests {
         let a = first_order(&x, &y, SobolSettings::default());
         assert_eq!(a, first_order(&x, &y, SobolSettings::default()));
     }
+
+    #[test]
+    fn raw_percentiles_of_a_key_that_does_nothing_sit_high() {
+        // 500 trials of a coin (p = 0.36) that reads none of the keys: the
+        // estimator's own 97.5 % over fresh samples, against the bootstrap's.
+        let (n, p) = (500, 0.36);
+        let coin = |seed: u64| -> Vec<bool> {
+            (0..n)
+                .map(|i| unit(splitmix(seed ^ splitmix(i as u64 + 7))) < p)
+                .collect()
+        };
+        let mut fresh: Vec<f64> = (0..400)
+            .map(|s| {
+                let x = sample(n, 1000 + s);
+                let y = coin(5000 + s);
+                anova_share(&x, &y, &(0..n).collect::<Vec<_>>(), 0, 10).unwrap()
+            })
+            .collect();
+        fresh.sort_by(f64::total_cmp);
+        let fresh_high = fresh[389];
+        let (mut raw_high, mut debiased_high) = (0.0, 0.0);
+        let samples = 6;
+        for s in 0..samples {
+            let (x, y) = (sample(n, 77 + s), coin(99 + s));
+            let settings = SobolSettings {
+                resamples: 400,
+                ..SobolSettings::default()
+            };
+            let est = first_order(&x, &y, settings).unwrap()[0];
+            debiased_high += est.interval.1 / samples as f64;
+            // The raw percentiles, from the same resamples.
+            let mut boot: Vec<f64> = (0..400)
+                .map(|r| {
+                    let s = splitmix(settings.seed ^ splitmix(r as u64));
+                    let pick: Vec<usize> = (0..n)
+                        .map(|j| ((unit(s ^ splitmix(j as u64)) * n as f64) as usize).min(n - 1))
+                        .collect();
+                    anova_share(&x, &y, &pick, 0, 10).unwrap()
+                })
+                .collect();
+            boot.sort_by(f64::total_cmp);
+            raw_high += boot[389] / samples as f64;
+        }
+        assert!(
+            raw_high > fresh_high + 0.01,
+            "raw {raw_high} against fresh {fresh_high}"
+        );
+        assert!(
+            (debiased_high - fresh_high).abs() < 0.01,
+            "less the bias {debiased_high} against fresh {fresh_high}"
+        );
+    }
 }
