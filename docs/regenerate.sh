@@ -2,7 +2,8 @@
 # Regenerates every published number and plot: docs/data/*.json and docs/plots/*.svg.
 # Run from the project's root: `bash docs/regenerate.sh` (on 2 cores, 2026-12-24: the sweeps and plots
 # 70 min with the failure replays run beside them, which alone took 35 min; since cycles end early,
-# the sweeps, plots and runs alone 28 min).
+# the sweeps, plots and runs alone 28 min; 2026-12-25: experiment D's three sweeps 3.5 min, the four
+# robustness studies (500 trials each, no early end under sensor noise) 3 to 11 min each, about 31 min).
 # docs/reproduction.md shows each command where it discusses its result, and
 # tests/integration/published.rs keeps the two in step: it re-runs one bin of every
 # sweep below with its seed and checks the counts equal the file's.
