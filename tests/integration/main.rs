@@ -32,6 +32,7 @@ mod precision;
 mod properties;
 mod published;
 mod refused_requests;
+mod robustness;
 mod rough_edges;
 mod round_bore;
 mod search;

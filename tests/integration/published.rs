@@ -103,7 +103,13 @@ fn one_bin_of_every_published_sweep_replays() {
             "bins"
         };
         let bins = file[list].as_array().unwrap();
-        let b = cheapest(bins);
+        // Experiment D exists for its last bin, 2-5 mm, where its spiral's outer turns
+        // are reached: that one is replayed, not the cheapest.
+        let b = if out.starts_with("docs/data/table2_d") {
+            bins.len() - 1
+        } else {
+            cheapest(bins)
+        };
         let mut args: Vec<&str> = cmd.iter().map(String::as_str).collect();
         let bin = b.to_string();
         args.extend(["--only-bin", &bin]);

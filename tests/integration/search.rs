@@ -114,8 +114,8 @@ fn run(skill: &str, misalignment: &str) -> (i32, serde_json::Value) {
 
 #[test]
 fn the_search_seats_a_piston_whose_bore_is_beyond_shakes_reach() {
-    // 4.8 mm off: C's Shake circles 0.4 mm about the believed axis and its walk
-    // stops at the edge of Push's 2.5 mm window (docs/reproduction.md, Table II).
+    // 4.8 mm off: C's Shake circles 0.24 mm about the believed axis on the deck and
+    // its walk stops at the edge of Push's 2.5 mm window (docs/reproduction.md, Table II).
     let (code, c) = run("skills/insert_c.skill", "4.8mm");
     assert_eq!((code, c["outcome"].as_str()), (1, Some("timeout")), "{c}");
     let (code, d) = run("skills/insert_d.skill", "4.8mm");

@@ -31,9 +31,9 @@ pub fn indices(request: &IndicesRequest) -> Result<(), Error> {
         return Err(Error::refused("give at least one study"));
     };
     let keys = |s: &Robustness| s.draws.iter().map(|d| d.key.clone()).collect::<Vec<_>>();
-    if let Some((path, _)) = studies.iter().find(|(_, s)| keys(s) != keys(first)) {
+    if let Some((path, _)) = studies.iter().find(|(_, s)| s.draws != first.draws) {
         return Err(Error::refused(format!(
-            "`{}` draws other keys than `{}` ({}): one chart compares the same parameters",
+            "`{}` draws other keys or ranges than `{}` ({}): one chart compares the same draws",
             path.display(),
             first_path.display(),
             keys(first).join(", ")

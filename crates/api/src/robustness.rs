@@ -61,13 +61,23 @@ pub struct Robustness {
     pub seed: u64,
     /// The fixed overrides.
     pub sets: Vec<String>,
+    /// The root skill that ran (absent in the first studies' files, as the next three).
+    #[serde(default)]
+    pub skill: Option<String>,
+    /// A hash of the skill files' contents (the entry file and those it uses).
+    #[serde(default)]
+    pub file_hash: Option<String>,
+    /// A hash of the world file's contents.
+    #[serde(default)]
+    pub world_hash: Option<String>,
     /// What moved the end effector (absent in the first studies' files).
     #[serde(default)]
     pub runtime: Option<String>,
     /// The time limit given, if one (else the world's).
     #[serde(default)]
     pub max_time: Option<f64>,
-    /// Whether a trial could end early at rest (absent in the first studies' files).
+    /// Whether the request let a trial end early at rest (a noisy sensor never
+    /// does; absent in the first studies' files).
     #[serde(default)]
     pub early_end: Option<bool>,
     /// The drawn keys and their ranges (SI).
@@ -185,9 +195,10 @@ pub fn robustness(
             request.trials, settings.bins
         )));
     }
+    let inputs = Inputs::of(request)?;
     if let Some(path) = &request.reuse {
-        let runs = reused_runs(request, path)?;
-        return Ok(summarise(request, runs, settings));
+        let runs = reused_runs(request, &inputs, path)?;
+        return Ok(summarise(request, &inputs, runs, settings));
     }
     let collect = Collect {
         progress,
@@ -200,12 +211,39 @@ pub fn robustness(
         .unwrap_or_else(PoisonError::into_inner);
     runs.sort_by_key(|r| r.0);
     let runs: Vec<RunRecord> = runs.into_iter().map(|r| r.1).collect();
-    Ok(summarise(request, runs, settings))
+    Ok(summarise(request, &inputs, runs, settings))
+}
+
+/// What a study's trials depend on besides the request's flags: the root skill
+/// and the contents of the skill files and the world.
+struct Inputs {
+    skill: String,
+    file_hash: String,
+    world_hash: String,
+}
+
+impl Inputs {
+    fn of(r: &RobustnessRequest) -> Result<Inputs, Error> {
+        let (checked, root) = crate::load::checked_root(&r.file, &r.skill, r.max_file_bytes)?;
+        let skills = (0..checked.sources.len())
+            .map(|i| &*checked.sources.get(ebt_lang::FileId(i as u32)).text);
+        let world = ebt_lang::read_file(&r.world, r.max_file_bytes)
+            .map_err(|e| Error::refused(format!("`{}`: {e}", r.world.display())))?;
+        Ok(Inputs {
+            skill: checked.program.skill(root).name.clone(),
+            file_hash: ebt_sim::content_hash(skills),
+            world_hash: ebt_sim::content_hash([&*String::from_utf8_lossy(&world)]),
+        })
+    }
 }
 
 /// The trials of the earlier study at `path`, if it is this request's: the same
 /// inputs, and every run's draws and world seed those its trial index gives.
-fn reused_runs(r: &RobustnessRequest, path: &std::path::Path) -> Result<Vec<RunRecord>, Error> {
+fn reused_runs(
+    r: &RobustnessRequest,
+    inputs: &Inputs,
+    path: &std::path::Path,
+) -> Result<Vec<RunRecord>, Error> {
     let refuse = |why: String| {
         Error::refused(format!(
             "--reuse `{}` cannot stand for this study: {why}",
@@ -218,7 +256,7 @@ fn reused_runs(r: &RobustnessRequest, path: &std::path::Path) -> Result<Vec<RunR
     let drawn: Vec<[f64; 2]> = old.draws.iter().map(|d| [d.from, d.to]).collect();
     let keys: Vec<&str> = r.draws.iter().map(|a| a.key.as_str()).collect();
     let old_keys: Vec<&str> = old.draws.iter().map(|d| d.key.as_str()).collect();
-    let inputs = (
+    let given = (
         old.file == r.file.display().to_string(),
         old.world == r.world.display().to_string(),
         old.seed == r.seed && old.sets == r.sets && old.trials == r.trials,
@@ -228,7 +266,7 @@ fn reused_runs(r: &RobustnessRequest, path: &std::path::Path) -> Result<Vec<RunR
         old.early_end.is_none_or(|x| x == r.early_end),
         old.max_time == r.max_time,
     );
-    if inputs != (true, true, true) || how != (true, true, true) {
+    if given != (true, true, true) || how != (true, true, true) {
         return Err(refuse(format!(
             "it ran {} on {} with seed {}, {} trials, --set {:?}, runtime {:?}, --max-time {:?} \
              and early end {:?}",
@@ -245,11 +283,21 @@ fn reused_runs(r: &RobustnessRequest, path: &std::path::Path) -> Result<Vec<RunR
     if keys != old_keys || drawn != bounds {
         return Err(refuse(format!("it drew {old_keys:?} over {drawn:?}")));
     }
+    // A file of the first studies has no hashes: it is taken on its paths.
+    let same = |old: &Option<String>, now: &str| old.as_deref().is_none_or(|x| x == now);
+    if !same(&old.skill, &inputs.skill)
+        || !same(&old.file_hash, &inputs.file_hash)
+        || !same(&old.world_hash, &inputs.world_hash)
+    {
+        return Err(refuse(
+            "its root skill, skill files or world differ from this one's (edited since?)".into(),
+        ));
+    }
     for (t, run) in old.runs.iter().enumerate() {
         let (values, seed) = ebt_sim::trial_values(&bounds, ebt_sim::trial_seed(r.seed, 0, t));
         if run.values != values || run.seed != seed.to_string() {
             return Err(refuse(format!(
-                "trial {t} drew other values (was the file edited?)"
+                "its trial {t} drew other values than this study's (was the study's file edited?)"
             )));
         }
     }
@@ -286,7 +334,12 @@ fn sweep_request(r: &RobustnessRequest) -> SweepRequest {
 }
 
 /// The success rate, the indices and the conditional rates of the trials `runs`.
-fn summarise(r: &RobustnessRequest, runs: Vec<RunRecord>, settings: SobolSettings) -> Robustness {
+fn summarise(
+    r: &RobustnessRequest,
+    inputs: &Inputs,
+    runs: Vec<RunRecord>,
+    settings: SobolSettings,
+) -> Robustness {
     let passed: Vec<bool> = runs.iter().map(|x| x.outcome == Outcome::Success).collect();
     let values: Vec<Vec<f64>> = runs.iter().map(|x| x.values.clone()).collect();
     let successes = passed.iter().filter(|&&p| p).count();
@@ -321,6 +374,9 @@ fn summarise(r: &RobustnessRequest, runs: Vec<RunRecord>, settings: SobolSetting
         world: r.world.display().to_string(),
         seed: r.seed,
         sets: r.sets.clone(),
+        skill: Some(inputs.skill.clone()),
+        file_hash: Some(inputs.file_hash.clone()),
+        world_hash: Some(inputs.world_hash.clone()),
         runtime: Some(r.runtime.name().to_owned()),
         max_time: r.max_time,
         early_end: Some(r.early_end),
