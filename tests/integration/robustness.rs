@@ -81,11 +81,8 @@ fn a_study_stands_only_for_its_own_inputs() {
     assert_eq!(edited.code, 2, "{}", edited.stderr);
 }
 
-#[test]
-fn studies_of_the_same_worlds_compare_and_draw_side_by_side() {
-    let dir = tempdir();
-    let (short, long) = (dir.join("short.json"), dir.join("long.json"));
-    assert_eq!(study(&["--seed", "3"], &short).code, 0);
+/// A study of the block world in free space with a time limit and draws of its own.
+fn study_of(max_time: &str, draws: &[&str], seed: &str, out: &std::path::Path) {
     let mut args = vec![
         "robustness",
         "skills/insert.skill",
@@ -94,25 +91,27 @@ fn studies_of_the_same_worlds_compare_and_draw_side_by_side() {
         "--runtime",
         "free",
         "--max-time",
-        "20",
+        max_time,
         "--trials",
         "40",
         "--seed",
-        "3",
-        "--format",
-        "json",
+        seed,
+        "-o",
+        out.to_str().unwrap(),
     ];
-    args.extend(DRAWS);
+    args.extend(draws);
     let r = ebt(&args);
     assert_eq!(r.code, 0, "{}", r.stderr);
-    std::fs::write(&long, &r.stdout).unwrap();
-    let c = ebt(&[
-        "compare",
-        short.to_str().unwrap(),
-        long.to_str().unwrap(),
-        "--format",
-        "json",
-    ]);
+}
+
+#[test]
+fn studies_of_the_same_worlds_compare_and_draw_side_by_side() {
+    let dir = tempdir();
+    let path = |name: &str| dir.join(name).display().to_string();
+    let (short, long, narrow) = (path("short.json"), path("long.json"), path("narrow.json"));
+    study_of("10", &DRAWS, "3", short.as_ref());
+    study_of("20", &DRAWS, "3", long.as_ref());
+    let c = ebt(&["compare", &short, &long, "--format", "json"]);
     assert_eq!(c.code, 0, "{}", c.stderr);
     let doc: serde_json::Value = serde_json::from_str(&c.stdout).unwrap();
     let pooled = &doc["bins"][0]["pooled"];
@@ -123,14 +122,8 @@ fn studies_of_the_same_worlds_compare_and_draw_side_by_side() {
         doc["key"].as_str().unwrap().starts_with("joint draw ("),
         "{doc}"
     );
-    let svg = dir.join("ix.svg");
-    let i = ebt(&[
-        "indices",
-        short.to_str().unwrap(),
-        long.to_str().unwrap(),
-        "-o",
-        svg.to_str().unwrap(),
-    ]);
+    let svg = path("ix.svg");
+    let i = ebt(&["indices", &short, &long, "-o", &svg]);
     assert_eq!(i.code, 0, "{}", i.stderr);
     assert!(
         std::fs::read_to_string(&svg)
@@ -138,38 +131,15 @@ fn studies_of_the_same_worlds_compare_and_draw_side_by_side() {
             .contains("robot.v_max")
     );
     // Another draw's study neither pairs nor shares a chart.
-    let narrow = dir.join("narrow.json");
-    let args = [
-        "robustness",
-        "skills/insert.skill",
-        "--world",
-        "worlds/block.yaml",
-        "--runtime",
-        "free",
-        "--max-time",
-        "10",
-        "--trials",
-        "40",
-        "--seed",
-        "3",
-        "-o",
-        narrow.to_str().unwrap(),
+    let other = [
         "--draw",
         "block.error.position.x=0..2mm",
         "--draw",
         DRAWS[3],
     ];
-    assert_eq!(ebt(&args).code, 0);
-    let c = ebt(&["compare", short.to_str().unwrap(), narrow.to_str().unwrap()]);
-    assert_eq!(c.code, 2, "{}", c.stdout);
-    let i = ebt(&[
-        "indices",
-        short.to_str().unwrap(),
-        narrow.to_str().unwrap(),
-        "-o",
-        svg.to_str().unwrap(),
-    ]);
-    assert_eq!(i.code, 2, "{}", i.stdout);
+    study_of("10", &other, "3", narrow.as_ref());
+    assert_eq!(ebt(&["compare", &short, &narrow]).code, 2);
+    assert_eq!(ebt(&["indices", &short, &narrow, "-o", &svg]).code, 2);
 }
 
 #[test]
