@@ -12,8 +12,14 @@ const DRAWS: [&str; 4] = [
     "robot.v_max=0.01..0.2",
 ];
 
-/// A study of the block world in free space, `trials` trials, written to `out`.
-fn study(extra: &[&str], out: &std::path::Path) -> crate::binary::Run {
+/// A study of the block world in free space, 40 trials with a time limit, the
+/// draws and `extra` flags, written to `out`.
+fn study_with(
+    max_time: &str,
+    draws: &[&str],
+    extra: &[&str],
+    out: &std::path::Path,
+) -> crate::binary::Run {
     let mut args = vec![
         "robustness",
         "skills/insert.skill",
@@ -22,15 +28,20 @@ fn study(extra: &[&str], out: &std::path::Path) -> crate::binary::Run {
         "--runtime",
         "free",
         "--max-time",
-        "10",
+        max_time,
         "--trials",
         "40",
         "-o",
         out.to_str().unwrap(),
     ];
-    args.extend(DRAWS);
+    args.extend(draws);
     args.extend(extra);
     ebt(&args)
+}
+
+/// The usual study: 10 s, the two draws.
+fn study(extra: &[&str], out: &std::path::Path) -> crate::binary::Run {
+    study_with("10", &DRAWS, extra, out)
 }
 
 #[test]
@@ -55,52 +66,47 @@ fn a_study_stands_only_for_its_own_inputs() {
     args.extend(["--set", "robot.mass=3"]);
     assert_eq!(study(&args, &other).code, 2);
     // An edited world: the same path, other contents.
-    let world = dir.join("block.yaml");
-    let text = std::fs::read_to_string(crate::binary::root().join("worlds/block.yaml")).unwrap();
-    std::fs::write(&world, format!("{text}\n# edited\n")).unwrap();
-    let edited = ebt(&[
-        "robustness",
-        "skills/insert.skill",
-        "--world",
-        world.to_str().unwrap(),
-        "--runtime",
-        "free",
-        "--max-time",
-        "10",
-        "--trials",
-        "40",
-        "--seed",
-        "1",
-        "--draw",
-        DRAWS[1],
-        "--draw",
-        DRAWS[3],
-        "--reuse",
-        one.to_str().unwrap(),
-    ]);
+    let root = crate::binary::root();
+    std::fs::copy(root.join("skills/insert.skill"), dir.join("insert.skill")).unwrap();
+    std::fs::copy(root.join("worlds/block.yaml"), dir.join("block.yaml")).unwrap();
+    let here = |extra: &[&str]| {
+        let mut args = vec![
+            "robustness",
+            "insert.skill",
+            "--world",
+            "block.yaml",
+            "--runtime",
+            "free",
+            "--max-time",
+            "10",
+            "--trials",
+            "40",
+            "--seed",
+            "1",
+            "-o",
+            "here.json",
+        ];
+        args.extend(DRAWS);
+        args.extend(extra);
+        crate::binary::ebt_in(&dir, &args)
+    };
+    assert_eq!(here(&[]).code, 0);
+    std::fs::copy(dir.join("here.json"), dir.join("before.json")).unwrap();
+    assert_eq!(here(&["--reuse", "before.json"]).code, 0);
+    let text = std::fs::read_to_string(dir.join("block.yaml")).unwrap();
+    std::fs::write(dir.join("block.yaml"), format!("{text}\n# edited\n")).unwrap();
+    let edited = here(&["--reuse", "before.json"]);
     assert_eq!(edited.code, 2, "{}", edited.stderr);
+    assert!(
+        edited.stderr.contains("differ from this one's"),
+        "{}",
+        edited.stderr
+    );
 }
 
-/// A study of the block world in free space with a time limit and draws of its own.
+/// A study that must run, with seed `seed`.
 fn study_of(max_time: &str, draws: &[&str], seed: &str, out: &std::path::Path) {
-    let mut args = vec![
-        "robustness",
-        "skills/insert.skill",
-        "--world",
-        "worlds/block.yaml",
-        "--runtime",
-        "free",
-        "--max-time",
-        max_time,
-        "--trials",
-        "40",
-        "--seed",
-        seed,
-        "-o",
-        out.to_str().unwrap(),
-    ];
-    args.extend(draws);
-    let r = ebt(&args);
+    let r = study_with(max_time, draws, &["--seed", seed], out);
     assert_eq!(r.code, 0, "{}", r.stderr);
 }
 
