@@ -72,10 +72,7 @@ pub fn first_order(
     let mut boot: Vec<Vec<f64>> = vec![Vec::with_capacity(settings.resamples); keys];
     let mut pick = vec![0; n];
     for r in 0..settings.resamples {
-        let s = splitmix(settings.seed ^ splitmix(r as u64));
-        for (j, p) in pick.iter_mut().enumerate() {
-            *p = ((unit(s ^ splitmix(j as u64)) * n as f64) as usize).min(n - 1);
-        }
+        resample(settings.seed, r, &mut pick);
         // A resample whose outcome does not vary has no shares to split.
         for (k, b) in boot.iter_mut().enumerate() {
             if let Some(e) = anova_share(values, passed, &pick, k, m) {
@@ -92,6 +89,16 @@ pub fn first_order(
         })
         .collect();
     Some(indices)
+}
+
+/// Resample `r` of the bootstrap seeded `seed`: `pick.len()` trials drawn with
+/// replacement from as many, written into `pick`.
+fn resample(seed: u64, r: usize, pick: &mut [usize]) {
+    let n = pick.len();
+    let s = splitmix(seed ^ splitmix(r as u64));
+    for (j, p) in pick.iter_mut().enumerate() {
+        *p = ((unit(s ^ splitmix(j as u64)) * n as f64) as usize).min(n - 1);
+    }
 }
 
 /// The bias-corrected share of the outcome's variance between `m` equal-count
@@ -253,12 +260,10 @@ mod tests {
             let est = first_order(&x, &y, settings).unwrap()[0];
             debiased_high += est.interval.1 / samples as f64;
             // The raw percentiles, from the same resamples.
+            let mut pick = vec![0; n];
             let mut boot: Vec<f64> = (0..400)
                 .map(|r| {
-                    let s = splitmix(settings.seed ^ splitmix(r as u64));
-                    let pick: Vec<usize> = (0..n)
-                        .map(|j| ((unit(s ^ splitmix(j as u64)) * n as f64) as usize).min(n - 1))
-                        .collect();
+                    resample(settings.seed, r, &mut pick);
                     anova_share(&x, &y, &pick, 0, 10).unwrap()
                 })
                 .collect();
