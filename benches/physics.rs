@@ -54,9 +54,10 @@ fn main() {
             max_time: 30.0,
             outcome: Outcome::Timeout,
         },
-        // The rod strikes the deck, C retreats, waits, pushes, shakes and inserts (Fig. 8c).
+        // C inserts 1.5 mm off with the rod swinging 0.3 rad. Before the operating point
+        // the rod struck the deck here; at its slower pace it no longer does.
         Scenario {
-            name: "piston world, experiment C through a rod strike",
+            name: "piston world, experiment C, the rod swinging",
             skill: "skills/insert_c.skill",
             world: "worlds/piston.yaml",
             sets: &["misalignment=1.5mm", "swing=0.3"],
@@ -74,24 +75,26 @@ fn main() {
             max_time: 30.0,
             outcome: Outcome::Timeout,
         },
-        // Shake circles the piston on the deck 6 mm off the bore (a row-B time-out),
-        // against the bore's wedges and against its round surface (issue 30).
+        // The piston stands on the deck 6 mm off the bore under Push and Shake (a row-B
+        // time-out), against the bore's wedges and against its round surface (issue 30;
+        // the world's own surface is round since the operating point, so both are named).
+        // It lands at about 10 s (Align's 2 s pace, then Push at 40 mm/s): 20 s in all.
         Scenario {
-            name: "piston world, B circling on the deck, wedges",
+            name: "piston world, B on the deck under Shake, wedges",
             skill: "skills/insert_b.skill",
             world: "worlds/piston.yaml",
-            sets: &["misalignment=6mm"],
+            sets: &["misalignment=6mm", "block.body.surface=wedges"],
             seed: 0,
-            max_time: 10.0,
+            max_time: 20.0,
             outcome: Outcome::Timeout,
         },
         Scenario {
-            name: "piston world, B circling on the deck, round bore",
+            name: "piston world, B on the deck under Shake, round bore",
             skill: "skills/insert_b.skill",
             world: "worlds/piston.yaml",
             sets: &["misalignment=6mm", "block.body.surface=round"],
             seed: 0,
-            max_time: 10.0,
+            max_time: 20.0,
             outcome: Outcome::Timeout,
         },
     ];
