@@ -80,7 +80,7 @@ fn main() {
         // the world's own surface is round since the operating point, so both are named).
         // It lands at about 10 s (Align's 2 s pace, then Push at 40 mm/s): 20 s in all.
         Scenario {
-            name: "piston world, B on the deck under Shake, wedges",
+            name: "piston world, B landing, then on the deck under Shake, wedges",
             skill: "skills/insert_b.skill",
             world: "worlds/piston.yaml",
             sets: &["misalignment=6mm", "block.body.surface=wedges"],
@@ -89,7 +89,7 @@ fn main() {
             outcome: Outcome::Timeout,
         },
         Scenario {
-            name: "piston world, B on the deck under Shake, round bore",
+            name: "piston world, B landing, then on the deck under Shake, round bore",
             skill: "skills/insert_b.skill",
             world: "worlds/piston.yaml",
             sets: &["misalignment=6mm", "block.body.surface=round"],
